@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(helmsman VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Pure-algorithm libraries build without any DDS package installed; services and
+# contract tests need Fast DDS and Cyclone DDS.
+option(HELMSMAN_DDS "Build the DDS layer, services and contract tests" ON)
+option(HELMSMAN_TESTS "Build tests" ON)
+option(HELMSMAN_BENCHMARKS "Build benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/Warnings.cmake)
+
+if(HELMSMAN_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(HELMSMAN_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Every pure library under libs/ is picked up on its own; each keeps its tests beside it.
+file(GLOB _lib_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/libs/*)
+list(SORT _lib_dirs)
+foreach(_dir IN LISTS _lib_dirs)
+  if(EXISTS ${_dir}/CMakeLists.txt)
+    cmake_path(GET _dir FILENAME _name)
+    if(_name STREQUAL "bus" AND NOT HELMSMAN_DDS)
+      continue()
+    endif()
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
+
+if(HELMSMAN_DDS)
+  add_subdirectory(idl)
+  add_subdirectory(services)
+  if(HELMSMAN_TESTS)
+    add_subdirectory(tests)
+  endif()
+endif()
