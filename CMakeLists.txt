@@ -46,6 +46,15 @@ foreach(_dir IN LISTS _lib_dirs)
   endif()
 endforeach()
 
+# Offline command-line tools over the pure libraries (no DDS): tools/<name>/CMakeLists.txt.
+file(GLOB _tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)
+list(SORT _tool_dirs)
+foreach(_dir IN LISTS _tool_dirs)
+  if(EXISTS ${_dir}/CMakeLists.txt)
+    add_subdirectory(${_dir})
+  endif()
+endforeach()
+
 if(HELMSMAN_DDS)
   add_subdirectory(idl)
   add_subdirectory(services)
