@@ -230,6 +230,23 @@ std::vector<Reader> Reader::children(std::string_view key) {
   return out;
 }
 
+std::vector<std::variant<std::string, Reader>> Reader::mixed(std::string_view key) {
+  YAML::Node n = required(key);
+  if (!n.IsSequence()) fail(key, "expected a list");
+  std::vector<std::variant<std::string, Reader>> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    std::string item = std::string(key) + "[" + std::to_string(i) + "]";
+    if (n[i].IsScalar()) {
+      out.emplace_back(n[i].Scalar());
+    } else if (n[i].IsMap()) {
+      out.emplace_back(Reader(file_holder_, key_path(item), n[i]));
+    } else {
+      fail(item, "expected a string or a map of keys");
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> Reader::keys() const {
   std::vector<std::string> out;
   for (const auto& kv : *node_) out.push_back(kv.first.as<std::string>());

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace YAML {
@@ -76,6 +77,8 @@ class Reader {
   std::optional<Reader> child_if(std::string_view key);
   // A list of maps, e.g. obstacles: [{...}, {...}].
   std::vector<Reader> children(std::string_view key);
+  // A list whose items are either plain strings or maps, e.g. [control, {service: x}].
+  std::vector<std::variant<std::string, Reader>> mixed(std::string_view key);
   std::vector<std::string> keys() const;
 
   // Throws for the first key of this map that no accessor consumed.

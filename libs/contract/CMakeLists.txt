@@ -1,0 +1,24 @@
+# The topic contract (idl/topics.yaml) as data: parsed, QoS-checked, rendered as a table.
+# The file is embedded at build time so that services need no shared file system.
+set(_contract ${PROJECT_SOURCE_DIR}/idl/topics.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_contract})
+file(READ ${_contract} HELMSMAN_CONTRACT_TEXT)
+configure_file(src/embedded.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp @ONLY)
+
+add_library(helmsman_contract src/contract.cpp src/qos.cpp src/table.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp)
+add_library(helmsman::contract ALIAS helmsman_contract)
+target_include_directories(helmsman_contract PUBLIC include)
+target_link_libraries(helmsman_contract PUBLIC helmsman::config)
+helmsman_warnings(helmsman_contract)
+
+add_executable(helmsman-contract src/main.cpp)
+target_link_libraries(helmsman-contract PRIVATE helmsman::contract nlohmann_json::nlohmann_json)
+helmsman_warnings(helmsman-contract)
+
+if(HELMSMAN_TESTS)
+  helmsman_test(contract_model_test SOURCES test/contract_test.cpp LIBS helmsman::contract
+    LABEL contract)
+  target_compile_definitions(contract_model_test PRIVATE
+    HELMSMAN_README="${PROJECT_SOURCE_DIR}/README.md")
+endif()

@@ -1,0 +1,78 @@
+#pragma once
+// The topic contract: every topic's name, type, QoS and the services on each side.
+// Pure data and rules; no DDS. Both DDS bindings build their QoS from these structs.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace helmsman::contract {
+
+enum class Reliability { kBestEffort, kReliable };
+enum class Durability { kVolatile, kTransientLocal };
+enum class Liveliness { kAutomatic, kManualByParticipant, kManualByTopic };
+
+// Durations in seconds; 0 means infinite (no deadline / no lifespan / infinite lease).
+struct Qos {
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int history_depth = 1;             // keep-last depth [samples]
+  double deadline_s = 0.0;           // maximum period between samples [s]
+  double lifespan_s = 0.0;           // sample expiry after writing [s]
+  Liveliness liveliness = Liveliness::kAutomatic;
+  double liveliness_lease_s = 0.0;   // lease duration [s]
+
+  bool operator==(const Qos&) const = default;
+};
+
+struct Endpoint {
+  std::string service;
+  Qos qos;
+};
+
+struct Topic {
+  std::string name;
+  std::string type;
+  std::string description;
+  Qos qos;
+  std::vector<Endpoint> publishers;
+  std::vector<Endpoint> subscribers;
+};
+
+class Contract {
+ public:
+  int version = 0;
+  std::vector<std::string> services;
+  std::vector<Topic> topics;
+
+  // Throws std::out_of_range with the name when the topic is not in the contract.
+  const Topic& topic(std::string_view name) const;
+  const Topic* find(std::string_view name) const;
+  // QoS a given service uses on a topic (its override, else the topic's QoS). Throws
+  // std::out_of_range when the service is not on that side of the topic.
+  const Qos& writer_qos(std::string_view topic, std::string_view service) const;
+  const Qos& reader_qos(std::string_view topic, std::string_view service) const;
+  std::vector<const Topic*> published_by(std::string_view service) const;
+  std::vector<const Topic*> subscribed_by(std::string_view service) const;
+};
+
+// Parsing validates strictly (unknown keys, bad values, unknown services, duplicate
+// topics) and throws helmsman::config::ConfigError.
+Contract parse(std::string_view yaml, const std::string& source_name);
+Contract load_file(const std::string& path);
+// The contract compiled into this binary (idl/topics.yaml at build time).
+std::string_view embedded_contract_text();
+const Contract& embedded();
+
+// Reasons why a reader requesting `requested` will not match a writer offering `offered`
+// (DDS request/offered rules); empty when compatible.
+std::vector<std::string> incompatibilities(const Qos& offered, const Qos& requested);
+
+std::string to_string(Reliability);
+std::string to_string(Durability);
+std::string to_string(Liveliness);
+
+// The README's topic table (Markdown).
+std::string markdown_table(const Contract&);
+
+}  // namespace helmsman::contract

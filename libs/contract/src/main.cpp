@@ -1,0 +1,117 @@
+// helmsman-contract: inspect and check the topic contract (idl/topics.yaml).
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "helmsman/config/reader.hpp"
+#include "helmsman/contract/contract.hpp"
+
+namespace {
+
+using helmsman::contract::Contract;
+
+constexpr const char* kUsage = R"(usage: helmsman-contract [--file PATH] [--json] COMMAND
+Inspect the Helmsman topic contract (default: the copy embedded at build time).
+
+commands:
+  table    print the Markdown topic table (the README's "Topic contract" section)
+  check    validate the contract and the QoS compatibility of every publisher/subscriber
+           pair; exit 1 when a pair would not match
+  topics   list topics with type and QoS
+options:
+  --file PATH   read this contract file instead of the embedded one
+  --json        one JSON object on stdout
+)";
+
+struct Pair {
+  std::string topic, publisher, subscriber;
+  std::vector<std::string> reasons;
+};
+
+std::vector<Pair> incompatible_pairs(const Contract& c) {
+  std::vector<Pair> out;
+  for (const auto& t : c.topics) {
+    for (const auto& p : t.publishers) {
+      for (const auto& s : t.subscribers) {
+        auto why = helmsman::contract::incompatibilities(p.qos, s.qos);
+        if (!why.empty()) out.push_back({t.name, p.service, s.service, why});
+      }
+    }
+  }
+  return out;
+}
+
+int check(const Contract& c, bool json) {
+  auto bad = incompatible_pairs(c);
+  if (json) {
+    nlohmann::json j{{"topics", c.topics.size()}, {"compatible", bad.empty()}};
+    j["incompatible_pairs"] = nlohmann::json::array();
+    for (const auto& b : bad) {
+      j["incompatible_pairs"].push_back(
+          {{"topic", b.topic}, {"publisher", b.publisher}, {"subscriber", b.subscriber},
+           {"reasons", b.reasons}});
+    }
+    std::cout << j.dump() << "\n";
+  }
+  for (const auto& b : bad) {
+    std::cerr << b.topic << ": " << b.publisher << " -> " << b.subscriber << ": "
+              << b.reasons.front() << "\n";
+  }
+  std::cerr << c.topics.size() << " topics, " << bad.size() << " incompatible pairs\n";
+  return bad.empty() ? 0 : 1;
+}
+
+int topics(const Contract& c, bool json) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& t : c.topics) {
+    j.push_back({{"name", t.name},
+                 {"type", t.type},
+                 {"reliability", to_string(t.qos.reliability)},
+                 {"durability", to_string(t.qos.durability)},
+                 {"history_depth", t.qos.history_depth},
+                 {"deadline_s", t.qos.deadline_s},
+                 {"lifespan_s", t.qos.lifespan_s}});
+    if (!json) std::cout << t.name << "  " << t.type << "\n";
+  }
+  if (json) std::cout << nlohmann::json{{"topics", j}}.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file, command;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--file" && i + 1 < argc) {
+      file = argv[++i];
+    } else if (command.empty() && a[0] != '-') {
+      command = a;
+    } else {
+      std::cerr << "helmsman-contract: unexpected argument '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  try {
+    Contract c = file.empty() ? helmsman::contract::embedded() : helmsman::contract::load_file(file);
+    if (command == "table") {
+      std::cout << helmsman::contract::markdown_table(c);
+      return 0;
+    }
+    if (command == "check") return check(c, json);
+    if (command == "topics") return topics(c, json);
+  } catch (const helmsman::config::ConfigError& e) {
+    std::cerr << "helmsman-contract: " << e.what() << "\n";
+    return 2;
+  }
+  std::cerr << "helmsman-contract: missing or unknown command\n" << kUsage;
+  return 2;
+}

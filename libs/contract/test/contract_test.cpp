@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "helmsman/config/reader.hpp"
+#include "helmsman/contract/contract.hpp"
+
+namespace hc = helmsman::contract;
+
+namespace {
+
+const char* kMinimal = R"(version: 1
+services: [a, b, c]
+topics:
+  - name: t/one
+    type: x::One
+    qos: {reliability: reliable, durability: transient_local, history_depth: 1, deadline_s: 0.5}
+    publishers: [a]
+    subscribers: [b, {service: c, qos: {reliability: best_effort, durability: volatile}}]
+)";
+
+TEST(Contract, ParsesTopicsAndOverrides) {
+  auto c = hc::parse(kMinimal, "min.yaml");
+  ASSERT_EQ(c.topics.size(), 1u);
+  const auto& t = c.topic("t/one");
+  EXPECT_EQ(t.type, "x::One");
+  EXPECT_EQ(c.writer_qos("t/one", "a").durability, hc::Durability::kTransientLocal);
+  EXPECT_EQ(c.reader_qos("t/one", "c").reliability, hc::Reliability::kBestEffort);
+  EXPECT_EQ(c.reader_qos("t/one", "c").deadline_s, 0.5);  // inherited from the topic
+  EXPECT_THROW(c.reader_qos("t/one", "a"), std::out_of_range);
+  EXPECT_THROW(c.topic("t/none"), std::out_of_range);
+}
+
+TEST(Contract, RejectsUnknownServiceKeyAndDuplicates) {
+  std::string bad_service = kMinimal;
+  bad_service.replace(bad_service.find("publishers: [a]"), 15, "publishers: [z]");
+  EXPECT_THROW(hc::parse(bad_service, "s.yaml"), helmsman::config::ConfigError);
+  std::string bad_key = kMinimal;
+  bad_key.replace(bad_key.find("history_depth"), 13, "histroy_depth");
+  try {
+    hc::parse(bad_key, "k.yaml");
+    FAIL() << "unknown key accepted";
+  } catch (const helmsman::config::ConfigError& e) {
+    EXPECT_EQ(e.key(), "topics[0].qos.histroy_depth");
+  }
+  std::string dup = std::string(kMinimal) + std::string(kMinimal).substr(std::string(kMinimal).find("  - name"));
+  EXPECT_THROW(hc::parse(dup, "d.yaml"), helmsman::config::ConfigError);
+}
+
+TEST(Qos, DdsRequestOfferedRules) {
+  hc::Qos strong{hc::Reliability::kReliable, hc::Durability::kTransientLocal, 1, 0.1, 0,
+                 hc::Liveliness::kManualByTopic, 1.0};
+  hc::Qos weak{hc::Reliability::kBestEffort, hc::Durability::kVolatile, 1, 0.0, 0,
+               hc::Liveliness::kAutomatic, 0.0};
+  EXPECT_TRUE(hc::incompatibilities(strong, weak).empty());
+  EXPECT_EQ(hc::incompatibilities(weak, strong).size(), 5u);
+  hc::Qos slow = strong;
+  slow.deadline_s = 0.2;
+  auto why = hc::incompatibilities(slow, strong);
+  ASSERT_EQ(why.size(), 1u);
+  EXPECT_NE(why[0].find("deadline"), std::string::npos);
+}
+
+TEST(EmbeddedContract, EveryPairIsCompatibleAndEveryServiceKnown) {
+  const auto& c = hc::embedded();
+  EXPECT_GE(c.topics.size(), 10u);
+  for (const auto& t : c.topics) {
+    EXPECT_FALSE(t.publishers.empty()) << t.name;
+    EXPECT_FALSE(t.subscribers.empty()) << t.name;
+    for (const auto& p : t.publishers) {
+      for (const auto& s : t.subscribers) {
+        auto why = hc::incompatibilities(p.qos, s.qos);
+        EXPECT_TRUE(why.empty()) << t.name << " " << p.service << "->" << s.service << ": "
+                                 << (why.empty() ? "" : why[0]);
+      }
+    }
+  }
+}
+
+TEST(EmbeddedContract, GroundTruthOnlyForEvaluation) {
+  for (const auto& t : hc::embedded().topics) {
+    if (t.name.find("/truth/") == std::string::npos) continue;
+    for (const auto& s : t.subscribers) EXPECT_EQ(s.service, "evaluation") << t.name;
+  }
+}
+
+TEST(EmbeddedContract, CameraFramesStayBestEffortKeepLastOne) {
+  // 2 MB frames: reliable or deep history would queue seconds of video behind a slow reader.
+  const auto& q = hc::embedded().topic("helmsman/camera_frame").qos;
+  EXPECT_EQ(q.reliability, hc::Reliability::kBestEffort);
+  EXPECT_EQ(q.history_depth, 1);
+}
+
+TEST(Readme, TopicTableIsGeneratedFromTheContract) {
+  std::ifstream f(HELMSMAN_README);
+  ASSERT_TRUE(f) << "cannot open " << HELMSMAN_README;
+  std::stringstream s;
+  s << f.rdbuf();
+  const std::string text = s.str();
+  const std::string begin = "<!-- topic-table:begin -->\n", end = "<!-- topic-table:end -->";
+  auto b = text.find(begin), e = text.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()),
+            hc::markdown_table(hc::embedded()))
+      << "README topic table is stale: run ./helmsman contract table --update";
+}
+
+}  // namespace
