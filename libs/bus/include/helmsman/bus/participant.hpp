@@ -1,0 +1,146 @@
+#pragma once
+// Thin typed layer over Fast DDS 2.9: one participant per process, typed writers and readers
+// built from the topic contract by topic name. QoS comes from the contract only.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "helmsman/bus/event.hpp"
+#include "helmsman/bus/types.hpp"
+#include "helmsman/contract/contract.hpp"
+
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+class DataWriter;
+class DataReader;
+class TopicDataType;
+}  // namespace eprosima::fastdds::dds
+
+namespace helmsman::bus {
+
+// Discovery and transport. Defaults: this host only (loopback UDP + shared memory).
+// Across hosts: list the other hosts in `peers` and the local interface addresses in
+// `interfaces`.
+struct ParticipantConfig {
+  int domain = 0;                       // DDS domain id [0, 232]
+  std::vector<std::string> peers;       // unicast discovery peers (IPv4); empty: 127.0.0.1
+  std::vector<std::string> interfaces;  // local IPv4 addresses to use; empty: 127.0.0.1 only
+  bool shared_memory = true;            // same-host shared-memory transport
+  int max_participants_per_host = 32;   // discovery probes this many participant ids per peer
+};
+
+// What the sample's writer put in the header plus what DDS knows.
+struct SampleMeta {
+  std::int64_t source_timestamp_ns = 0;  // writer's clock at write [ns]
+  std::int64_t reception_timestamp_ns = 0;
+};
+
+class WriterCore;
+class ReaderCore;
+
+template <class T>
+class Writer {
+ public:
+  explicit Writer(std::unique_ptr<WriterCore> core) : core_(std::move(core)) {}
+  // False when DDS refused the sample (the reason is reported as an event).
+  bool write(const T& sample);
+  int matched() const;
+  // Waits up to timeout_s for reliable readers to acknowledge what was written.
+  bool flush(double timeout_s);
+
+ private:
+  std::unique_ptr<WriterCore> core_;
+};
+
+template <class T>
+using SampleHandler = std::function<void(const T&, const SampleMeta&)>;
+
+template <class T>
+class Reader {
+ public:
+  explicit Reader(std::unique_ptr<ReaderCore> core) : core_(std::move(core)) {}
+  int matched() const;
+
+ private:
+  std::unique_ptr<ReaderCore> core_;
+};
+
+class Participant {
+ public:
+  // Throws std::runtime_error when DDS cannot create the participant.
+  Participant(const ParticipantConfig& config, const contract::Contract& contract,
+              std::string service_name, EventHandler on_event);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // QoS: the contract's for `service` on that topic. Throws std::invalid_argument when the
+  // topic is unknown, T is not the topic's type, or the service is not on that side.
+  template <class T>
+  Writer<T> writer(std::string_view topic) {
+    return Writer<T>(make_writer(topic, MessageTraits<T>::make_type()));
+  }
+  template <class T>
+  Reader<T> reader(std::string_view topic, SampleHandler<T> handler) {
+    auto raw = [h = std::move(handler)](const void* s, const SampleMeta& m) {
+      h(*static_cast<const T*>(s), m);
+    };
+    return Reader<T>(make_reader(topic, MessageTraits<T>::make_type(), std::move(raw)));
+  }
+
+  const std::string& service() const { return service_; }
+  const contract::Contract& contract() const { return contract_; }
+  eprosima::fastdds::dds::DomainParticipant* native() const { return participant_; }
+
+ private:
+  std::unique_ptr<WriterCore> make_writer(std::string_view topic,
+                                          eprosima::fastdds::dds::TopicDataType* type);
+  std::unique_ptr<ReaderCore> make_reader(
+      std::string_view topic, eprosima::fastdds::dds::TopicDataType* type,
+      std::function<void(const void*, const SampleMeta&)> handler);
+
+  const contract::Contract& contract_;
+  std::string service_;
+  EventHandler on_event_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  struct Entities;
+  std::unique_ptr<Entities> entities_;
+};
+
+// Non-template parts of the typed endpoints (keeps templates thin).
+class WriterCore {
+ public:
+  virtual ~WriterCore() = default;
+  virtual bool write(const void* sample) = 0;
+  virtual int matched() const = 0;
+  virtual bool flush(double timeout_s) = 0;
+};
+
+class ReaderCore {
+ public:
+  virtual ~ReaderCore() = default;
+  virtual int matched() const = 0;
+};
+
+template <class T>
+bool Writer<T>::write(const T& sample) {
+  return core_->write(&sample);
+}
+template <class T>
+bool Writer<T>::flush(double timeout_s) {
+  return core_->flush(timeout_s);
+}
+template <class T>
+int Writer<T>::matched() const {
+  return core_->matched();
+}
+template <class T>
+int Reader<T>::matched() const {
+  return core_->matched();
+}
+
+}  // namespace helmsman::bus

@@ -1,0 +1,39 @@
+#pragma once
+// Maps each generated message type to its Fast DDS type support.
+
+#include <helmsman/msg/guidance.h>
+#include <helmsman/msg/guidancePubSubTypes.h>
+#include <helmsman/msg/perception.h>
+#include <helmsman/msg/perceptionPubSubTypes.h>
+#include <helmsman/msg/system.h>
+#include <helmsman/msg/systemPubSubTypes.h>
+#include <helmsman/msg/vessel.h>
+#include <helmsman/msg/vesselPubSubTypes.h>
+
+namespace helmsman::bus {
+
+template <class T>
+struct MessageTraits;
+
+#define HELMSMAN_BUS_MESSAGE(T)                                                  \
+  template <>                                                                    \
+  struct MessageTraits<helmsman::msg::T> {                                       \
+    static eprosima::fastdds::dds::TopicDataType* make_type() {                  \
+      return new helmsman::msg::T##PubSubType();                                 \
+    }                                                                            \
+  };
+
+HELMSMAN_BUS_MESSAGE(VesselState)
+HELMSMAN_BUS_MESSAGE(ThrusterCommand)
+HELMSMAN_BUS_MESSAGE(GeneralizedForce)
+HELMSMAN_BUS_MESSAGE(Mission)
+HELMSMAN_BUS_MESSAGE(Trajectory)
+HELMSMAN_BUS_MESSAGE(PlanStatus)
+HELMSMAN_BUS_MESSAGE(ObstacleList)
+HELMSMAN_BUS_MESSAGE(CameraFrame)
+HELMSMAN_BUS_MESSAGE(ServiceStatus)
+HELMSMAN_BUS_MESSAGE(ControlStatus)
+
+#undef HELMSMAN_BUS_MESSAGE
+
+}  // namespace helmsman::bus

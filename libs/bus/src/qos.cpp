@@ -1,0 +1,78 @@
+#include "qos.hpp"
+
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+
+namespace helmsman::bus {
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+// 0 in the contract means infinite.
+Duration_t duration(double seconds) {
+  return seconds == 0.0 ? eprosima::fastrtps::c_TimeInfinite
+                        : Duration_t(static_cast<long double>(seconds));
+}
+
+dds::LivelinessQosPolicyKind liveliness_kind(contract::Liveliness l) {
+  switch (l) {
+    case contract::Liveliness::kAutomatic: return dds::AUTOMATIC_LIVELINESS_QOS;
+    case contract::Liveliness::kManualByParticipant:
+      return dds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS;
+    case contract::Liveliness::kManualByTopic: return dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+  }
+  return dds::AUTOMATIC_LIVELINESS_QOS;
+}
+
+template <class EndpointQos>
+void apply(const contract::Qos& q, EndpointQos& out) {
+  out.reliability().kind = q.reliability == contract::Reliability::kReliable
+                               ? dds::RELIABLE_RELIABILITY_QOS
+                               : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.durability().kind = q.durability == contract::Durability::kTransientLocal
+                              ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                              : dds::VOLATILE_DURABILITY_QOS;
+  out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  out.history().depth = q.history_depth;
+  out.deadline().period = duration(q.deadline_s);
+  out.liveliness().kind = liveliness_kind(q.liveliness);
+  out.liveliness().lease_duration = duration(q.liveliness_lease_s);
+  if (q.liveliness_lease_s > 0.0) {
+    // Assert three times per lease so one lost announcement does not drop liveliness.
+    out.liveliness().announcement_period = duration(q.liveliness_lease_s / 3.0);
+  }
+}
+
+}  // namespace
+
+dds::DataWriterQos to_writer_qos(const contract::Qos& q) {
+  dds::DataWriterQos w = dds::DATAWRITER_QOS_DEFAULT;
+  apply(q, w);
+  w.lifespan().duration = duration(q.lifespan_s);
+  // Large samples (camera frames) must not be bounded by the generated size estimate.
+  w.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return w;
+}
+
+dds::DataReaderQos to_reader_qos(const contract::Qos& q) {
+  dds::DataReaderQos r = dds::DATAREADER_QOS_DEFAULT;
+  apply(q, r);
+  r.lifespan().duration = duration(q.lifespan_s);
+  r.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  return r;
+}
+
+const char* policy_name(std::uint32_t id) {
+  switch (id) {
+    case dds::RELIABILITY_QOS_POLICY_ID: return "reliability";
+    case dds::DURABILITY_QOS_POLICY_ID: return "durability";
+    case dds::DEADLINE_QOS_POLICY_ID: return "deadline";
+    case dds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
+    case dds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
+    case dds::HISTORY_QOS_POLICY_ID: return "history";
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID: return "data_representation";
+    default: return "other";
+  }
+}
+
+}  // namespace helmsman::bus

@@ -1,0 +1,3 @@
+add_executable(helmsman-monitor main.cpp)
+target_link_libraries(helmsman-monitor PRIVATE helmsman::node)
+helmsman_warnings(helmsman-monitor)
