@@ -1,0 +1,100 @@
+#pragma once
+// Synthetic D435i-like RGB-D camera: renders the water plane, the sky and every body of a
+// Scene into aligned colour and depth with a range-squared stereo noise model. Pure: no
+// clock reads (the stamp is passed in), no I/O, deterministic for a seed.
+
+#include <cstdint>
+#include <memory>
+
+#include "helmsman/camera/frame.hpp"
+#include "helmsman/camera/intrinsics.hpp"
+#include "helmsman/camera/scene.hpp"
+
+namespace helmsman::camera {
+
+// Where the camera sits on the own ship. Ship motion is 3-DOF (no roll or pitch), so the
+// camera has no roll and image rows are lines of constant elevation.
+struct CameraMount {
+  double x_m = 0.30;       // body x (forward) of the optical centre from the body origin, m
+  double y_m = 0.0;        // body y (starboard), m
+  double z_m = -0.20;      // body z (down): negative = above the waterline; must be < 0, m
+  double yaw_rad = 0.0;    // about body z, clockwise seen from above, rad
+  double pitch_rad = 0.0;  // about the camera's right axis, positive = looking up, rad
+};
+
+// Stereo depth: error grows with the square of the range (sigma_z = z^2 * sigma_d / (f*b)).
+// D435i at 848x480: f ~ 447 px (depth imager), baseline 50 mm, subpixel ~ 0.08 px gives
+// k ~ 0.0036 1/m: 1.4 cm at 2 m, 13 cm at 6 m. The paper saw the cloud thin out beyond
+// about 8 m, which the range-dependent dropout mimics.
+struct DepthNoiseModel {
+  double min_range_m = 0.28;           // closer than this: no measurement (D435i min-Z), m
+  double max_range_m = 10.0;           // farther than this: no measurement, m; <= 65
+  double sigma_per_range2 = 0.0036;    // k in sigma = k * z^2, 1/m
+  double dropout_near = 0.01;          // probability a pixel has no depth, at zero range
+  double dropout_at_max_range = 0.30;  // the same at max_range_m; quadratic in between
+};
+
+struct ColourNoiseModel {
+  double sigma_levels = 2.0;  // per-channel Gaussian noise, 8-bit levels
+};
+
+// How the world looks. Defaults give a pale sky and a blue-green basin.
+struct Appearance {
+  Rgb8 sky_horizon{196, 208, 218};
+  Rgb8 sky_zenith{96, 144, 204};
+  Rgb8 water_deep{28, 72, 92};          // looking straight down
+  double water_max_reflection = 0.55;   // cap on the Fresnel sky reflection, 0..1
+  double water_texture_levels = 14.0;   // ripple brightness amplitude close up, 8-bit levels
+  double water_texture_tile_m = 4.0;    // the ripple pattern repeats every this many metres
+  double water_drift_north_m_s = 0.03;  // ripples drift with time, m/s
+  double water_drift_east_m_s = 0.02;   // m/s
+  // Unit vector towards the sun in NED (z negative = above the horizon).
+  double sun_north = -0.35, sun_east = 0.45, sun_down = -0.82;
+  double ambient = 0.55;       // shade of a face turned away from the sun, 0..1
+  double visibility_m = 80.0;  // distant things fade towards the horizon colour, m
+  double max_haze = 0.5;       // cap on that fade, 0..1, so the water horizon stays visible
+};
+
+struct RgbdRendererParams {
+  PinholeIntrinsics intrinsics;
+  CameraMount mount;
+  DepthNoiseModel depth;
+  ColourNoiseModel colour;
+  Appearance appearance;
+  bool body_mask = true;      // fill Frame::body_mask (ground truth for evaluation)
+  double near_clip_m = 0.05;  // geometry closer than this along the optical axis is cut, m
+  double far_clip_m = 200.0;  // bodies entirely farther than this are not drawn, m
+};
+
+// Throws std::invalid_argument naming the first bad field.
+void validate(const RgbdRendererParams& params);
+
+// Camera pose for the own ship at own_ship: mount offset and angles applied.
+CameraPose camera_pose(const CameraMount& mount, const OwnShipPose& own_ship);
+
+// Renders frames. Holds scratch buffers, so one instance must not render from two threads
+// at once. The noise of a frame depends only on (seed, stamp_ns, pixel): the same scene,
+// stamp and seed give the identical frame whatever was rendered before.
+class RgbdRenderer {
+ public:
+  RgbdRenderer(RgbdRendererParams params, std::uint64_t seed);
+  ~RgbdRenderer();
+  RgbdRenderer(RgbdRenderer&&) noexcept;
+  RgbdRenderer& operator=(RgbdRenderer&&) noexcept;
+  RgbdRenderer(const RgbdRenderer&) = delete;
+  RgbdRenderer& operator=(const RgbdRenderer&) = delete;
+
+  // Renders into frame, reusing its buffers (no allocation after the first call).
+  // Throws std::invalid_argument for a body with id kNoBody or non-finite/non-positive
+  // dimensions or pose.
+  void render(const Scene& scene, std::int64_t stamp_ns, Frame& frame);
+  Frame render(const Scene& scene, std::int64_t stamp_ns);
+
+  const RgbdRendererParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace helmsman::camera

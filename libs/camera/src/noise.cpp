@@ -1,0 +1,52 @@
+#include "noise.hpp"
+
+#include <cmath>
+
+namespace helmsman::camera::detail {
+
+double normal_quantile(double p) {
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                                 -2.759285104469687e+02, 1.383577518672690e+02,
+                                 -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                                 -1.556989798598866e+02, 6.680131188771972e+01,
+                                 -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                                 -2.400758277161838e+00, -2.549732539343734e+00,
+                                 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
+                                 2.445134137142996e+00, 3.754408661907416e+00};
+  constexpr double kLow = 0.02425;
+  const auto tail = [&](double q) {
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  };
+  if (p < kLow) return tail(std::sqrt(-2 * std::log(p)));
+  if (p > 1 - kLow) return -tail(std::sqrt(-2 * std::log(1 - p)));
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+GaussianTable::GaussianTable() {
+  const double n = static_cast<double>(value.size());
+  double sum_sq = 0;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const double x = normal_quantile((static_cast<double>(i) + 0.5) / n);
+    sum_sq += x * x;
+  }
+  // The table truncates the tails; rescaling keeps the promised sigma exact.
+  const double scale = 1.0 / std::sqrt(sum_sq / n);
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    value[i] = static_cast<float>(scale * normal_quantile((static_cast<double>(i) + 0.5) / n));
+  }
+}
+
+ColourNoiseTable::ColourNoiseTable(double sigma_levels) {
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const double x = sigma_levels * normal_quantile((static_cast<double>(i) + 0.5) / 256.0);
+    value[i] = static_cast<std::int16_t>(std::lround(x));
+  }
+}
+
+}  // namespace helmsman::camera::detail
