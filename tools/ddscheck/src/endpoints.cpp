@@ -1,0 +1,137 @@
+// endpoints: discover the endpoints of a running service through the DDS built-in topics
+// (DCPSPublication / DCPSSubscription) and check topic name, type name and QoS against the
+// contract entry of that service.
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "checks.hpp"
+#include "cyclone.hpp"
+
+namespace helmsman::ddscheck {
+namespace {
+
+struct Found {
+  std::string guid, topic, type;
+  bool writer = false;
+  contract::Qos qos;
+  std::vector<std::string> problems;
+};
+
+void compare_qos(const contract::Qos& want, const contract::Qos& got, bool writer,
+                 std::vector<std::string>& problems) {
+  auto check = [&](bool same, const std::string& what) {
+    if (!same) problems.push_back(what);
+  };
+  check(want.reliability == got.reliability, "reliability " + to_string(got.reliability) +
+                                                 ", contract " + to_string(want.reliability));
+  check(want.durability == got.durability, "durability " + to_string(got.durability) +
+                                               ", contract " + to_string(want.durability));
+  check(std::abs(want.deadline_s - got.deadline_s) < 1e-6,
+        "deadline " + std::to_string(got.deadline_s) + " s, contract " +
+            std::to_string(want.deadline_s));
+  // Lifespan is a writer policy; readers do not announce it.
+  if (writer) {
+    check(std::abs(want.lifespan_s - got.lifespan_s) < 1e-6,
+          "lifespan " + std::to_string(got.lifespan_s) + " s, contract " +
+              std::to_string(want.lifespan_s));
+  }
+  check(want.liveliness == got.liveliness, "liveliness kind " + to_string(got.liveliness) +
+                                               ", contract " + to_string(want.liveliness));
+  check(std::abs(want.liveliness_lease_s - got.liveliness_lease_s) < 1e-6,
+        "liveliness lease " + std::to_string(got.liveliness_lease_s) + " s, contract " +
+            std::to_string(want.liveliness_lease_s));
+}
+
+void check_against_contract(const contract::Contract& c, const std::string& service, Found& f) {
+  const auto* t = c.find(f.topic);
+  if (t == nullptr) {
+    f.problems.push_back("topic not in the contract");
+    return;
+  }
+  if (f.type != t->type) f.problems.push_back("type " + f.type + ", contract " + t->type);
+  try {
+    const auto& want = f.writer ? c.writer_qos(f.topic, service) : c.reader_qos(f.topic, service);
+    compare_qos(want, f.qos, f.writer, f.problems);
+  } catch (const std::out_of_range& e) {
+    f.problems.push_back(e.what());
+  }
+}
+
+// Records remote endpoints only: our own built-in readers show up in the same topics.
+void collect(dds_entity_t reader, bool writer, const std::string& self,
+             std::map<std::string, Found>& found) {
+  void* samples[16] = {};
+  dds_sample_info_t infos[16];
+  int n = dds_read(reader, samples, infos, 16, 16);
+  for (int i = 0; i < n; ++i) {
+    if (!infos[i].valid_data) continue;
+    const auto* e = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+    if (cyclone::guid_string(e->participant_key) == self) continue;
+    Found f;
+    f.guid = cyclone::guid_string(e->key);
+    f.topic = e->topic_name;
+    f.type = e->type_name;
+    f.writer = writer;
+    f.qos = cyclone::from_cyclone(e->qos);
+    found[f.guid] = std::move(f);
+  }
+  if (n > 0) dds_return_loan(reader, samples, n);
+}
+
+}  // namespace
+
+int run_endpoints(const contract::Contract& c, int domain, const std::string& service,
+                  double duration_s, int min_endpoints, bool json) {
+  std::string error;
+  if (!cyclone::create_loopback_domain(domain, error)) {
+    std::cerr << "ddscheck: " << error << "\n";
+    return 1;
+  }
+  dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+  dds_entity_t pubs = dds_create_reader(p, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  dds_entity_t subs = dds_create_reader(p, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  if (p < 0 || pubs < 0 || subs < 0) {
+    std::cerr << "ddscheck: cannot read the built-in topics\n";
+    return 1;
+  }
+  dds_guid_t own{};
+  dds_get_guid(p, &own);
+  const std::string self = cyclone::guid_string(own);
+  std::map<std::string, Found> found;
+  const dds_time_t end = dds_time() + static_cast<dds_duration_t>(duration_s * 1e9);
+  while (!stop_requested() && dds_time() < end) {
+    collect(pubs, true, self, found);
+    collect(subs, false, self, found);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  dds_delete(p);
+
+  int bad = 0;
+  nlohmann::json list = nlohmann::json::array();
+  for (auto& [guid, f] : found) {
+    check_against_contract(c, service, f);
+    bad += f.problems.empty() ? 0 : 1;
+    std::cerr << (f.problems.empty() ? "ok   " : "FAIL ") << (f.writer ? "writer " : "reader ")
+              << f.topic << " [" << f.type << "]";
+    for (const auto& p2 : f.problems) std::cerr << "; " << p2;
+    std::cerr << "\n";
+    list.push_back({{"topic", f.topic}, {"type", f.type}, {"writer", f.writer},
+                    {"problems", f.problems}});
+  }
+  const int total = static_cast<int>(found.size());
+  const bool ok = bad == 0 && total >= min_endpoints;
+  std::cerr << "ddscheck: " << total << " endpoints of '" << service << "', " << bad
+            << " not matching the contract" << (total < min_endpoints ? ", fewer than expected" : "")
+            << "\n";
+  if (json) {
+    std::cout << nlohmann::json{{"service", service}, {"endpoints", list}, {"mismatches", bad},
+                                {"ok", ok}}.dump()
+              << "\n";
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace helmsman::ddscheck
