@@ -1,0 +1,284 @@
+// helmsman-camtool: render one synthetic RGB-D frame to Netpbm files, or time the renderer.
+// Human-readable text goes to stderr; --json prints exactly one JSON object on stdout.
+// Exit status: 0 ok, 1 failed, 2 bad usage.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "helmsman/camera/demo_scenes.hpp"
+#include "helmsman/camera/rgbd_renderer.hpp"
+#include "machine.hpp"
+#include "netpbm.hpp"
+
+namespace {
+
+namespace cam = helmsman::camera;
+using nlohmann::json;
+
+constexpr const char* kUsage = R"(usage: helmsman-camtool <command> [options]
+
+Synthetic Intel D435i-like RGB-D camera (848x480, depth aligned to colour).
+
+commands:
+  render --out PREFIX   write PREFIX_colour.ppm (RGB8), PREFIX_depth.pgm (16-bit, mm,
+                        0 = no depth), PREFIX_depth_view.pgm (8-bit, near = bright) and
+                        PREFIX_mask.pgm (8-bit ground-truth body ids, 0 = none)
+  bench                 render many frames on one thread and print frames per second
+
+options:
+  --scene NAME          harbour (default for render: 5 vessels, quay, buoy),
+                        five (default for bench: 5 vessels), empty
+  --seed N              noise seed (default 1)
+  --stamp-ns T          frame time in ns (render; default 0)
+  --pitch RAD           camera pitch, positive looks up (default: the mount's 0)
+  --height M            camera height above the water (default: the mount's 0.2 m)
+  --frames N            frames to time (bench; default 600)
+  --mask                bench with the ground-truth mask filled (default off)
+  --json                one JSON object on stdout
+  -h, --help            this text
+)";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string command;
+  std::string out;
+  std::string scene;
+  std::uint64_t seed = 1;
+  std::int64_t stamp_ns = 0;
+  double pitch_rad = 0.0;
+  double height_m = 0.2;
+  int frames = 600;
+  bool mask = false;
+  bool json = false;
+  bool help = false;
+};
+
+long long to_integer(const std::string& flag, const std::string& text, long long min) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || v < min) throw UsageError(flag + ": bad value '" + text + "'");
+  return v;
+}
+
+double to_number(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) {
+    throw UsageError(flag + ": bad value '" + text + "'");
+  }
+  return v;
+}
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      o.help = true;
+    } else if (a == "--json") {
+      o.json = true;
+    } else if (a == "--mask") {
+      o.mask = true;
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--scene") {
+      o.scene = value();
+    } else if (a == "--seed") {
+      o.seed = static_cast<std::uint64_t>(to_integer(a, value(), 0));
+    } else if (a == "--stamp-ns") {
+      o.stamp_ns = to_integer(a, value(), 0);
+    } else if (a == "--pitch") {
+      o.pitch_rad = to_number(a, value());
+      if (std::abs(o.pitch_rad) >= 1.5) throw UsageError("--pitch must be within +-1.5 rad");
+    } else if (a == "--height") {
+      o.height_m = to_number(a, value());
+      if (o.height_m <= 0) throw UsageError("--height must be above the water (> 0)");
+    } else if (a == "--frames") {
+      o.frames = static_cast<int>(std::min(to_integer(a, value(), 1), 1'000'000LL));
+    } else if (o.command.empty() && !a.starts_with("-")) {
+      o.command = a;
+    } else {
+      throw UsageError("unknown argument '" + a + "'");
+    }
+  }
+  if (o.help) return o;
+  if (o.command != "render" && o.command != "bench") {
+    throw UsageError(o.command.empty() ? "no command given"
+                                       : "unknown command '" + o.command + "'");
+  }
+  if (o.command == "render" && o.out.empty()) throw UsageError("render needs --out PREFIX");
+  if (o.scene.empty()) o.scene = o.command == "render" ? "harbour" : "five";
+  return o;
+}
+
+cam::Scene scene_named(const std::string& name) {
+  if (name == "harbour") return cam::harbour_scene();
+  if (name == "five") return cam::five_vessel_scene();
+  if (name == "empty") return {};
+  throw UsageError("unknown scene '" + name + "' (harbour, five, empty)");
+}
+
+// 8-bit view of the depth: bright near, dark far, black where there is no depth.
+std::vector<std::uint8_t> depth_view(const cam::Frame& f, double max_range_m) {
+  std::vector<std::uint8_t> grey(f.depth_mm.size());
+  const double max_mm = 1000.0 * max_range_m;
+  for (std::size_t i = 0; i < grey.size(); ++i) {
+    const double d = f.depth_mm[i];
+    grey[i] =
+        d == 0 ? 0 : static_cast<std::uint8_t>(std::clamp(255.0 - 215.0 * d / max_mm, 40.0, 255.0));
+  }
+  return grey;
+}
+
+std::vector<std::uint8_t> mask_bytes(const cam::Frame& f) {
+  std::vector<std::uint8_t> bytes(f.body_mask.size());
+  std::transform(f.body_mask.begin(), f.body_mask.end(), bytes.begin(),
+                 [](std::uint32_t id) { return static_cast<std::uint8_t>(std::min(id, 255u)); });
+  return bytes;
+}
+
+cam::RgbdRendererParams params_for(const Options& o, bool mask) {
+  cam::RgbdRendererParams p;
+  p.mount.pitch_rad = o.pitch_rad;
+  p.mount.z_m = -o.height_m;
+  p.body_mask = mask;
+  return p;
+}
+
+int run_render(const Options& o) {
+  const cam::Scene scene = scene_named(o.scene);
+  cam::RgbdRenderer renderer(params_for(o, true), o.seed);
+  const cam::Frame f = renderer.render(scene, o.stamp_ns);
+  const int w = f.width(), h = f.height();
+  const std::vector<std::string> files = {o.out + "_colour.ppm", o.out + "_depth.pgm",
+                                          o.out + "_depth_view.pgm", o.out + "_mask.pgm"};
+  const bool ok = helmsman::camtool::write_ppm(files[0], w, h, f.rgb) &&
+                  helmsman::camtool::write_pgm16(files[1], w, h, f.depth_mm) &&
+                  helmsman::camtool::write_pgm8(
+                      files[2], w, h, depth_view(f, renderer.params().depth.max_range_m)) &&
+                  helmsman::camtool::write_pgm8(files[3], w, h, mask_bytes(f));
+  if (!ok) {
+    std::cerr << "helmsman-camtool: could not write the files under '" << o.out << "'\n";
+    return 1;
+  }
+  const auto valid =
+      std::count_if(f.depth_mm.begin(), f.depth_mm.end(), [](std::uint16_t d) { return d != 0; });
+  std::map<std::uint32_t, long> pixels;
+  for (std::uint32_t id : f.body_mask) {
+    if (id != cam::kNoBody) ++pixels[id];
+  }
+  const double valid_fraction = double(valid) / double(f.depth_mm.size());
+  json bodies = json::object();
+  for (const auto& [id, n] : pixels) bodies[std::to_string(id)] = n;
+  if (o.json) {
+    std::cout << json{{"files", files},       {"width", w},
+                      {"height", h},          {"scene", o.scene},
+                      {"seed", o.seed},       {"valid_depth_fraction", valid_fraction},
+                      {"body_pixels", bodies}}
+                     .dump()
+              << "\n";
+  }
+  std::cerr << "wrote " << files[0] << ", " << files[1] << ", " << files[2] << ", " << files[3]
+            << "\n"
+            << w << "x" << h << ", valid depth " << 100.0 * valid_fraction << " %, "
+            << pixels.size() << " of " << scene.bodies.size() << " bodies in view\n";
+  return 0;
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::lround(q * double(v.size() - 1)));
+  return v[i];
+}
+
+int run_bench(const Options& o) {
+  const cam::Scene scene = scene_named(o.scene);
+  cam::RgbdRenderer renderer(params_for(o, o.mask), o.seed);
+  cam::Frame frame;
+  std::int64_t stamp_ns = 0;
+  constexpr std::int64_t kPeriodNs = 33'333'333;  // 30 Hz stamps
+  for (int i = 0; i < 20; ++i, stamp_ns += kPeriodNs) renderer.render(scene, stamp_ns, frame);
+  std::vector<double> ms(static_cast<std::size_t>(o.frames));
+  for (double& t : ms) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.render(scene, stamp_ns, frame);
+    t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stamp_ns += kPeriodNs;
+  }
+  const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
+  const helmsman::camtool::Machine machine = helmsman::camtool::describe_machine();
+  if (o.json) {
+    std::cout << json{{"camera_fps", 1000.0 / median},
+                      {"ms_per_frame_median", median},
+                      {"ms_per_frame_p90", p90},
+                      {"frames", o.frames},
+                      {"scene", o.scene},
+                      {"bodies", scene.bodies.size()},
+                      {"width", frame.width()},
+                      {"height", frame.height()},
+                      {"mask", o.mask},
+                      {"threads", 1},
+                      {"cpu_model", machine.cpu_model},
+                      {"cores", machine.logical_cores}}
+                     .dump()
+              << "\n";
+  }
+  std::cerr << "camera: " << frame.width() << "x" << frame.height() << " colour+depth, scene '"
+            << o.scene << "' (" << scene.bodies.size() << " bodies), " << o.frames
+            << " frames on 1 thread\n"
+            << "  median " << median << " ms/frame (" << 1000.0 / median << " fps), p90 " << p90
+            << " ms\n"
+            << "  machine: " << machine.cpu_model << ", " << machine.logical_cores << " cores\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "helmsman-camtool: " << e.what() << "\n(try --help)\n";
+    return 2;
+  }
+  if (o.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  try {
+    return o.command == "render" ? run_render(o) : run_bench(o);
+  } catch (const UsageError& e) {
+    std::cerr << "helmsman-camtool: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman-camtool: " << e.what() << "\n";
+    return 1;
+  }
+}
