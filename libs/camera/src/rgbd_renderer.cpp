@@ -31,14 +31,13 @@ bool finite_all(std::initializer_list<double> values) {
 }
 
 void validate_body(const Body& b) {
-  const std::string name = "body " + std::to_string(b.id);
   if (b.id == kNoBody) throw std::invalid_argument("body id 0 is reserved for 'no body'");
   const BodyDimensions& d = b.dimensions;
   if (!finite_all({b.x_m, b.y_m, b.psi_rad, d.length_m, d.beam_m, d.height_m})) {
-    throw std::invalid_argument(name + ": non-finite pose or dimensions");
+    throw std::invalid_argument("body " + std::to_string(b.id) + ": non-finite pose or dimensions");
   }
   if (d.length_m <= 0 || d.beam_m <= 0 || d.height_m <= 0) {
-    throw std::invalid_argument(name + ": dimensions must be positive");
+    throw std::invalid_argument("body " + std::to_string(b.id) + ": dimensions must be positive");
   }
 }
 

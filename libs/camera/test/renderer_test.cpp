@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <random>
+#include <set>
 #include <stdexcept>
 
 #include "helmsman/camera/demo_scenes.hpp"
@@ -378,6 +380,34 @@ TEST(RgbdRenderer, FiveVesselSceneShowsEveryVessel) {
   RgbdRenderer renderer(RgbdRendererParams{}, 3);
   const Frame f = renderer.render(five_vessel_scene(), 0);
   for (std::uint32_t id = 1; id <= 5; ++id) EXPECT_GT(mask_box(f, id).count, 200) << id;
+}
+
+TEST(RgbdRenderer, RandomScenesGiveOnlyPlausibleDepthsAndKnownIds) {
+  RgbdRenderer renderer(RgbdRendererParams{}, 9);
+  std::mt19937 rng(123);
+  std::uniform_real_distribution<double> pos(-4.0, 12.0), angle(-3.2, 3.2), size(0.05, 6.0);
+  std::uniform_int_distribution<int> cls(0, 2);
+  const DepthNoiseModel& noise = renderer.params().depth;
+  for (int frame = 0; frame < 10; ++frame) {
+    Scene scene;  // includes bodies around, behind and straddling the camera
+    scene.own_ship = {pos(rng) * 0.1, pos(rng) * 0.1, angle(rng)};
+    std::set<std::uint32_t> ids{kNoBody};
+    for (std::uint32_t id = 1; id <= 12; ++id) {
+      Body b =
+          default_body(id, static_cast<BodyClass>(cls(rng)), pos(rng), pos(rng) * 0.5, angle(rng));
+      b.dimensions = {size(rng), size(rng) * 0.3, size(rng) * 0.1};
+      scene.bodies.push_back(b);
+      ids.insert(id);
+    }
+    const Frame f = renderer.render(scene, frame);
+    const double sigma_max = noise.sigma_per_range2 * noise.max_range_m * noise.max_range_m;
+    for (std::size_t p = 0; p < f.depth_mm.size(); ++p) {
+      ASSERT_TRUE(ids.count(f.body_mask[p])) << p;
+      if (f.depth_mm[p] == 0) continue;
+      ASSERT_GT(f.depth_mm[p], 1000 * (noise.min_range_m - 5 * sigma_max) - 1) << p;
+      ASSERT_LT(f.depth_mm[p], 1000 * (noise.max_range_m + 5 * sigma_max) + 1) << p;
+    }
+  }
 }
 
 }  // namespace
