@@ -1,0 +1,2 @@
+# Cross-process tests over real DDS. Unit tests live beside each library.
+add_subdirectory(contract)

@@ -1,0 +1,20 @@
+add_library(helmsman_test_samples STATIC samples.cpp)
+target_link_libraries(helmsman_test_samples PUBLIC helmsman::bus)
+target_include_directories(helmsman_test_samples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+helmsman_test(contract_interop_test SOURCES interop_test.cpp LIBS helmsman_test_samples
+  LABEL contract TIMEOUT 60)
+target_compile_definitions(contract_interop_test PRIVATE
+  HELMSMAN_DDSCHECK="$<TARGET_FILE:helmsman-ddscheck>")
+add_dependencies(contract_interop_test helmsman-ddscheck)
+
+helmsman_test(contract_bus_test SOURCES bus_test.cpp LIBS helmsman_test_samples
+  LABEL contract TIMEOUT 60)
+
+helmsman_test(contract_endpoints_test SOURCES endpoints_test.cpp LABEL contract TIMEOUT 120)
+target_include_directories(contract_endpoints_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(contract_endpoints_test PRIVATE
+  HELMSMAN_DDSCHECK="$<TARGET_FILE:helmsman-ddscheck>"
+  HELMSMAN_MONITOR="$<TARGET_FILE:helmsman-monitor>"
+  HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor)

@@ -1,0 +1,195 @@
+// Contract test 2 (live half): a deliberately incompatible publisher/subscriber pair is
+// reported by the real DDS incompatible-QoS events on both sides; plus the bus layer's own
+// guarantees (deadline events, typed topic checks, handler faults, full-size camera frames).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "helmsman/bus/participant.hpp"
+#include "process.hpp"
+#include "samples.hpp"
+
+namespace helmsman::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A contract made for these tests, on the real message types.
+const char* kTestContract = R"(version: 1
+services: [writer_svc, reader_svc]
+topics:
+  - name: test/incompatible_reliability
+    type: helmsman::msg::VesselState
+    qos: {reliability: best_effort, durability: volatile, history_depth: 1}
+    publishers: [writer_svc]
+    subscribers: [{service: reader_svc, qos: {reliability: reliable}}]
+  - name: test/incompatible_deadline
+    type: helmsman::msg::VesselState
+    qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 0.5}
+    publishers: [writer_svc]
+    subscribers: [{service: reader_svc, qos: {deadline_s: 0.1}}]
+  - name: test/deadline
+    type: helmsman::msg::VesselState
+    qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 0.1}
+    publishers: [writer_svc]
+    subscribers: [reader_svc]
+  - name: test/frames
+    type: helmsman::msg::CameraFrame
+    qos: {reliability: best_effort, durability: volatile, history_depth: 1}
+    publishers: [writer_svc]
+    subscribers: [reader_svc]
+)";
+
+class EventLog {
+ public:
+  bus::EventHandler handler() {
+    return [this](const bus::Event& e) {
+      std::lock_guard lock(m_);
+      events_.push_back(e);
+    };
+  }
+  bool wait_for(bus::Event::Kind kind, const std::string& topic, bool writer_side,
+                std::chrono::milliseconds timeout, std::string* detail = nullptr) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      {
+        std::lock_guard lock(m_);
+        for (const auto& e : events_) {
+          if (e.kind == kind && e.topic == topic && e.writer_side == writer_side) {
+            if (detail) *detail = e.detail;
+            return true;
+          }
+        }
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+
+ private:
+  std::mutex m_;
+  std::vector<bus::Event> events_;
+};
+
+// Both sides must have matched, or a volatile sample written now is lost.
+template <class W, class R>
+bool wait_matched(const W& writer, const R& reader) {
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  while (std::chrono::steady_clock::now() < end) {
+    if (writer.matched() > 0 && reader.matched() > 0) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+class Bus : public ::testing::Test {
+ protected:
+  Bus() : contract_(contract::parse(kTestContract, "test contract")) {
+    cfg_.domain = test_domain(0);
+  }
+  contract::Contract contract_;
+  bus::ParticipantConfig cfg_;
+  EventLog writer_events_, reader_events_;
+};
+
+TEST_F(Bus, IncompatibleReliabilityRaisesEventsOnBothSides) {
+  bus::Participant w(cfg_, contract_, "writer_svc", writer_events_.handler());
+  bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
+  auto writer = w.writer<msg::VesselState>("test/incompatible_reliability");
+  auto reader = r.reader<msg::VesselState>("test/incompatible_reliability",
+                                           [](const auto&, const auto&) {});
+  std::string policy;
+  EXPECT_TRUE(writer_events_.wait_for(bus::Event::Kind::kIncompatibleQos,
+                                      "test/incompatible_reliability", true, 10s, &policy));
+  EXPECT_EQ(policy, "reliability");
+  EXPECT_TRUE(reader_events_.wait_for(bus::Event::Kind::kIncompatibleQos,
+                                      "test/incompatible_reliability", false, 10s, &policy));
+  EXPECT_EQ(policy, "reliability");
+  EXPECT_EQ(writer.matched(), 0);
+  EXPECT_EQ(reader.matched(), 0);
+}
+
+TEST_F(Bus, IncompatibleDeadlineRaisesEvent) {
+  bus::Participant w(cfg_, contract_, "writer_svc", writer_events_.handler());
+  bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
+  auto writer = w.writer<msg::VesselState>("test/incompatible_deadline");
+  auto reader =
+      r.reader<msg::VesselState>("test/incompatible_deadline", [](const auto&, const auto&) {});
+  std::string policy;
+  EXPECT_TRUE(reader_events_.wait_for(bus::Event::Kind::kIncompatibleQos,
+                                      "test/incompatible_deadline", false, 10s, &policy));
+  EXPECT_EQ(policy, "deadline");
+}
+
+TEST_F(Bus, SilentWriterTriggersDeadlineMissedOnBothSides) {
+  bus::Participant w(cfg_, contract_, "writer_svc", writer_events_.handler());
+  bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
+  auto writer = w.writer<msg::VesselState>("test/deadline");
+  std::atomic<int> received{0};
+  auto reader = r.reader<msg::VesselState>("test/deadline",
+                                           [&](const auto&, const auto&) { ++received; });
+  ASSERT_TRUE(wait_matched(writer, reader));
+  ASSERT_TRUE(writer.write(full_vessel_state()));  // then nothing: the deadline must fire
+  EXPECT_TRUE(reader_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", false, 5s));
+  EXPECT_TRUE(writer_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", true, 5s));
+  EXPECT_EQ(received.load(), 1);
+}
+
+TEST_F(Bus, RejectsWrongTypeUnknownTopicAndWrongSide) {
+  bus::Participant w(cfg_, contract_, "writer_svc", nullptr);
+  EXPECT_THROW(w.writer<msg::ThrusterCommand>("test/deadline"), std::invalid_argument);
+  EXPECT_THROW(w.writer<msg::VesselState>("test/nope"), std::invalid_argument);
+  EXPECT_THROW(w.reader<msg::VesselState>("test/deadline", [](const auto&, const auto&) {}),
+               std::invalid_argument);
+  bus::ParticipantConfig bad = cfg_;
+  bad.domain = 500;
+  EXPECT_THROW(bus::Participant(bad, contract_, "writer_svc", nullptr), std::invalid_argument);
+  bad = cfg_;
+  bad.peers = {"not-an-ip"};
+  EXPECT_THROW(bus::Participant(bad, contract_, "writer_svc", nullptr), std::invalid_argument);
+}
+
+TEST_F(Bus, ThrowingHandlerIsReportedNotFatal) {
+  bus::Participant w(cfg_, contract_, "writer_svc", nullptr);
+  bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
+  auto writer = w.writer<msg::VesselState>("test/deadline");
+  auto reader = r.reader<msg::VesselState>("test/deadline", [](const auto&, const auto&) {
+    throw std::runtime_error("bad sample");
+  });
+  ASSERT_TRUE(wait_matched(writer, reader));
+  writer.write(full_vessel_state());
+  std::string detail;
+  EXPECT_TRUE(reader_events_.wait_for(bus::Event::Kind::kHandlerError, "test/deadline", false, 5s,
+                                      &detail));
+  EXPECT_EQ(detail, "bad sample");
+}
+
+TEST_F(Bus, FullSizeCameraFrameArrivesIntact) {
+  bus::Participant w(cfg_, contract_, "writer_svc", nullptr);
+  bus::Participant r(cfg_, contract_, "reader_svc", nullptr);
+  auto writer = w.writer<msg::CameraFrame>("test/frames");
+  std::mutex m;
+  std::optional<msg::CameraFrame> got;
+  auto reader = r.reader<msg::CameraFrame>("test/frames", [&](const auto& f, const auto&) {
+    std::lock_guard lock(m);
+    got = f;
+  });
+  const auto sent = full_camera_frame(848, 480);
+  const auto end = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < end) {
+    if (reader.matched() > 0) writer.write(sent);
+    std::this_thread::sleep_for(100ms);
+    std::lock_guard lock(m);
+    if (got) break;
+  }
+  std::lock_guard lock(m);
+  ASSERT_TRUE(got.has_value()) << "no 848x480 frame arrived";
+  EXPECT_EQ(got->depth_mm().size(), 848u * 480u);
+  EXPECT_TRUE(*got == sent);
+}
+
+}  // namespace
+}  // namespace helmsman::test

@@ -1,0 +1,58 @@
+// Contract test 3: a running service's endpoints, discovered through the DDS built-in topics
+// by Cyclone DDS (helmsman-ddscheck endpoints), match the contract: topic names, type names
+// and QoS. The same check against a contract that differs must fail.
+#include <gtest/gtest.h>
+
+#include "process.hpp"
+
+namespace helmsman::test {
+namespace {
+
+int check_endpoints(int domain, const std::string& service, const std::string& contract_file) {
+  std::vector<std::string> args{HELMSMAN_DDSCHECK, "endpoints", "--domain",
+                                std::to_string(domain), "--service", service, "--duration", "3",
+                                "--min-endpoints", "2"};
+  if (!contract_file.empty()) {
+    args.push_back("--file");
+    args.push_back(contract_file);
+  }
+  ChildProcess check(args);
+  return check.wait_for_exit(std::chrono::seconds(20));
+}
+
+struct ServiceBinary {
+  std::string service;  // contract name
+  std::string path;
+};
+
+class Endpoints : public ::testing::TestWithParam<ServiceBinary> {};
+
+TEST_P(Endpoints, RunningServiceMatchesContract) {
+  const int domain = test_domain(0);
+  const auto& [name, path] = GetParam();
+  ChildProcess service({path, "--domain", std::to_string(domain), "--run-for", "30",
+                        "--log-level", "warn"});
+  ASSERT_TRUE(service.started());
+  EXPECT_EQ(check_endpoints(domain, name, ""), 0);
+  EXPECT_EQ(check_endpoints(domain, name == "guidance" ? "simulator" : "guidance", ""), 1)
+      << "endpoints of another service's role went unnoticed";
+  EXPECT_EQ(service.stop(), 0);
+}
+
+// The contract file in data/ gives the monitor's status reader a different durability.
+TEST(EndpointsNegative, DurabilityMismatchIsFound) {
+  const int domain = test_domain(1);
+  ChildProcess service({HELMSMAN_MONITOR, "--domain", std::to_string(domain), "--run-for", "30",
+                        "--log-level", "warn"});
+  ASSERT_TRUE(service.started());
+  EXPECT_EQ(check_endpoints(domain, "monitor", HELMSMAN_TEST_DATA "/monitor_reader_volatile.yaml"), 1)
+      << "a durability mismatch with the contract went unnoticed";
+  EXPECT_EQ(service.stop(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
+                         ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR}),
+                         [](const auto& info) { return info.param.service; });
+
+}  // namespace
+}  // namespace helmsman::test
