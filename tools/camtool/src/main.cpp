@@ -2,6 +2,8 @@
 // Human-readable text goes to stderr; --json prints exactly one JSON object on stdout.
 // Exit status: 0 ok, 1 failed, 2 bad usage.
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,7 +34,9 @@ commands:
   render --out PREFIX   write PREFIX_colour.ppm (RGB8), PREFIX_depth.pgm (16-bit, mm,
                         0 = no depth), PREFIX_depth_view.pgm (8-bit, near = bright) and
                         PREFIX_mask.pgm (8-bit ground-truth body ids, 0 = none)
-  bench                 render many frames on one thread and print frames per second
+  bench                 render many frames on one thread and print frames per second:
+                        camera_fps from the median wall-clock frame time,
+                        camera_fps_cpu_time from the thread's CPU time
 
 options:
   --scene NAME          harbour (default for render: 5 vessels, quay, buoy),
@@ -217,6 +221,14 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
+// CPU time of this thread, ms: unlike wall time it does not count the time other
+// processes on a shared machine take the core away.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
 int run_bench(const Options& o) {
   const cam::Scene scene = scene_named(o.scene);
   cam::RgbdRenderer renderer(params_for(o, o.mask), o.seed);
@@ -225,16 +237,19 @@ int run_bench(const Options& o) {
   constexpr std::int64_t kPeriodNs = 33'333'333;  // 30 Hz stamps
   for (int i = 0; i < 20; ++i, stamp_ns += kPeriodNs) renderer.render(scene, stamp_ns, frame);
   std::vector<double> ms(static_cast<std::size_t>(o.frames));
+  const double cpu_start = thread_cpu_ms();
   for (double& t : ms) {
     const auto start = std::chrono::steady_clock::now();
     renderer.render(scene, stamp_ns, frame);
     t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stamp_ns += kPeriodNs;
   }
+  const double cpu_ms_per_frame = (thread_cpu_ms() - cpu_start) / o.frames;
   const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
   const helmsman::camtool::Machine machine = helmsman::camtool::describe_machine();
   if (o.json) {
     std::cout << json{{"camera_fps", 1000.0 / median},
+                      {"camera_fps_cpu_time", 1000.0 / cpu_ms_per_frame},
                       {"ms_per_frame_median", median},
                       {"ms_per_frame_p90", p90},
                       {"frames", o.frames},
@@ -253,7 +268,9 @@ int run_bench(const Options& o) {
             << o.scene << "' (" << scene.bodies.size() << " bodies), " << o.frames
             << " frames on 1 thread\n"
             << "  median " << median << " ms/frame (" << 1000.0 / median << " fps), p90 " << p90
-            << " ms\n"
+            << " ms (wall clock)\n"
+            << "  " << cpu_ms_per_frame << " ms/frame of thread CPU time ("
+            << 1000.0 / cpu_ms_per_frame << " fps)\n"
             << "  machine: " << machine.cpu_model << ", " << machine.logical_cores << " cores\n";
   return 0;
 }
