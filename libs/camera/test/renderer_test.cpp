@@ -347,6 +347,10 @@ TEST(RgbdRenderer, CameraPoseFollowsShipAndMount) {
   const Eigen::Vector3d right = pose.world_from_optical * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(right.z(), 0.0, 1e-12);   // never rolls
   EXPECT_NEAR(right.x(), -1.0, 1e-12);  // facing east, right is south
+  const auto q = pose.orientation_wxyz();
+  const Eigen::Quaterniond back(q[0], q[1], q[2], q[3]);
+  EXPECT_NEAR(back.norm(), 1.0, 1e-12);
+  EXPECT_TRUE(back.toRotationMatrix().isApprox(pose.world_from_optical, 1e-12));
 }
 
 TEST(RgbdRenderer, RejectsBadBodiesAndParameters) {

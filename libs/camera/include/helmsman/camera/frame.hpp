@@ -23,6 +23,11 @@ struct CameraPose {
   Eigen::Vector3d to_optical(const Eigen::Vector3d& p_ned) const {
     return world_from_optical.transpose() * (p_ned - position_ned_m);
   }
+  // world_from_optical as a unit quaternion [w, x, y, z] (the CameraFrame message layout).
+  std::array<double, 4> orientation_wxyz() const {
+    const Eigen::Quaterniond q(world_from_optical);
+    return {q.w(), q.x(), q.y(), q.z()};
+  }
 };
 
 struct Frame {
