@@ -3,6 +3,8 @@
 // depth aligned to colour), the pose it was taken from, and an optional ground-truth mask.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <vector>
 
