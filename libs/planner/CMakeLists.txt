@@ -1,0 +1,38 @@
+# MILP path planner core (pure: no DDS, no clock). COIN-OR CBC 2.10 through its C++ API.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+pkg_check_modules(OSICLP REQUIRED IMPORTED_TARGET osi-clp)
+pkg_check_modules(COINUTILS REQUIRED IMPORTED_TARGET coinutils)
+
+add_library(helmsman_planner
+  src/cbc_solve.cpp
+  src/formulation.cpp
+  src/geometric_seed.cpp
+  src/geometry.cpp
+  src/linear_model.cpp
+  src/milp_planner.cpp
+  src/params_yaml.cpp
+  src/path_checker.cpp
+  src/problem.cpp
+  src/reference_problems.cpp
+  src/receding_planner.cpp
+  src/validation.cpp)
+add_library(helmsman::planner ALIAS helmsman_planner)
+target_include_directories(helmsman_planner PUBLIC include)
+target_link_libraries(helmsman_planner
+  PUBLIC helmsman::config
+  PRIVATE PkgConfig::CBC PkgConfig::OSICLP PkgConfig::COINUTILS)
+helmsman_warnings(helmsman_planner)
+# COIN-OR headers are not warning-clean; treat them as system headers.
+get_target_property(_cbc_inc PkgConfig::CBC INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(helmsman_planner SYSTEM PRIVATE ${_cbc_inc})
+
+if(HELMSMAN_TESTS)
+  helmsman_test(planner_test
+    SOURCES test/geometry_test.cpp test/path_checker_test.cpp test/milp_planner_test.cpp
+            test/receding_planner_test.cpp test/params_yaml_test.cpp
+    LIBS helmsman::planner
+    LABEL unit)
+endif()
+add_executable(planner_scratch test/scratch_main.cpp)
+target_link_libraries(planner_scratch PRIVATE helmsman::planner)

@@ -1,0 +1,35 @@
+#pragma once
+// Tuning of the MILP planner. Physical limits (speed, margins, horizon) belong to the
+// PlanningProblem; these are the choices of model and solver.
+
+#include <string>
+
+namespace helmsman::planner {
+
+enum class Formulation {
+  paper,  // Garofano et al. 2022: per-axis speed, axis-aligned boxes, sample instants, one M
+  ours,   // continuous-time safe, polygonal speed/accel, tight M, pruned binaries, seeded
+};
+const char* to_string(Formulation formulation);
+
+struct PlannerParams {
+  Formulation formulation = Formulation::ours;
+  double cost_x = 1.0;  // weight of |x - x_ref| per step [1/m]
+  double cost_y = 1.0;  // weight of |y - y_ref| per step [1/m]
+  // Sides of the polygon inscribed in the speed circle (ours); >= 4.
+  int speed_polygon_sides = 16;
+  // Sides of the polygon inscribed in the acceleration circle (ours); >= 4.
+  int accel_polygon_sides = 8;
+  double time_limit_s = 20.0;  // CBC wall-clock limit [s]
+  int threads = 1;             // CBC threads (1 or 2 on the target machine)
+  double relative_gap = 1e-6;  // stop when (objective - bound) / objective below this [-]
+  double paper_big_m_m = 100.0;  // the paper's single big-M [m]
+  // Extra clearance inside the MILP so solver round-off never fails the exact checker [m].
+  double clearance_buffer_m = 1e-3;
+  bool use_geometric_seed = true;  // ours: initial incumbent from a visibility-graph path
+  // ours, diagnostics: keep the paper's semantics (per-axis speed, boxes, samples only,
+  // no acceleration) but use all the speed-ups, to show both reach the same optimum.
+  bool paper_semantics = false;
+};
+
+}  // namespace helmsman::planner

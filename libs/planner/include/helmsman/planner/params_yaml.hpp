@@ -1,0 +1,23 @@
+#pragma once
+// Planner configuration from YAML (config/planner.yaml), strict: unknown keys, wrong types
+// and out-of-range values are errors naming file and key.
+
+#include <string>
+
+#include "helmsman/config/reader.hpp"
+#include "helmsman/planner/params.hpp"
+#include "helmsman/planner/receding_planner.hpp"
+
+namespace helmsman::planner {
+
+struct PlannerConfig {
+  PlannerParams milp;
+  RecedingParams receding;
+  VesselLimits limits;  // used by receding mode
+};
+
+// Reads the map at `reader` (keys: milp, receding, limits; each optional) and calls finish().
+PlannerConfig read_planner_config(config::Reader& reader);
+PlannerConfig load_planner_config(const std::string& path);
+
+}  // namespace helmsman::planner

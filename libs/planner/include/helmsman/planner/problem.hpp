@@ -1,0 +1,87 @@
+#pragma once
+// Planner input and output types. Times are seconds relative to the problem's start
+// (k * dt); the caller maps them to its own clock.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "helmsman/planner/geometry.hpp"
+
+namespace helmsman::planner {
+
+// An obstacle as seen at the problem's start time, predicted to translate at constant
+// velocity. Its uncertainty grows the required clearance linearly with the prediction time.
+struct Obstacle {
+  int id = 0;
+  ConvexPolygon shape;          // footprint at t = 0 [m, NED]
+  Vec2 velocity_mps;            // predicted translation [m/s]
+  double margin_growth_mps = 0.0;  // extra clearance per second of prediction [m/s]
+
+  static Obstacle rectangle(int id, Vec2 centre, double psi_rad, double length_m,
+                            double width_m, Vec2 velocity_mps = {});
+  ConvexPolygon shape_at(double t_s) const;
+  // Clearance demanded at prediction time t: safety margin plus the grown uncertainty.
+  double margin_at(double safety_margin_m, double t_s) const;
+  bool is_moving() const;
+};
+
+struct PlanningProblem {
+  Vec2 start_m;
+  std::optional<Vec2> start_velocity_mps;  // used by the acceleration limit on step 0
+  Vec2 goal_m;
+  // Reference path start -> waypoints -> goal, followed at nominal speed and held at the
+  // goal once reached. Empty waypoints: the straight line.
+  std::vector<Vec2> waypoints_m;
+  double nominal_speed_mps = 0.5;
+  double dt_s = 0.5;
+  int steps = 60;  // N: plan has N + 1 samples, k = 0..N
+  double max_speed_mps = 0.6;
+  std::optional<double> max_accel_mps2;
+  double safety_margin_m = 2.0;  // clearance to every obstacle's footprint
+  std::vector<Obstacle> obstacles;
+
+  // Reference position at step k.
+  Vec2 reference_at(int k) const;
+};
+
+enum class PlanStatus {
+  optimal,              // proven optimal within the gap tolerance
+  feasible_time_limit,  // best feasible plan found before the time limit
+  infeasible,           // no safe plan exists within the limits; hold plan returned
+  invalid_input,        // NaN, zero speed, start or goal blocked...; hold plan returned
+  fallback_previous,    // receding horizon: previous plan shifted in time (still safe)
+  hold,                 // receding horizon: nothing safe in time; stop and hold position
+  check_failed,         // solver returned a plan the checker rejected; hold plan returned
+  solver_error,
+};
+const char* to_string(PlanStatus status);
+// True for statuses whose points may be followed as a path.
+bool is_usable(PlanStatus status);
+
+struct PlanPoint {
+  double t_s = 0.0;   // since the problem's start
+  Vec2 position_m;
+  Vec2 velocity_mps;  // towards the next sample (zero at the last one)
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::solver_error;
+  std::string reason;  // human-readable why, for non-optimal statuses
+  std::vector<PlanPoint> points;
+  double objective = 0.0;      // L1 deviation cost of the returned points
+  double best_bound = 0.0;     // solver's lower bound
+  double gap = 0.0;            // relative optimality gap
+  double solve_time_s = 0.0;   // whole plan() call, by the caller's clock or CBC's timer
+  int variables = 0;
+  int binaries = 0;
+  int constraints = 0;
+  bool warm_start_used = false;
+  bool verified = false;       // the PathChecker accepted the points
+  double min_clearance_m = 0.0;  // checker: least (distance - demanded clearance)
+  std::string formulation;
+  // Diagnostics only: a solver path the checker refused (never to be followed).
+  std::vector<PlanPoint> rejected_points;
+};
+
+}  // namespace helmsman::planner

@@ -1,0 +1,63 @@
+#pragma once
+// Receding-horizon replanning around the MilpPlanner: plan N steps from the current state,
+// warm-started from the previous plan, under a solver time limit. Order of preference:
+// the best verified plan found in time; else the previous plan shifted in time if it is
+// still safe against the current obstacles; else stop and hold position.
+
+#include <optional>
+#include <vector>
+
+#include "helmsman/planner/milp_planner.hpp"
+
+namespace helmsman::planner {
+
+struct RecedingParams {
+  int horizon_steps = 30;           // N [-]
+  double dt_s = 0.5;                // step of the plan [s]
+  double replan_period_s = 0.5;     // caller's replanning interval [s] (2 Hz)
+  double solver_time_limit_s = 0.08;  // CBC limit per replan [s]
+};
+
+struct VesselLimits {
+  double max_speed_mps = 0.6;
+  std::optional<double> max_accel_mps2 = 0.3;
+  double nominal_speed_mps = 0.5;
+  double safety_margin_m = 2.0;
+};
+
+// What the vessel knows at one replan; obstacles as observed at now_s.
+struct ReplanInput {
+  double now_s = 0.0;  // caller's clock [s]
+  Vec2 position_m;
+  std::optional<Vec2> velocity_mps;
+  Vec2 goal_m;
+  std::vector<Obstacle> obstacles;
+};
+
+class RecedingHorizonPlanner {
+ public:
+  RecedingHorizonPlanner(PlannerParams milp, RecedingParams receding, VesselLimits limits,
+                         SecondsClock clock = {});
+
+  // Plan times are relative to input.now_s.
+  Plan replan(const ReplanInput& input);
+  // The problem replan() would solve for this input (for tools and tests).
+  PlanningProblem problem_for(const ReplanInput& input) const;
+  void reset() { previous_.reset(); }
+
+ private:
+  std::optional<std::vector<Vec2>> shifted_previous(double now_s, int steps) const;
+  Plan fallback(const PlanningProblem& problem, const ReplanInput& input, Plan failed) const;
+
+  MilpPlanner planner_;
+  RecedingParams receding_;
+  VesselLimits limits_;
+  SecondsClock clock_;
+  struct Previous {
+    double planned_at_s;
+    std::vector<PlanPoint> points;
+  };
+  std::optional<Previous> previous_;
+};
+
+}  // namespace helmsman::planner

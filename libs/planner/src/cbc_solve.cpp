@@ -1,0 +1,138 @@
+// The only file that talks to COIN-OR. CBC 2.10 through CbcMain0/CbcMain1, which applies
+// the stand-alone solver's defaults (preprocessing, cut generators, heuristics) that a bare
+// CbcModel would not.
+#include <CbcModel.hpp>
+#include <CbcSolver.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <OsiClpSolverInterface.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "linear_model.hpp"
+
+namespace helmsman::planner::detail {
+
+namespace {
+
+double coin_bound(double v) {
+  if (v == kInf) return COIN_DBL_MAX;
+  if (v == -kInf) return -COIN_DBL_MAX;
+  return v;
+}
+
+void load(const LinearModel& model, OsiClpSolverInterface& solver) {
+  const CoinPackedMatrix matrix(false, model.entry_row().data(), model.entry_col().data(),
+                                model.entry_value().data(),
+                                static_cast<CoinBigIndex>(model.entry_value().size()));
+  std::vector<double> col_lo(model.col_lo()), col_hi(model.col_hi());
+  std::vector<double> row_lo(model.row_lo()), row_hi(model.row_hi());
+  for (double& v : col_lo) v = coin_bound(v);
+  for (double& v : col_hi) v = coin_bound(v);
+  for (double& v : row_lo) v = coin_bound(v);
+  for (double& v : row_hi) v = coin_bound(v);
+  // The matrix drops trailing empty columns/rows; load with explicit sizes.
+  CoinPackedMatrix sized(matrix);
+  sized.setDimensions(model.rows(), model.columns());
+  solver.loadProblem(sized, col_lo.data(), col_hi.data(), model.cost().data(), row_lo.data(),
+                     row_hi.data());
+  for (int c = 0; c < model.columns(); ++c) {
+    if (model.is_integer()[c]) solver.setInteger(c);
+  }
+  solver.messageHandler()->setLogLevel(0);
+  solver.getModelPtr()->setLogLevel(0);
+}
+
+std::string column_name(int c) { return "c" + std::to_string(c); }
+
+void name_columns(OsiClpSolverInterface& solver, int columns) {
+  solver.setIntParam(OsiNameDiscipline, 1);
+  for (int c = 0; c < columns; ++c) solver.setColName(c, column_name(c));
+}
+
+std::vector<std::string> arguments(const SolverSettings& s, bool preprocess) {
+  // CBC's "threads 0" is the serial code path; n >= 2 starts n worker threads.
+  const int threads = s.threads <= 1 ? 0 : s.threads;
+  std::vector<std::string> args{"helmsman-planner", "-log", "0", "-slog", "0", "-timeMode",
+                                "elapsed", "-threads", std::to_string(threads), "-sec",
+                                std::to_string(s.time_limit_s), "-ratioGap",
+                                std::to_string(s.relative_gap)};
+  // CBC 2.10 can crash in CglPreProcess::postProcess when a MIP start is combined with
+  // preprocessing; the tight formulation gains little from it anyway.
+  if (!preprocess) args.insert(args.end(), {"-preprocess", "off"});
+  args.insert(args.end(), {"-solve", "-quit"});
+  return args;
+}
+
+SolveOutcome outcome_of(CbcModel& model, int columns) {
+  SolveOutcome out;
+  out.seconds = model.getCurrentSeconds();
+  out.nodes = model.getNodeCount();
+  const double* best = model.bestSolution();
+  if (best != nullptr) {
+    out.values.assign(best, best + columns);
+    out.objective = model.getObjValue();
+    out.best_bound = model.getBestPossibleObjValue();
+    out.result = model.isProvenOptimal() ? SolveResult::optimal : SolveResult::feasible;
+    return out;
+  }
+  if (model.isProvenInfeasible()) {
+    out.result = SolveResult::infeasible;
+  } else if (model.isSecondsLimitReached()) {
+    out.result = SolveResult::no_solution_in_time;
+  } else {
+    out.result = model.status() == 0 ? SolveResult::infeasible : SolveResult::error;
+  }
+  return out;
+}
+
+}  // namespace
+
+SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings,
+                        const std::vector<double>* mip_start) {
+  OsiClpSolverInterface solver;
+  load(model, solver);
+  if (mip_start != nullptr) name_columns(solver, model.columns());
+  CbcModel cbc(solver);
+  cbc.setLogLevel(0);
+  cbc.messageHandler()->setLogLevel(0);
+  if (mip_start != nullptr) {
+    std::vector<std::pair<std::string, double>> start;
+    start.reserve(model.columns());
+    for (int c = 0; c < model.columns(); ++c) {
+      start.emplace_back(column_name(c), model.is_integer()[c] ? std::round((*mip_start)[c]) : (*mip_start)[c]);
+    }
+    cbc.setMIPStart(start);
+  }
+  CbcSolverUsefulData data;
+  data.noPrinting_ = true;
+  data.useSignalHandler_ = false;
+  CbcMain0(cbc, data);
+  cbc.setLogLevel(0);
+  const std::vector<std::string> args = arguments(settings, mip_start == nullptr);
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, nullptr, data);
+  return outcome_of(cbc, model.columns());
+}
+
+SolveOutcome solve_lp(const LinearModel& model) {
+  OsiClpSolverInterface solver;
+  load(model, solver);
+  for (int c = 0; c < model.columns(); ++c) solver.setContinuous(c);
+  solver.initialSolve();
+  SolveOutcome out;
+  if (solver.isProvenOptimal()) {
+    const double* x = solver.getColSolution();
+    out.values.assign(x, x + model.columns());
+    out.objective = solver.getObjValue();
+    out.best_bound = out.objective;
+    out.result = SolveResult::optimal;
+  } else {
+    out.result = solver.isProvenPrimalInfeasible() ? SolveResult::infeasible : SolveResult::error;
+  }
+  return out;
+}
+
+}  // namespace helmsman::planner::detail

@@ -1,0 +1,20 @@
+#pragma once
+// A cheap collision-free path used only to pick the initial incumbent's obstacle faces:
+// the shortest path in the visibility graph of the inflated static obstacles, walked at
+// the nominal speed.
+
+#include <optional>
+#include <vector>
+
+#include "helmsman/planner/problem.hpp"
+
+namespace helmsman::planner::detail {
+
+// Corners of the polygon pushed outwards by margin_m (sharp offset).
+ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m);
+
+// Samples k = 0..N of the seed path, or nullopt if the graph has no path.
+std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
+                                                double extra_margin_m);
+
+}  // namespace helmsman::planner::detail

@@ -1,0 +1,71 @@
+#pragma once
+// A MILP in row form, built column by column and handed to CBC in one piece.
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace helmsman::planner::detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Term {
+  int column;
+  double coefficient;
+};
+
+class LinearModel {
+ public:
+  int add_column(double lo, double hi, double cost, bool integer);
+  void add_row(const std::vector<Term>& terms, double lo, double hi);
+
+  int columns() const { return static_cast<int>(col_lo_.size()); }
+  int rows() const { return static_cast<int>(row_lo_.size()); }
+  int integers() const { return integers_; }
+
+  const std::vector<double>& col_lo() const { return col_lo_; }
+  const std::vector<double>& col_hi() const { return col_hi_; }
+  const std::vector<double>& cost() const { return cost_; }
+  const std::vector<char>& is_integer() const { return is_integer_; }
+  const std::vector<double>& row_lo() const { return row_lo_; }
+  const std::vector<double>& row_hi() const { return row_hi_; }
+  const std::vector<int>& entry_row() const { return entry_row_; }
+  const std::vector<int>& entry_col() const { return entry_col_; }
+  const std::vector<double>& entry_value() const { return entry_value_; }
+  void fix_column(int column, double value) { col_lo_[column] = col_hi_[column] = value; }
+
+ private:
+  std::vector<double> col_lo_, col_hi_, cost_;
+  std::vector<char> is_integer_;
+  std::vector<double> row_lo_, row_hi_;
+  std::vector<int> entry_row_, entry_col_;
+  std::vector<double> entry_value_;
+  int integers_ = 0;
+};
+
+struct SolverSettings {
+  double time_limit_s = 10.0;
+  int threads = 1;
+  double relative_gap = 1e-6;
+};
+
+enum class SolveResult { optimal, feasible, infeasible, no_solution_in_time, error };
+
+struct SolveOutcome {
+  SolveResult result = SolveResult::error;
+  std::vector<double> values;  // one per column when a solution exists
+  double objective = 0.0;
+  double best_bound = 0.0;
+  double seconds = 0.0;  // CBC's own wall-clock timer
+  int nodes = 0;
+};
+
+// Branch and cut with CBC (CbcMain1 defaults: preprocessing, cuts, heuristics).
+// mip_start: a full feasible assignment tried as the first incumbent.
+SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings,
+                        const std::vector<double>* mip_start);
+// The LP (integers as given by their bounds) with Clp.
+SolveOutcome solve_lp(const LinearModel& model);
+
+}  // namespace helmsman::planner::detail

@@ -1,0 +1,230 @@
+#include "helmsman/planner/milp_planner.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "formulation.hpp"
+#include "geometric_seed.hpp"
+#include "helmsman/planner/path_checker.hpp"
+#include "validation.hpp"
+
+namespace helmsman::planner {
+
+using detail::Formulated;
+using detail::SolveOutcome;
+using detail::SolveResult;
+
+namespace {
+
+struct Seeded {
+  std::vector<Vec2> positions;  // LP optimum for the seed's face choice
+  double objective = 0.0;
+};
+
+// The LP with every binary fixed to the faces a seed path clears: feasible means a
+// genuine incumbent of the MILP, whatever the seed itself violated.
+std::optional<Seeded> solve_seed(const Formulated& base, const std::vector<Vec2>& seed) {
+  Formulated fixed = base;
+  detail::fix_binaries(fixed, detail::assignment_for(base, seed));
+  const SolveOutcome lp = detail::solve_lp(fixed.model);
+  if (lp.result != SolveResult::optimal) return std::nullopt;
+  return Seeded{detail::positions_of(fixed, lp.values), lp.objective};
+}
+
+std::vector<Vec2> fit_to_horizon(std::vector<Vec2> path, const PlanningProblem& p) {
+  path.resize(p.steps + 1, path.empty() ? p.start_m : path.back());
+  path.front() = p.start_m;
+  return path;
+}
+
+std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p,
+                                const PlannerParams& params,
+                                const std::optional<std::vector<Vec2>>& warm_start) {
+  std::vector<std::vector<Vec2>> seeds;
+  if (warm_start && !warm_start->empty()) seeds.push_back(fit_to_horizon(*warm_start, p));
+  if (params.use_geometric_seed) {
+    // Chords between samples may cut the graph's corners by up to half a step.
+    const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
+    if (auto path = detail::geometric_seed(p, extra)) seeds.push_back(std::move(*path));
+  }
+  std::optional<Seeded> best;
+  for (const auto& seed : seeds) {
+    auto s = solve_seed(base, seed);
+    if (s && (!best || s->objective < best->objective)) best = std::move(s);
+  }
+  return best;
+}
+
+detail::SolverSettings settings_of(const PlannerParams& params) {
+  return {params.time_limit_s, params.threads, params.relative_gap};
+}
+
+void count_model(const Formulated& f, Plan& plan) {
+  plan.variables = f.model.columns();
+  plan.binaries = f.model.integers();
+  plan.constraints = f.model.rows();
+}
+
+}  // namespace
+
+std::vector<PlanPoint> timed_points(const std::vector<Vec2>& positions, double dt_s) {
+  std::vector<PlanPoint> points(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    points[k].t_s = dt_s * static_cast<double>(k);
+    points[k].position_m = positions[k];
+    if (k + 1 < positions.size()) {
+      points[k].velocity_mps = (1.0 / dt_s) * (positions[k + 1] - positions[k]);
+    }
+  }
+  return points;
+}
+
+double deviation_cost(const PlanningProblem& problem, const PlannerParams& params,
+                      const std::vector<Vec2>& positions) {
+  double cost = 0.0;
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    const Vec2 r = problem.reference_at(static_cast<int>(k));
+    cost += params.cost_x * std::abs(positions[k].x - r.x) +
+            params.cost_y * std::abs(positions[k].y - r.y);
+  }
+  return cost;
+}
+
+Plan hold_plan(const PlanningProblem& problem, Vec2 position, PlanStatus status,
+               std::string reason) {
+  Plan plan;
+  plan.status = status;
+  plan.reason = std::move(reason);
+  const double dt = std::isfinite(problem.dt_s) && problem.dt_s > 0.0 ? problem.dt_s : 1.0;
+  const int steps = problem.steps >= 1 && problem.steps <= detail::kMaxSteps ? problem.steps : 1;
+  if (!is_finite(position)) return plan;  // nowhere sensible to hold: no points at all
+  plan.points = timed_points(std::vector<Vec2>(steps + 1, position), dt);
+  return plan;
+}
+
+MilpPlanner::MilpPlanner(PlannerParams params, SecondsClock clock)
+    : params_(params), clock_(std::move(clock)) {}
+
+namespace {
+
+class PlanRun {
+ public:
+  PlanRun(const PlanningProblem& p, const PlannerParams& params) : p_(p), params_(params) {}
+
+  Plan run(const std::optional<std::vector<Vec2>>& warm_start) {
+    const detail::ModelOptions options = detail::options_for(params_);
+    Formulated base = detail::formulate(p_, params_, options, std::nullopt);
+    if (base.infeasible) return hold(PlanStatus::infeasible, *base.infeasible);
+    if (params_.formulation == Formulation::paper) {
+      return finish(base, detail::solve_milp(base.model, settings_of(params_), nullptr),
+                    std::nullopt);
+    }
+    std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
+    if (!seed) return finish(base, detail::solve_milp(base.model, settings_of(params_), nullptr),
+                             std::nullopt);
+    // Every plan better than the incumbent lies in the boxes this bound implies; the slack
+    // keeps the incumbent itself feasible despite round-off.
+    const double bound = seed->objective * (1.0 + 1e-7) + 1e-6;
+    Formulated tight = detail::formulate(p_, params_, options, bound);
+    if (tight.infeasible) return finish_with_seed(tight, *seed);
+    const std::vector<double> start = detail::assignment_for(tight, seed->positions);
+    Plan plan = finish(tight, detail::solve_milp(tight.model, settings_of(params_), getenv("NOSTART") ? nullptr : &start), seed);
+    plan.warm_start_used = true;
+    return plan;
+  }
+
+ private:
+  Plan hold(PlanStatus status, std::string reason) const {
+    Plan plan = hold_plan(p_, p_.start_m, status, std::move(reason));
+    plan.formulation = to_string(params_.formulation);
+    return plan;
+  }
+
+  Plan finish_with_seed(const Formulated& f, const Seeded& seed) const {
+    SolveOutcome fake;
+    fake.result = SolveResult::feasible;
+    return finish(f, fake, seed);
+  }
+
+  Plan finish(const Formulated& f, const SolveOutcome& out,
+              const std::optional<Seeded>& seed) const {
+    std::vector<Vec2> positions;
+    Plan plan;
+    if (!out.values.empty()) {
+      positions = detail::positions_of(f, out.values);
+      plan.status = out.result == SolveResult::optimal ? PlanStatus::optimal
+                                                        : PlanStatus::feasible_time_limit;
+      plan.best_bound = out.best_bound;
+    } else if (seed) {
+      positions = seed->positions;  // CBC found nothing better in time: keep the incumbent
+      plan.status = PlanStatus::feasible_time_limit;
+      plan.best_bound = out.best_bound;
+    } else {
+      const bool infeasible = out.result == SolveResult::infeasible;
+      plan = hold(infeasible ? PlanStatus::infeasible : PlanStatus::solver_error,
+                  infeasible ? "no plan satisfies the limits and obstacles"
+                             : "no feasible plan within the time limit");
+      count_model(f, plan);
+      return plan;
+    }
+    plan = verified(f, std::move(plan), positions);
+    plan.solve_time_s = out.seconds;
+    return plan;
+  }
+
+  Plan verified(const Formulated& f, Plan plan, const std::vector<Vec2>& positions) const {
+    plan.formulation = to_string(params_.formulation);
+    plan.points = timed_points(positions, p_.dt_s);
+    plan.objective = deviation_cost(p_, params_, positions);
+    plan.gap = plan.status == PlanStatus::optimal
+                   ? 0.0
+                   : std::max(0.0, plan.objective - plan.best_bound) /
+                         std::max(1e-9, std::abs(plan.objective));
+    if (plan.status == PlanStatus::optimal) plan.best_bound = plan.objective;
+    count_model(f, plan);
+    const CheckResult check = PathChecker::for_problem(p_).check(plan.points, p_.obstacles);
+    plan.min_clearance_m = check.min_clearance_m;
+    if (check.ok) {
+      plan.verified = true;
+      return plan;
+    }
+    Plan rejected = hold(PlanStatus::check_failed, "checker: " + check.violation);
+    rejected.rejected_points = std::move(plan.points);
+    rejected.objective = plan.objective;
+    rejected.best_bound = plan.best_bound;
+    rejected.min_clearance_m = check.min_clearance_m;
+    count_model(f, rejected);
+    return rejected;
+  }
+
+  const PlanningProblem& p_;
+  const PlannerParams& params_;
+};
+
+}  // namespace
+
+Plan MilpPlanner::plan(const PlanningProblem& problem,
+                       const std::optional<std::vector<Vec2>>& warm_start) const {
+  const double t0 = clock_ ? clock_() : 0.0;
+  Plan plan;
+  if (auto reason = detail::invalid_reason(problem)) {
+    plan = hold_plan(problem, problem.start_m, PlanStatus::invalid_input, *reason);
+    plan.formulation = to_string(params_.formulation);
+  } else {
+    plan = PlanRun(problem, params_).run(warm_start);
+  }
+  if (plan.status == PlanStatus::invalid_input || plan.status == PlanStatus::infeasible ||
+      plan.status == PlanStatus::check_failed || plan.status == PlanStatus::solver_error) {
+    // A hold is still checked: it tells the caller whether standing still is safe.
+    plan.verified = !plan.points.empty() &&
+                    PathChecker::for_problem(problem).check(plan.points, problem.obstacles).ok;
+  }
+  if (clock_) plan.solve_time_s = clock_() - t0;
+  return plan;
+}
+
+const char* to_string(Formulation formulation) {
+  return formulation == Formulation::paper ? "paper" : "ours";
+}
+
+}  // namespace helmsman::planner

@@ -1,0 +1,69 @@
+#include "helmsman/planner/params_yaml.hpp"
+
+namespace helmsman::planner {
+
+namespace {
+
+using config::kNonNegative;
+using config::kPositive;
+using config::Range;
+
+void read_milp(config::Reader& r, PlannerParams& p) {
+  p.formulation = r.choice_or("formulation", "ours", {"ours", "paper"}) == "paper"
+                      ? Formulation::paper
+                      : Formulation::ours;
+  p.cost_x = r.number_or("cost_x", p.cost_x, kPositive);
+  p.cost_y = r.number_or("cost_y", p.cost_y, kPositive);
+  p.speed_polygon_sides =
+      static_cast<int>(r.integer_or("speed_polygon_sides", p.speed_polygon_sides, 4, 64));
+  p.accel_polygon_sides =
+      static_cast<int>(r.integer_or("accel_polygon_sides", p.accel_polygon_sides, 4, 64));
+  p.time_limit_s = r.number_or("time_limit_s", p.time_limit_s, Range{1e-3, 3600.0});
+  p.threads = static_cast<int>(r.integer_or("threads", p.threads, 1, 64));
+  p.relative_gap = r.number_or("relative_gap", p.relative_gap, Range{0.0, 1.0});
+  p.paper_big_m_m = r.number_or("paper_big_m_m", p.paper_big_m_m, kPositive);
+  p.clearance_buffer_m = r.number_or("clearance_buffer_m", p.clearance_buffer_m, kNonNegative);
+  p.use_geometric_seed = r.boolean_or("use_geometric_seed", p.use_geometric_seed);
+  r.finish();
+}
+
+void read_receding(config::Reader& r, RecedingParams& p) {
+  p.horizon_steps = static_cast<int>(r.integer_or("horizon_steps", p.horizon_steps, 2, 500));
+  p.dt_s = r.number_or("dt_s", p.dt_s, kPositive);
+  p.replan_period_s = r.number_or("replan_period_s", p.replan_period_s, kPositive);
+  p.solver_time_limit_s = r.number_or("solver_time_limit_s", p.solver_time_limit_s, kPositive);
+  r.finish();
+}
+
+void read_limits(config::Reader& r, VesselLimits& p) {
+  p.max_speed_mps = r.number_or("max_speed_mps", p.max_speed_mps, kPositive);
+  p.nominal_speed_mps = r.number_or("nominal_speed_mps", p.nominal_speed_mps, kPositive);
+  p.safety_margin_m = r.number_or("safety_margin_m", p.safety_margin_m, kNonNegative);
+  if (r.has("max_accel_mps2")) {
+    const double a = r.number("max_accel_mps2", kNonNegative);
+    // 0 switches the acceleration limit off.
+    p.max_accel_mps2 = a > 0.0 ? std::optional<double>(a) : std::nullopt;
+  }
+  r.finish();
+}
+
+}  // namespace
+
+PlannerConfig read_planner_config(config::Reader& reader) {
+  PlannerConfig c;
+  if (auto r = reader.child_if("milp")) read_milp(*r, c.milp);
+  if (auto r = reader.child_if("receding")) read_receding(*r, c.receding);
+  if (auto r = reader.child_if("limits")) read_limits(*r, c.limits);
+  if (c.receding.solver_time_limit_s > c.receding.replan_period_s) {
+    reader.fail("receding", "solver_time_limit_s must not exceed replan_period_s");
+  }
+  reader.finish();
+  return c;
+}
+
+PlannerConfig load_planner_config(const std::string& path) {
+  config::Reader reader = config::Reader::load_file(path);
+  return read_planner_config(reader);
+}
+
+}  // namespace helmsman::planner

@@ -1,0 +1,64 @@
+#include "helmsman/planner/problem.hpp"
+
+#include <algorithm>
+
+namespace helmsman::planner {
+
+Obstacle Obstacle::rectangle(int id, Vec2 centre, double psi_rad, double length_m,
+                             double width_m, Vec2 velocity_mps) {
+  return {id, rotated_rectangle(centre, psi_rad, length_m, width_m), velocity_mps, 0.0};
+}
+
+ConvexPolygon Obstacle::shape_at(double t_s) const {
+  return translated(shape, t_s * velocity_mps);
+}
+
+double Obstacle::margin_at(double safety_margin_m, double t_s) const {
+  return safety_margin_m + margin_growth_mps * std::max(0.0, t_s);
+}
+
+bool Obstacle::is_moving() const {
+  return velocity_mps.x != 0.0 || velocity_mps.y != 0.0 || margin_growth_mps != 0.0;
+}
+
+Vec2 PlanningProblem::reference_at(int k) const {
+  double remaining = nominal_speed_mps * dt_s * k;
+  Vec2 from = start_m;
+  auto advance = [&](Vec2 to) {
+    const double length = norm(to - from);
+    if (remaining <= length) {
+      const Vec2 p = length > 0.0 ? from + (remaining / length) * (to - from) : from;
+      remaining = -1.0;
+      return p;
+    }
+    remaining -= length;
+    from = to;
+    return to;
+  };
+  for (const Vec2& w : waypoints_m) {
+    const Vec2 p = advance(w);
+    if (remaining < 0.0) return p;
+  }
+  return advance(goal_m);
+}
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::optimal: return "optimal";
+    case PlanStatus::feasible_time_limit: return "feasible_time_limit";
+    case PlanStatus::infeasible: return "infeasible";
+    case PlanStatus::invalid_input: return "invalid_input";
+    case PlanStatus::fallback_previous: return "fallback_previous";
+    case PlanStatus::hold: return "hold";
+    case PlanStatus::check_failed: return "check_failed";
+    case PlanStatus::solver_error: return "solver_error";
+  }
+  return "unknown";
+}
+
+bool is_usable(PlanStatus status) {
+  return status == PlanStatus::optimal || status == PlanStatus::feasible_time_limit ||
+         status == PlanStatus::fallback_previous;
+}
+
+}  // namespace helmsman::planner

@@ -1,0 +1,104 @@
+#include "helmsman/planner/receding_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "helmsman/planner/path_checker.hpp"
+
+namespace helmsman::planner {
+
+namespace {
+
+PlannerParams with_time_limit(PlannerParams p, double limit_s) {
+  p.time_limit_s = limit_s;
+  return p;
+}
+
+// Position of a timed path at time t (held before the first and after the last sample).
+Vec2 position_at(const std::vector<PlanPoint>& points, double t) {
+  if (t <= points.front().t_s) return points.front().position_m;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const PlanPoint& a = points[k];
+    const PlanPoint& b = points[k + 1];
+    if (t <= b.t_s) {
+      const double s = (t - a.t_s) / (b.t_s - a.t_s);
+      return a.position_m + s * (b.position_m - a.position_m);
+    }
+  }
+  return points.back().position_m;
+}
+
+}  // namespace
+
+RecedingHorizonPlanner::RecedingHorizonPlanner(PlannerParams milp, RecedingParams receding,
+                                               VesselLimits limits, SecondsClock clock)
+    : planner_(with_time_limit(milp, receding.solver_time_limit_s), clock),
+      receding_(receding),
+      limits_(limits),
+      clock_(std::move(clock)) {}
+
+PlanningProblem RecedingHorizonPlanner::problem_for(const ReplanInput& input) const {
+  PlanningProblem p;
+  p.start_m = input.position_m;
+  p.start_velocity_mps = input.velocity_mps;
+  p.goal_m = input.goal_m;
+  p.nominal_speed_mps = limits_.nominal_speed_mps;
+  p.dt_s = receding_.dt_s;
+  p.steps = receding_.horizon_steps;
+  p.max_speed_mps = limits_.max_speed_mps;
+  p.max_accel_mps2 = limits_.max_accel_mps2;
+  p.safety_margin_m = limits_.safety_margin_m;
+  p.obstacles = input.obstacles;
+  return p;
+}
+
+std::optional<std::vector<Vec2>> RecedingHorizonPlanner::shifted_previous(double now_s,
+                                                                          int steps) const {
+  if (!previous_ || previous_->points.empty()) return std::nullopt;
+  std::vector<Vec2> out;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = now_s - previous_->planned_at_s + receding_.dt_s * k;
+    out.push_back(position_at(previous_->points, t));
+  }
+  return out;
+}
+
+Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
+  const double t0 = clock_ ? clock_() : 0.0;
+  const PlanningProblem problem = problem_for(input);
+  const auto warm = shifted_previous(input.now_s, problem.steps);
+  Plan plan = planner_.plan(problem, warm);
+  if (!(is_usable(plan.status) && plan.verified)) plan = fallback(problem, input, std::move(plan));
+  if (is_usable(plan.status)) previous_ = Previous{input.now_s, plan.points};
+  if (clock_) plan.solve_time_s = clock_() - t0;
+  return plan;
+}
+
+Plan RecedingHorizonPlanner::fallback(const PlanningProblem& problem, const ReplanInput& input,
+                                      Plan failed) const {
+  const PathChecker checker = PathChecker::for_problem(problem);
+  if (auto shifted = shifted_previous(input.now_s, problem.steps)) {
+    Plan previous = failed;
+    previous.status = PlanStatus::fallback_previous;
+    previous.reason = "replan " + std::string(to_string(failed.status)) + " (" + failed.reason +
+                      "): previous plan shifted";
+    previous.points = timed_points(*shifted, problem.dt_s);
+    const CheckResult check = checker.check(previous.points, problem.obstacles);
+    previous.verified = check.ok;
+    previous.min_clearance_m = check.min_clearance_m;
+    if (check.ok) return previous;
+  }
+  Plan hold = hold_plan(problem, input.position_m, PlanStatus::hold,
+                        "replan " + std::string(to_string(failed.status)) + " (" + failed.reason +
+                            ") and no safe previous plan: stop and hold");
+  hold.formulation = failed.formulation;
+  hold.variables = failed.variables, hold.binaries = failed.binaries;
+  hold.constraints = failed.constraints;
+  const CheckResult check = checker.check(hold.points, problem.obstacles);
+  hold.verified = check.ok;
+  hold.min_clearance_m = check.min_clearance_m;
+  return hold;
+}
+
+}  // namespace helmsman::planner

@@ -1,0 +1,44 @@
+#include "helmsman/planner/reference_problems.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace helmsman::planner {
+
+PlanningProblem paper_problem(int steps) {
+  PlanningProblem p;
+  p.start_m = {0.7, 0.4};
+  p.goal_m = {2.2, 17.5};
+  p.dt_s = 60.0 / steps;  // the same 60 s crossing whatever the resolution
+  p.steps = steps;
+  p.nominal_speed_mps = 0.35;
+  p.max_speed_mps = 0.5;
+  p.max_accel_mps2 = 0.15;
+  p.start_velocity_mps = Vec2{0.0, 0.0};
+  p.safety_margin_m = 2.0;
+  const double east = std::numbers::pi / 2.0;  // tugs lying along the route
+  p.obstacles = {Obstacle::rectangle(1, {1.0, 4.5}, east, 1.0, 0.3),
+                 Obstacle::rectangle(2, {1.7, 9.0}, east, 1.0, 0.3),
+                 Obstacle::rectangle(3, {1.8, 13.5}, east, 1.0, 0.3)};
+  return p;
+}
+
+std::vector<Obstacle> moving_traffic(int count, double t_s) {
+  // Vessels crossing the patrol line y in [0, 40] m at x = 0 on closed tracks (they
+  // bounce between x = -12 m and x = 12 m), plus one meeting vessel.
+  std::vector<Obstacle> out;
+  for (int i = 0; i < count; ++i) {
+    const double speed = 0.15 + 0.03 * i;
+    const double period = 2.0 * 24.0 / speed;
+    const double phase = std::fmod(t_s + 37.0 * i, period) / period;  // [0, 1)
+    const double x = phase < 0.5 ? -12.0 + 48.0 * phase : 36.0 - 48.0 * phase;
+    const double vx = phase < 0.5 ? speed : -speed;
+    const double y = 5.0 + 7.0 * i;
+    out.push_back(Obstacle::rectangle(10 + i, {x, y}, vx > 0 ? 0.0 : std::numbers::pi, 1.0,
+                                      0.3, {vx, 0.0}));
+    out.back().margin_growth_mps = 0.01;
+  }
+  return out;
+}
+
+}  // namespace helmsman::planner
