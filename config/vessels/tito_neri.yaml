@@ -19,7 +19,11 @@ mass:
 
 added_mass:                    # positive entries of M_A, M = M_RB + M_A
   x_udot_kg: 1.2               # [RAS]
-  y_vdot_kg: 49.2              # [RAS]; [TB] uses 1.2 "due to instability" (see tito_neri_tb.yaml)
+  # [TB] 1.2; [RAS] gives 49.2. We default to [TB]: with 49.2 the Munk moment makes the
+  # hull strongly directionally unstable (sway-yaw eigenvalue +0.43 1/s at 0.3 m/s, a 10/10
+  # zig-zag never recovers), which contradicts the paper's clean first-order Nomoto fit and
+  # PID design. tito_neri_ras.yaml keeps 49.2 for studies.
+  y_vdot_kg: 1.2
   n_rdot_kgm2: 1.8             # [RAS]
   y_rdot_kgm: 0.0              # [RAS] not given, taken as 0
   n_vdot_kgm: 0.0              # [RAS] not given, taken as 0
