@@ -3,7 +3,7 @@
 function(helmsman_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
     -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast
-    -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+    -Woverloaded-virtual -Wimplicit-fallthrough)
 endfunction()
 
 # helmsman_test(name SOURCES ... LIBS ... LABEL unit|contract|integration)

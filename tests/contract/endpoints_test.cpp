@@ -23,6 +23,7 @@ int check_endpoints(int domain, const std::string& service, const std::string& c
 struct ServiceBinary {
   std::string service;  // contract name
   std::string path;
+  friend void PrintTo(const ServiceBinary& s, std::ostream* os) { *os << s.service; }
 };
 
 class Endpoints : public ::testing::TestWithParam<ServiceBinary> {};
@@ -52,7 +53,7 @@ TEST(EndpointsNegative, DurabilityMismatchIsFound) {
 
 INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                          ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR}),
-                         [](const auto& info) { return info.param.service; });
+                         [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace
 }  // namespace helmsman::test

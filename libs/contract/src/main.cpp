@@ -1,6 +1,8 @@
 // helmsman-contract: inspect and check the topic contract (idl/topics.yaml).
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -16,7 +18,9 @@ constexpr const char* kUsage = R"(usage: helmsman-contract [--file PATH] [--json
 Inspect the Helmsman topic contract (default: the copy embedded at build time).
 
 commands:
-  table    print the Markdown topic table (the README's "Topic contract" section)
+  table [--update README]
+           print the Markdown topic table (the README's "Topic contract" section), or
+           rewrite it in place between the topic-table markers of README
   check    validate the contract and the QoS compatibility of every publisher/subscriber
            pair; exit 1 when a pair would not match
   topics   list topics with type and QoS
@@ -41,6 +45,28 @@ std::vector<Pair> incompatible_pairs(const Contract& c) {
     }
   }
   return out;
+}
+
+// Replaces the text between the README's topic-table markers.
+int update_readme(const Contract& c, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << "helmsman-contract: cannot read " << path << "\n";
+    return 2;
+  }
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::string begin = "<!-- topic-table:begin -->\n", end = "<!-- topic-table:end -->";
+  auto b = text.find(begin), e = text.find(end);
+  if (b == std::string::npos || e == std::string::npos || e < b) {
+    std::cerr << "helmsman-contract: " << path << " has no topic-table markers\n";
+    return 2;
+  }
+  text.replace(b + begin.size(), e - b - begin.size(), helmsman::contract::markdown_table(c));
+  std::ofstream(path) << text;
+  std::cerr << "helmsman-contract: topic table in " << path << " updated\n";
+  return 0;
 }
 
 int check(const Contract& c, bool json) {
@@ -82,7 +108,7 @@ int topics(const Contract& c, bool json) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string file, command;
+  std::string file, command, update;
   bool json = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -93,6 +119,8 @@ int main(int argc, char** argv) {
       json = true;
     } else if (a == "--file" && i + 1 < argc) {
       file = argv[++i];
+    } else if (a == "--update" && i + 1 < argc) {
+      update = argv[++i];
     } else if (command.empty() && a[0] != '-') {
       command = a;
     } else {
@@ -102,6 +130,7 @@ int main(int argc, char** argv) {
   }
   try {
     Contract c = file.empty() ? helmsman::contract::embedded() : helmsman::contract::load_file(file);
+    if (command == "table" && !update.empty()) return update_readme(c, update);
     if (command == "table") {
       std::cout << helmsman::contract::markdown_table(c);
       return 0;
