@@ -108,6 +108,8 @@ bool rasterise_face(const Polygon3& polygon_optical, const Eigen::Vector3d& norm
     if (!span_at(s, y, left, right)) continue;
     const int i_begin = first_centre_at_or_after(left, target.width);
     const int i_end = first_centre_at_or_after(right, target.width);
+    if (i_begin >= i_end) continue;
+    target.row_has_face[j] = 1;
     const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(target.width);
     const float row_base = plane.du * 0.5f + plane.dv * y + plane.c;
     fill_row(target.inverse_depth + row, target.face + row, i_begin, i_end, row_base, plane.du,

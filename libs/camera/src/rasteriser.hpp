@@ -13,8 +13,9 @@ namespace helmsman::camera::detail {
 
 struct InverseDepthTarget {
   int width = 0, height = 0;
-  float* inverse_depth = nullptr;  // 1/z per pixel, 1/m; 0 = nothing drawn
-  std::uint32_t* face = nullptr;   // index of the nearest face per pixel
+  float* inverse_depth = nullptr;        // 1/z per pixel, 1/m; 0 = nothing drawn
+  std::uint32_t* face = nullptr;         // index of the nearest face per pixel
+  std::uint8_t* row_has_face = nullptr;  // per row: set to 1 once anything is drawn on it
 };
 
 // Draws a convex polygon given in the optical frame (x right, y down, z forward) whose

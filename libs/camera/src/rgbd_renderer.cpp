@@ -64,12 +64,14 @@ void validate(const RgbdRendererParams& p) {
   require(std::abs(m.pitch_rad) < 1.5, "mount.pitch_rad", "must be within +-1.5 rad");
   const DepthNoiseModel& d = p.depth;
   require(finite_all({d.min_range_m, d.max_range_m, d.sigma_per_range2, d.dropout_near,
-                      d.dropout_at_max_range}),
+                      d.dropout_at_max_range, d.stereo_baseline_m}),
           "depth", "must be finite");
   require(d.min_range_m >= 0 && d.min_range_m < d.max_range_m, "depth.min_range_m",
           "must be >= 0 and below max_range_m");
   require(d.max_range_m <= 65.0, "depth.max_range_m", "must fit 16-bit millimetres (<= 65)");
   require(d.sigma_per_range2 >= 0, "depth.sigma_per_range2", "must be >= 0");
+  require(d.stereo_baseline_m >= 0 && d.stereo_baseline_m <= 1, "depth.stereo_baseline_m",
+          "must be 0..1 m");
   require(d.dropout_near >= 0 && d.dropout_near <= 1, "depth.dropout_near", "must be 0..1");
   require(d.dropout_at_max_range >= 0 && d.dropout_at_max_range <= 1, "depth.dropout_at_max_range",
           "must be 0..1");
@@ -119,8 +121,9 @@ struct RgbdRenderer::Impl {
   bool maybe_visible(const Body& body, const CameraPose& pose) const;
   FaceLook face_look(const detail::MeshFace& face, const CameraPose& pose,
                      std::uint32_t body_id) const;
-  void compose(std::uint64_t frame_key, Frame& frame) const;
-  void compose_row(int j, std::uint64_t frame_key, Frame& frame) const;
+  void compose(std::uint64_t frame_key, Frame& frame);
+  void compose_row(int j, std::uint64_t frame_key, const std::uint8_t* hidden, Frame& frame) const;
+  void mark_stereo_shadow(int j);
 
   RgbdRendererParams params;
   std::uint64_t seed;
@@ -130,6 +133,8 @@ struct RgbdRenderer::Impl {
   // Scratch, reused from frame to frame.
   std::vector<float> inverse_depth;
   std::vector<std::uint32_t> face_index;
+  std::vector<std::uint8_t> row_has_face;
+  std::vector<std::uint8_t> stereo_hidden;  // one row: 1 = the right imager cannot see it
   std::vector<detail::MeshFace> mesh;
   std::vector<FaceLook> looks;
   std::vector<RowBackground> rows;
@@ -171,7 +176,7 @@ void RgbdRenderer::Impl::draw_body(const Body& body, const CameraPose& pose) {
   detail::append_body_faces(body, mesh);
   const Eigen::Matrix3d optical_from_world = pose.world_from_optical.transpose();
   detail::InverseDepthTarget target{params.intrinsics.width_px, params.intrinsics.height_px,
-                                    inverse_depth.data(), face_index.data()};
+                                    inverse_depth.data(), face_index.data(), row_has_face.data()};
   for (const detail::MeshFace& face : mesh) {
     detail::Polygon3 optical;
     optical.count = face.polygon.count;
@@ -190,13 +195,32 @@ void RgbdRenderer::Impl::draw_bodies(const Scene& scene, const CameraPose& pose)
   const std::size_t n = std::size_t(params.intrinsics.pixel_count());
   inverse_depth.assign(n, 0.0f);
   face_index.resize(n);
+  row_has_face.assign(std::size_t(params.intrinsics.height_px), 0);
   looks.clear();
   for (const Body& body : scene.bodies) {
     if (maybe_visible(body, pose)) draw_body(body, pose);
   }
 }
 
-void RgbdRenderer::Impl::compose_row(int j, std::uint64_t frame_key, Frame& frame) const {
+// Scanning right to left, a pixel is hidden from the right imager when a nearer pixel to
+// its right lands at or left of it in the right image (x_right = x - fx * b / z).
+void RgbdRenderer::Impl::mark_stereo_shadow(int j) {
+  const int width = params.intrinsics.width_px;
+  const float* iz = inverse_depth.data() + std::size_t(j) * std::size_t(width);
+  const RowBackground& bg = rows[std::size_t(j)];
+  const float background_iz = bg.water ? 1.0f / bg.depth_m : 0.0f;
+  const auto fb = float(params.intrinsics.fx_px * params.depth.stereo_baseline_m);
+  stereo_hidden.resize(std::size_t(width));
+  float leftmost = 1e30f;
+  for (int i = width - 1; i >= 0; --i) {
+    const float x_right = float(i) - fb * (iz[i] > 0.0f ? iz[i] : background_iz);
+    stereo_hidden[std::size_t(i)] = x_right >= leftmost;
+    leftmost = std::min(leftmost, x_right);
+  }
+}
+
+void RgbdRenderer::Impl::compose_row(int j, std::uint64_t frame_key, const std::uint8_t* hidden,
+                                     Frame& frame) const {
   const int width = params.intrinsics.width_px;
   const std::size_t row = std::size_t(j) * std::size_t(width);
   const RowBackground& bg = rows[std::size_t(j)];
@@ -222,7 +246,10 @@ void RgbdRenderer::Impl::compose_row(int j, std::uint64_t frame_key, Frame& fram
       measurable = response.measurable(z);
       sigma = response.sigma(z);
       dropout = response.dropout_threshold(z);
-    } else if (bg.texture_gain_q8 != 0) {
+    }
+    if (hidden != nullptr && hidden[i] != 0)
+      measurable = false;
+    else if (bg.texture_gain_q8 != 0) {
       const int ripple = (water_texture.at(s, t) * bg.texture_gain_q8) >> 8;
       for (int& c : colour) c += ripple;
     }
@@ -235,8 +262,13 @@ void RgbdRenderer::Impl::compose_row(int j, std::uint64_t frame_key, Frame& fram
   }
 }
 
-void RgbdRenderer::Impl::compose(std::uint64_t frame_key, Frame& frame) const {
-  for (int j = 0; j < params.intrinsics.height_px; ++j) compose_row(j, frame_key, frame);
+void RgbdRenderer::Impl::compose(std::uint64_t frame_key, Frame& frame) {
+  const bool stereo = params.depth.stereo_baseline_m > 0;
+  for (int j = 0; j < params.intrinsics.height_px; ++j) {
+    const bool shadowed = stereo && row_has_face[std::size_t(j)] != 0;
+    if (shadowed) mark_stereo_shadow(j);
+    compose_row(j, frame_key, shadowed ? stereo_hidden.data() : nullptr, frame);
+  }
 }
 
 RgbdRenderer::RgbdRenderer(RgbdRendererParams params, std::uint64_t seed) {

@@ -201,6 +201,31 @@ TEST(RgbdRenderer, DepthNoiseGrowsWithRangeSquared) {
   EXPECT_NEAR(sigma[1] / sigma[0], 9.0, 0.6);
 }
 
+TEST(RgbdRenderer, NearObjectCastsAStereoShadowOnItsLeftOnly) {
+  RgbdRendererParams p = quiet_params();  // baseline 50 mm, on by default
+  RgbdRenderer renderer(p, 1);
+  Scene scene;  // a 0.5 m box 2 m ahead of a wall 6 m away
+  scene.bodies = {box_at(1, camera_x() + 6.1, 0.0, 0.0, {0.2, 8.0, 2.0}),
+                  box_at(2, camera_x() + 2.1, 0.0, 0.0, {0.2, 0.5, 0.5})};
+  const Frame f = renderer.render(scene, 0);
+  const int v = 235;
+  int left = -1, right = -1;
+  for (int u = 0; u < f.width(); ++u) {
+    if (f.body_mask[f.index(u, v)] != 2) continue;
+    if (left < 0) left = u;
+    right = u;
+  }
+  ASSERT_GT(left, 20);
+  const double band = 612 * 0.05 * (1 / 2.0 - 1 / 6.0);  // 10.2 px
+  for (int u = left - int(band) + 1; u < left; ++u) EXPECT_EQ(f.depth_mm[f.index(u, v)], 0) << u;
+  EXPECT_GT(f.depth_mm[f.index(left - int(band) - 1, v)], 5900);
+  EXPECT_GT(f.depth_mm[f.index(left, v)], 1900);
+  EXPECT_GT(f.depth_mm[f.index(right + 1, v)], 5900);  // no band on the right
+  p.depth.stereo_baseline_m = 0;
+  RgbdRenderer no_stereo(p, 1);
+  EXPECT_GT(no_stereo.render(scene, 0).depth_mm[f.index(left - 3, v)], 5900);
+}
+
 TEST(RgbdRenderer, DropoutRateIsAsConfigured) {
   RgbdRendererParams p = quiet_params();
   p.depth.dropout_near = 0.1;

@@ -32,6 +32,10 @@ struct DepthNoiseModel {
   double sigma_per_range2 = 0.0036;    // k in sigma = k * z^2, 1/m
   double dropout_near = 0.01;          // probability a pixel has no depth, at zero range
   double dropout_at_max_range = 0.30;  // the same at max_range_m; quadratic in between
+  // Distance from the left (depth reference) to the right imager, m. Background the right
+  // imager cannot see past a nearer object has no depth: a band left of the object,
+  // fx * b * (1/z_near - 1/z_far) pixels wide, as on a real D435i. 0 = no such band.
+  double stereo_baseline_m = 0.050;
 };
 
 struct ColourNoiseModel {
