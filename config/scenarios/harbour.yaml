@@ -38,7 +38,7 @@ obstacles:
     box: {x_m: 0.9, y_m: 18.5, psi_rad: 0.0, length_m: 0.2, width_m: 0.2}
     height_m: 0.15
 environment:
-  current: {north_mps: 0.0, east_mps: 0.02}
+  current: {north_mps: 0.0, east_mps: 0.02, variation_mps: 0.005, time_constant_s: 120}
   wind: {force_n: 0.1, direction_rad: 3.1416, yaw_moment_nm: 0.0}
   waves: {force_amplitude_n: 0.05, moment_amplitude_nm: 0.01, time_constant_s: 2.0}
 camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1}

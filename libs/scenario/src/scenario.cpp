@@ -138,6 +138,8 @@ Environment read_environment(std::optional<Reader> r) {
   if (auto c = r->child_if("current")) {
     e.current_north_mps = c->number_or("north_mps", 0.0, {-5.0, 5.0});
     e.current_east_mps = c->number_or("east_mps", 0.0, {-5.0, 5.0});
+    e.current_variation_mps = c->number_or("variation_mps", 0.0, {0.0, 5.0});
+    e.current_time_constant_s = c->number_or("time_constant_s", 120.0, kPositive);
     c->finish();
   }
   if (auto w = r->child_if("wind")) {

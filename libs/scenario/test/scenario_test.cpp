@@ -224,3 +224,13 @@ TEST(ScenarioErrors, DuplicateIdsAndBothMotions) {
               "    velocity: {north_mps: 0, east_mps: 0}\n    waypoints: [{x_m: 1, y_m: 1}]\n"));
   EXPECT_EQ(m.key(), "traffic[0].waypoints");
 }
+
+TEST(Scenario, HarbourHasEnvironmentAndMooredVessels) {
+  sc::Scenario s = sc::load(scenario_path("harbour"));
+  EXPECT_DOUBLE_EQ(s.environment.current_east_mps, 0.02);
+  EXPECT_DOUBLE_EQ(s.environment.current_variation_mps, 0.005);
+  EXPECT_GT(s.environment.wind_force_n, 0.0);
+  int moored = 0;
+  for (const auto& o : s.obstacles) moored += o.vessel_class.has_value() ? 1 : 0;
+  EXPECT_GE(moored, 3);
+}

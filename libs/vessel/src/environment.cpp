@@ -17,6 +17,11 @@ void EnvironmentModel::step(double dt_s) {
   for (int i = 0; i < 3; ++i) {
     if (sigma(i) > 0.0) wave_(i) = a * wave_(i) + sigma(i) * g * normal_(rng_);
   }
+  if (env_.current_variation_mps > 0.0) {
+    const double ac = std::exp(-dt_s / env_.current_time_constant_s);
+    const double gc = env_.current_variation_mps * std::sqrt(1.0 - ac * ac);
+    for (double& d : current_dev_) d = ac * d + gc * normal_(rng_);
+  }
 }
 
 Vector3 EnvironmentModel::tau_env(double psi_rad) const {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "helmsman/vessel/environment.hpp"
@@ -106,4 +107,23 @@ TEST(Simulator, EnvironmentMovesAShipWithoutThrust) {
   sim.advance_to(30'000'000'000);
   EXPECT_GT(sim.truth().x_m, 1.0);  // blown north
   EXPECT_TRUE(hv::is_finite(sim.truth()));
+}
+
+TEST(Environment, CurrentIsConstantUnlessVariationIsSet) {
+  sc::Environment e;
+  e.current_north_mps = 0.1;
+  hv::EnvironmentModel still(e, 1);
+  for (int i = 0; i < 1000; ++i) still.step(0.01);
+  EXPECT_DOUBLE_EQ(still.current().north_mps, 0.1);
+  e.current_variation_mps = 0.02;
+  e.current_time_constant_s = 5.0;
+  hv::EnvironmentModel varying(e, 1);
+  double lo = 1e9, hi = -1e9;
+  for (int i = 0; i < 20000; ++i) {
+    varying.step(0.01);
+    lo = std::min(lo, varying.current().north_mps);
+    hi = std::max(hi, varying.current().north_mps);
+  }
+  EXPECT_GT(hi - lo, 0.02);  // it moves
+  EXPECT_LT(hi - lo, 0.2);   // but stays within a few sigma of the mean
 }

@@ -29,6 +29,9 @@ TEST(FossenModel, CoriolisIsSkewSymmetric) {
   EXPECT_GT(c.norm(), 1.0);  // and not trivially zero
 }
 
+// Passivity: C is skew and D positive definite, so with tau = 0 the kinetic energy never
+// grows. Single velocity components need not be monotone (sway-yaw damping and Coriolis
+// couple them), except for pure surge, which is decoupled.
 TEST(FossenModel, FreeDecayIsMonotone) {
   hv::FossenModel m(hv::test::tito_neri().hull);
   hv::VesselState s = moving();
@@ -43,6 +46,19 @@ TEST(FossenModel, FreeDecayIsMonotone) {
   EXPECT_LT(energy, 1e-2 * m.kinetic_energy_j({0.5, 0.1, 0.4}));  // yaw: T ~ 22 s
   // The slowest mode is surge-free yaw; surge itself must have decayed away.
   EXPECT_LT(std::abs(s.u_mps), 0.02 * speed);
+}
+
+TEST(FossenModel, PureSurgeDecayIsMonotoneAndStaysStraight) {
+  hv::FossenModel m(hv::test::tito_neri().hull);
+  hv::VesselState s{0, 0, 0, 0.6, 0, 0};
+  for (int i = 0; i < 4000; ++i) {
+    const hv::VesselState n = m.step(s, hv::Vector3::Zero(), {}, 0.005);
+    ASSERT_LT(n.u_mps, s.u_mps);
+    ASSERT_GT(n.u_mps, 0.0);
+    s = n;
+  }
+  EXPECT_EQ(s.v_mps, 0.0);
+  EXPECT_EQ(s.r_radps, 0.0);
 }
 
 TEST(FossenModel, SurgeDecayMatchesAnalyticExponential) {

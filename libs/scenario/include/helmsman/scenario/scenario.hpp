@@ -98,6 +98,9 @@ TrafficState traffic_state_at(const TrafficVessel& v, double t_s);
 struct Environment {
   double current_north_mps = 0.0;  // water velocity in NED
   double current_east_mps = 0.0;
+  // Slow random variation of the current per axis (Gauss-Markov), 0 = constant current.
+  double current_variation_mps = 0.0;
+  double current_time_constant_s = 120.0;
   double wind_force_n = 0.0;              // steady force magnitude on the hull
   double wind_direction_rad = 0.0;        // direction the force pushes towards, NED
   double wind_yaw_moment_nm = 0.0;        // steady yaw moment from wind (positive clockwise)
