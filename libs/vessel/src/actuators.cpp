@@ -40,7 +40,6 @@ Vector3 TunnelThruster::tau() const {
 ThrusterSet::ThrusterSet(const VesselParams& p) : bow_(p.bow_thruster) {
   for (const auto& a : p.azimuths) azimuths_.emplace_back(a);
   setpoint_.azimuths.resize(azimuths_.size());
-  if (!p.bow_thruster.present) bow_ = TunnelThruster(TunnelParams{.present = false});
 }
 
 double ThrusterSet::sanitise(double value, double previous, double lo, double hi) {
