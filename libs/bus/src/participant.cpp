@@ -239,8 +239,7 @@ namespace {
 dds::Topic* topic_for(dds::DomainParticipant* p,
                       std::map<std::string, dds::Topic*, std::less<>>& topics,
                       std::map<std::string, dds::TypeSupport, std::less<>>& types,
-                      const contract::Topic& t, dds::TopicDataType* raw_type) {
-  dds::TypeSupport type(raw_type);
+                      const contract::Topic& t, dds::TypeSupport type) {
   if (type.get_type_name() != t.type) {
     throw std::invalid_argument("topic '" + t.name + "' carries " + t.type + ", not " +
                                 type.get_type_name());
@@ -265,30 +264,30 @@ const contract::Topic& contract_topic(const contract::Contract& c, std::string_v
 
 std::unique_ptr<WriterCore> Participant::make_writer(std::string_view topic,
                                                      dds::TopicDataType* type) {
+  dds::TypeSupport owned(type);  // owns the type from here, also when we throw
   const auto& t = contract_topic(contract_, topic);
   const contract::Qos* qos = nullptr;
   try {
     qos = &contract_.writer_qos(topic, service_);
   } catch (const std::out_of_range& e) {
-    delete type;
     throw std::invalid_argument(e.what());
   }
-  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, type);
+  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
   return std::make_unique<WriterImpl>(entities_->publisher, dt, to_writer_qos(*qos), on_event_);
 }
 
 std::unique_ptr<ReaderCore> Participant::make_reader(
     std::string_view topic, dds::TopicDataType* type,
     std::function<void(const void*, const SampleMeta&)> handler) {
+  dds::TypeSupport owned(type);  // owns the type from here, also when we throw
   const auto& t = contract_topic(contract_, topic);
   const contract::Qos* qos = nullptr;
   try {
     qos = &contract_.reader_qos(topic, service_);
   } catch (const std::out_of_range& e) {
-    delete type;
     throw std::invalid_argument(e.what());
   }
-  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, type);
+  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
   return std::make_unique<ReaderImpl>(entities_->subscriber, dt, to_reader_qos(*qos),
                                       entities_->types.at(t.type), std::move(handler),
                                       on_event_);
