@@ -34,7 +34,7 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 set(HELMSMAN_ONLY "" CACHE STRING
-  "Developers' shortcut: build only these libs/ and tools/ folders (;-list); empty = all")
+  "Developers shortcut: build only these libs/, tools/ and services/ folders (;-list); empty = all")
 function(helmsman_selected name out)
   if(HELMSMAN_ONLY STREQUAL "" OR name IN_LIST HELMSMAN_ONLY)
     set(${out} TRUE PARENT_SCOPE)

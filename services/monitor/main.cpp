@@ -43,7 +43,9 @@ class Monitor final : public helmsman::node::Service {
  private:
   void on_status(const ServiceStatus& s) {
     std::lock_guard lock(mutex_);
-    std::string& known = states_[s.service_name()];
+    // Keyed by process too: two instances of one service (a restart, or a second host)
+    // share the DDS instance but are different processes.
+    std::string& known = states_[s.service_name() + "@" + s.host() + ":" + std::to_string(s.pid())];
     const std::string now = state_name(s.state());
     if (known != now) {
       spdlog::info("{} on {} (pid {}): {} -> {}", s.service_name(), s.host(), s.pid(),

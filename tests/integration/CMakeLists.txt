@@ -4,3 +4,8 @@ target_include_directories(node_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_compile_definitions(node_integration_test PRIVATE
   HELMSMAN_MONITOR="$<TARGET_FILE:helmsman-monitor>")
 add_dependencies(node_integration_test helmsman-monitor)
+
+add_test(NAME multihost_discovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost.sh
+  $<TARGET_FILE:helmsman-monitor>)
+set_tests_properties(multihost_discovery PROPERTIES LABELS integration TIMEOUT 60
+  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
