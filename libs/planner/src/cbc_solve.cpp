@@ -7,6 +7,8 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,23 +46,18 @@ void load(const LinearModel& model, OsiClpSolverInterface& solver) {
   solver.getModelPtr()->setLogLevel(0);
 }
 
-std::string column_name(int c) { return "c" + std::to_string(c); }
-
-void name_columns(OsiClpSolverInterface& solver, int columns) {
-  solver.setIntParam(OsiNameDiscipline, 1);
-  for (int c = 0; c < columns; ++c) solver.setColName(c, column_name(c));
-}
-
-std::vector<std::string> arguments(const SolverSettings& s, bool preprocess) {
+std::vector<std::string> arguments(const SolverSettings& s, std::optional<double> cutoff) {
   // CBC's "threads 0" is the serial code path; n >= 2 starts n worker threads.
   const int threads = s.threads <= 1 ? 0 : s.threads;
   std::vector<std::string> args{"helmsman-planner", "-log", "0", "-slog", "0", "-timeMode",
                                 "elapsed", "-threads", std::to_string(threads), "-sec",
                                 std::to_string(s.time_limit_s), "-ratioGap",
                                 std::to_string(s.relative_gap)};
-  // CBC 2.10 can crash in CglPreProcess::postProcess when a MIP start is combined with
-  // preprocessing; the tight formulation gains little from it anyway.
-  if (!preprocess) args.insert(args.end(), {"-preprocess", "off"});
+  if (cutoff) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", *cutoff);
+    args.insert(args.end(), {"-cutoff", text});
+  }
   args.insert(args.end(), {"-solve", "-quit"});
   return args;
 }
@@ -90,27 +87,26 @@ SolveOutcome outcome_of(CbcModel& model, int columns) {
 }  // namespace
 
 SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings,
-                        const std::vector<double>* mip_start) {
+                        std::optional<double> cutoff) {
+  if (model.integers() == 0) {
+    // CbcMain1 dereferences a null pointer on a model without integers: it is an LP.
+    SolveOutcome lp = solve_lp(model);
+    if (lp.result == SolveResult::optimal && cutoff && lp.objective > *cutoff) {
+      return SolveOutcome{SolveResult::infeasible, {}, 0.0, lp.objective, 0.0, 0};
+    }
+    return lp;
+  }
   OsiClpSolverInterface solver;
   load(model, solver);
-  if (mip_start != nullptr) name_columns(solver, model.columns());
   CbcModel cbc(solver);
   cbc.setLogLevel(0);
   cbc.messageHandler()->setLogLevel(0);
-  if (mip_start != nullptr) {
-    std::vector<std::pair<std::string, double>> start;
-    start.reserve(model.columns());
-    for (int c = 0; c < model.columns(); ++c) {
-      start.emplace_back(column_name(c), model.is_integer()[c] ? std::round((*mip_start)[c]) : (*mip_start)[c]);
-    }
-    cbc.setMIPStart(start);
-  }
   CbcSolverUsefulData data;
   data.noPrinting_ = true;
   data.useSignalHandler_ = false;
   CbcMain0(cbc, data);
   cbc.setLogLevel(0);
-  const std::vector<std::string> args = arguments(settings, mip_start == nullptr);
+  const std::vector<std::string> args = arguments(settings, cutoff);
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, nullptr, data);

@@ -73,7 +73,9 @@ class Builder {
     add_positions();
     add_speed_limit();
     if (o_.accel && p_.max_accel_mps2) add_accel_limit();
-    for (int i = 0; i < static_cast<int>(p_.obstacles.size()); ++i) add_obstacle(i);
+    for (int i = 0; i < static_cast<int>(p_.obstacles.size()); ++i) {
+      if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
+    }
     return std::move(f_);
   }
 
@@ -143,11 +145,10 @@ class Builder {
 
   void add_obstacle(int index) {
     const Obstacle& obstacle = p_.obstacles[index];
-    const int first = o_.segments ? 0 : 1;
-    const int last = o_.segments ? p_.steps - 1 : p_.steps;
-    for (int k = first; k <= last; ++k) {
-      ObstacleUnit unit{index, o_.segments ? std::vector<int>{k, k + 1} : std::vector<int>{k},
-                        {}, {}};
+    const auto all = unit_endpoints(p_, o_);
+    for (std::size_t u = 0; u < all.size(); ++u) {
+      if (!active(index, u)) continue;
+      ObstacleUnit unit{index, all[u], {}, {}};
       std::vector<std::vector<HalfPlane>> per_endpoint;
       for (int e : unit.endpoints) per_endpoint.push_back(faces_at(p_, obstacle, e, o_));
       for (std::size_t face = 0; face < per_endpoint[0].size(); ++face) {
@@ -214,6 +215,95 @@ class Builder {
     f_.units.push_back(std::move(unit));
   }
 
+  bool active(int obstacle, std::size_t unit) const {
+    return o_.active.empty() || o_.active[obstacle][unit];
+  }
+
+  // Face indices of a rectangle as front, left, right, back relative to the route.
+  std::optional<std::array<int, 4>> route_groups(const std::vector<HalfPlane>& faces) const {
+    if (faces.size() != 4) return std::nullopt;
+    const Vec2 d = route_direction();
+    const Vec2 left{-d.y, d.x};
+    int front = 0;
+    for (int f = 1; f < 4; ++f) {
+      if (dot(faces[f].normal, d) < dot(faces[front].normal, d)) front = f;
+    }
+    const int back = (front + 2) % 4, a = (front + 1) % 4, b = (front + 3) % 4;
+    const bool a_left = dot(faces[a].normal, left) > dot(faces[b].normal, left);
+    return std::array<int, 4>{front, a_left ? a : b, a_left ? b : a, back};
+  }
+
+  Vec2 route_direction() const {
+    const Vec2 d = p_.goal_m - p_.start_m;
+    const double n = norm(d);
+    return n > 1e-9 ? (1.0 / n) * d : Vec2{1.0, 0.0};
+  }
+
+  bool add_pass_once(int index) {
+    const Obstacle& obstacle = p_.obstacles[index];
+    if (obstacle.is_moving()) return false;
+    const auto groups = route_groups(faces_at(p_, obstacle, 0, o_));
+    if (!groups) return false;
+    PassOnce pass{index, {}, {}, {}, {}, -1};
+    const auto all = unit_endpoints(p_, o_);
+    for (std::size_t u = 0; u < all.size(); ++u) {
+      if (active(index, u)) pass.endpoints.push_back(all[u]);
+    }
+    LinearModel& m = f_.model;
+    pass.left = m.add_column(0.0, 1.0, 0.0, true);
+    for (const auto& ends : pass.endpoints) {
+      for (int g = 0; g < 4; ++g) {
+        std::vector<HalfPlane> per_end;
+        for (int e : ends) per_end.push_back(faces_at(p_, obstacle, e, o_)[(*groups)[g]]);
+        pass.faces[g].push_back(per_end);
+      }
+      pass.past_front.push_back(m.add_column(0.0, 1.0, 0.0, true));
+      pass.past_back.push_back(m.add_column(0.0, 1.0, 0.0, true));
+    }
+    for (std::size_t u = 0; u < pass.endpoints.size(); ++u) add_pass_unit(pass, u);
+    f_.passes.push_back(std::move(pass));
+    return true;
+  }
+
+  void add_pass_unit(const PassOnce& pass, std::size_t u) {
+    LinearModel& m = f_.model;
+    const int front = pass.past_front[u], back = pass.past_back[u];
+    m.add_row({{back, 1.0}, {front, -1.0}}, -kInf, 0.0);
+    if (u + 1 < pass.endpoints.size()) {
+      m.add_row({{front, 1.0}, {pass.past_front[u + 1], -1.0}}, -kInf, 0.0);
+      m.add_row({{back, 1.0}, {pass.past_back[u + 1], -1.0}}, -kInf, 0.0);
+    }
+    // Faces out of reach of the step boxes fix the state: no front face, already past it.
+    if (!reachable(pass.faces[0][u], pass.endpoints[u])) m.fix_column(front, 1.0);
+    if (!reachable(pass.faces[3][u], pass.endpoints[u])) m.fix_column(back, 0.0);
+    for (std::size_t e = 0; e < pass.endpoints[u].size(); ++e) {
+      const int k = pass.endpoints[u][e];
+      // front: enforced while past_front = 0; back: while past_back = 1; a side: while
+      // beside (past_front - past_back = 1) and that side chosen.
+      add_relaxed(k, pass.faces[0][u][e], {{front, 1.0}}, 0.0);
+      add_relaxed(k, pass.faces[3][u][e], {{back, -1.0}}, 1.0);
+      add_relaxed(k, pass.faces[1][u][e], {{front, -1.0}, {back, 1.0}, {pass.left, -1.0}}, 2.0);
+      add_relaxed(k, pass.faces[2][u][e], {{front, -1.0}, {back, 1.0}, {pass.left, 1.0}}, 1.0);
+    }
+  }
+
+  bool reachable(const std::vector<HalfPlane>& face, const std::vector<int>& ends) const {
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      if (dot_range(face[e].normal, boxes_[ends[e]]).second < face[e].offset) return false;
+    }
+    return true;
+  }
+
+  // dot(n, p_k) >= h - M * (relax), relax = constant + sum(terms) in {0, 1, ...}, with the
+  // least M that makes the row redundant over the step box once relax >= 1.
+  void add_relaxed(int k, const HalfPlane& h, const std::vector<Term>& relax, double constant) {
+    const double m = h.offset - dot_range(h.normal, boxes_[k]).first;
+    if (m <= 0.0) return;
+    std::vector<Term> row{{f_.x[k], h.normal.x}, {f_.y[k], h.normal.y}};
+    for (const Term& t : relax) row.push_back({t.column, m * t.coefficient});
+    f_.model.add_row(row, h.offset - m * constant, kInf);
+  }
+
   void add_face_row(const ObstacleUnit& unit, const HalfPlane& h, std::size_t e, int binary) {
     const int k = unit.endpoints[e];
     const std::vector<Term> lhs{{f_.x[k], h.normal.x}, {f_.y[k], h.normal.y}};
@@ -238,6 +328,39 @@ class Builder {
 
 }  // namespace
 
+std::vector<std::vector<int>> unit_endpoints(const PlanningProblem& p, const ModelOptions& o) {
+  std::vector<std::vector<int>> out;
+  const int first = o.segments ? 0 : 1;
+  const int last = o.segments ? p.steps - 1 : p.steps;
+  for (int k = first; k <= last; ++k) {
+    out.push_back(o.segments ? std::vector<int>{k, k + 1} : std::vector<int>{k});
+  }
+  return out;
+}
+
+std::vector<std::vector<char>> violated_units(const PlanningProblem& p, const ModelOptions& o,
+                                              const std::vector<Vec2>& path) {
+  constexpr double kTol = 1e-5;  // solver round-off; the clearance buffer is larger
+  const auto units = unit_endpoints(p, o);
+  std::vector<std::vector<char>> out(p.obstacles.size(), std::vector<char>(units.size(), 0));
+  for (std::size_t i = 0; i < p.obstacles.size(); ++i) {
+    std::vector<std::vector<HalfPlane>> faces(p.steps + 1);
+    for (int k = 0; k <= p.steps; ++k) faces[k] = faces_at(p, p.obstacles[i], k, o);
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      bool cleared = false;
+      for (std::size_t f = 0; f < faces[0].size() && !cleared; ++f) {
+        cleared = true;
+        for (int k : units[u]) {
+          const HalfPlane& h = faces[k][f];
+          cleared = cleared && dot(h.normal, path[k]) >= h.offset - kTol;
+        }
+      }
+      out[i][u] = cleared ? 0 : 1;
+    }
+  }
+  return out;
+}
+
 ModelOptions options_for(const PlannerParams& params) {
   ModelOptions o;
   o.big_m = params.paper_big_m_m;
@@ -258,6 +381,39 @@ Formulated formulate(const PlanningProblem& problem, const PlannerParams& params
   return Builder(problem, params, options, cost_bound).build();
 }
 
+namespace {
+
+double clearance(const std::vector<HalfPlane>& face, const std::vector<int>& ends,
+                 const std::vector<Vec2>& path) {
+  double slack = kInf;
+  for (std::size_t e = 0; e < ends.size(); ++e) {
+    slack = std::min(slack, dot(face[e].normal, path[ends[e]]) - face[e].offset);
+  }
+  return slack;
+}
+
+// Greedy state schedule of a path: stay in front while the front face holds, move behind
+// as soon as the back face holds, beside on the side the path first takes.
+void assign_pass(const PassOnce& pass, const std::vector<Vec2>& path,
+                 std::vector<double>& values) {
+  constexpr double kTol = -1e-7;
+  bool past_front = false, past_back = false;
+  std::optional<bool> left;
+  for (std::size_t u = 0; u < pass.endpoints.size(); ++u) {
+    const auto& ends = pass.endpoints[u];
+    past_front = past_front || clearance(pass.faces[0][u], ends, path) < kTol;
+    past_back = past_back || (past_front && clearance(pass.faces[3][u], ends, path) >= kTol);
+    if (past_front && !past_back && !left) {
+      left = clearance(pass.faces[1][u], ends, path) >= clearance(pass.faces[2][u], ends, path);
+    }
+    values[pass.past_front[u]] = past_front ? 1.0 : 0.0;
+    values[pass.past_back[u]] = past_back ? 1.0 : 0.0;
+  }
+  values[pass.left] = left.value_or(true) ? 1.0 : 0.0;
+}
+
+}  // namespace
+
 std::vector<double> assignment_for(const Formulated& f, const std::vector<Vec2>& path) {
   std::vector<double> values(f.model.columns(), 0.0);
   for (const ObstacleUnit& unit : f.units) {
@@ -276,10 +432,16 @@ std::vector<double> assignment_for(const Formulated& f, const std::vector<Vec2>&
       values[unit.binaries[face]] = face == best ? 1.0 : 0.0;
     }
   }
+  for (const PassOnce& pass : f.passes) assign_pass(pass, path, values);
   return values;
 }
 
 void fix_binaries(Formulated& f, const std::vector<double>& values) {
+  for (const PassOnce& pass : f.passes) {
+    f.model.fix_column(pass.left, std::round(values[pass.left]));
+    for (int c : pass.past_front) f.model.fix_column(c, std::round(values[c]));
+    for (int c : pass.past_back) f.model.fix_column(c, std::round(values[c]));
+  }
   for (const ObstacleUnit& unit : f.units) {
     for (int b : unit.binaries) {
       if (b >= 0) f.model.fix_column(b, std::round(values[b]));

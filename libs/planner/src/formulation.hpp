@@ -2,6 +2,7 @@
 // Builds the MILP of one planning problem. Both formulations share the variables
 // (positions x_k, y_k and L1 slacks per step) and differ in the constraint families.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,10 +27,23 @@ struct ObstacleUnit {
   std::vector<int> binaries;                // column per face, -1 for a forced face
 };
 
+// A static rectangle passed once along the route (ours): per unit u two monotone binaries,
+// past_front[u] <= past_front[u+1] and past_back[u] <= past_front[u], select the face
+// front / beside / back, and one binary per obstacle picks the side it is passed on.
+struct PassOnce {
+  int obstacle = 0;
+  std::vector<std::vector<int>> endpoints;  // per unit
+  // faces[g][u][e]: group g (front, left, right, back) at unit u, endpoint e.
+  std::array<std::vector<std::vector<HalfPlane>>, 4> faces;
+  std::vector<int> past_front, past_back;  // columns per unit
+  int left = -1;                           // column: 1 = passed on the left
+};
+
 struct Formulated {
   LinearModel model;
   std::vector<int> x, y;  // position columns per step
   std::vector<ObstacleUnit> units;
+  std::vector<PassOnce> passes;
   std::optional<std::string> infeasible;  // set when pruning proves no plan exists
 };
 
@@ -39,11 +53,23 @@ struct ModelOptions {
   bool polygon_speed = true;  // |v| <= v_max by an inscribed polygon (else per axis)
   bool accel = true;          // apply max_accel_mps2 when the problem has one
   bool tight = true;          // step boxes, per-row M, pruned faces (else one uniform M)
+  bool pass_once = true;      // static rectangles: monotone front/beside/back (tight only)
   double big_m = 100.0;
   double buffer = 1e-3;
   int speed_sides = 16;
   int accel_sides = 8;
+  // Lazy obstacles: active[o][u] selects the units (samples or segments) of obstacle o
+  // that get constraints; empty means all. Fewer units give a relaxation.
+  std::vector<std::vector<char>> active;
 };
+
+// Unit index u -> its endpoint steps (one sample, or both ends of a segment).
+std::vector<std::vector<int>> unit_endpoints(const PlanningProblem& problem,
+                                             const ModelOptions& options);
+// Per obstacle and unit: 1 if the path fails to clear it (no face holds at all endpoints).
+std::vector<std::vector<char>> violated_units(const PlanningProblem& problem,
+                                              const ModelOptions& options,
+                                              const std::vector<Vec2>& path);
 
 ModelOptions options_for(const PlannerParams& params);
 

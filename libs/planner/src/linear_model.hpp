@@ -2,6 +2,7 @@
 // A MILP in row form, built column by column and handed to CBC in one piece.
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,9 +63,10 @@ struct SolveOutcome {
 };
 
 // Branch and cut with CBC (CbcMain1 defaults: preprocessing, cuts, heuristics).
-// mip_start: a full feasible assignment tried as the first incumbent.
+// cutoff: an incumbent's objective; only better solutions are searched, so "infeasible"
+// then proves the incumbent optimal. (CBC 2.10's MIP start crashed in Clp presolve here.)
 SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings,
-                        const std::vector<double>* mip_start);
+                        std::optional<double> cutoff);
 // The LP (integers as given by their bounds) with Clp.
 SolveOutcome solve_lp(const LinearModel& model);
 

@@ -116,24 +116,57 @@ class PlanRun {
     Formulated base = detail::formulate(p_, params_, options, std::nullopt);
     if (base.infeasible) return hold(PlanStatus::infeasible, *base.infeasible);
     if (params_.formulation == Formulation::paper) {
-      return finish(base, detail::solve_milp(base.model, settings_of(params_), nullptr),
+      return finish(base, detail::solve_milp(base.model, settings_of(params_), std::nullopt),
                     std::nullopt);
     }
-    std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
-    if (!seed) return finish(base, detail::solve_milp(base.model, settings_of(params_), nullptr),
-                             std::nullopt);
+    const std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
     // Every plan better than the incumbent lies in the boxes this bound implies; the slack
     // keeps the incumbent itself feasible despite round-off.
-    const double bound = seed->objective * (1.0 + 1e-7) + 1e-6;
-    Formulated tight = detail::formulate(p_, params_, options, bound);
-    if (tight.infeasible) return finish_with_seed(tight, *seed);
-    const std::vector<double> start = detail::assignment_for(tight, seed->positions);
-    Plan plan = finish(tight, detail::solve_milp(tight.model, settings_of(params_), getenv("NOSTART") ? nullptr : &start), seed);
-    plan.warm_start_used = true;
+    std::optional<double> bound;
+    if (seed) bound = seed->objective * (1.0 + 1e-7) + 1e-6;
+    Plan plan = lazy_solve(options, seed, bound);
+    plan.warm_start_used = seed.has_value();
     return plan;
   }
 
  private:
+  // Obstacle units enter the MILP only once a solution violates them (plus neighbours):
+  // each round solves a relaxation, so a solution that clears every unit is optimal.
+  Plan lazy_solve(detail::ModelOptions options, const std::optional<Seeded>& seed,
+                  std::optional<double> bound) const {
+    const auto units = detail::unit_endpoints(p_, options);
+    options.active.assign(p_.obstacles.size(), std::vector<char>(units.size(), 0));
+    detail::SolverSettings settings = settings_of(params_);
+    double spent = 0.0;
+    for (int round = 0;; ++round) {
+      Formulated f = detail::formulate(p_, params_, options, bound);
+      if (f.infeasible) {
+        return seed ? finish_with_seed(f, *seed) : hold(PlanStatus::infeasible, *f.infeasible);
+      }
+      settings.time_limit_s = std::max(1e-3, params_.time_limit_s - spent);
+      const SolveOutcome out = detail::solve_milp(f.model, settings, bound);
+      spent += out.seconds;
+      if (out.values.empty() || spent >= params_.time_limit_s) return finish(f, out, seed);
+      const auto missing = detail::violated_units(p_, options, detail::positions_of(f, out.values));
+      if (!activate(options.active, missing)) return finish(f, out, seed);
+    }
+  }
+
+  // Adds violated units and their neighbours; false if nothing new was violated.
+  static bool activate(std::vector<std::vector<char>>& active,
+                       const std::vector<std::vector<char>>& violated) {
+    bool added = false;
+    for (std::size_t o = 0; o < active.size(); ++o) {
+      const int n = static_cast<int>(active[o].size());
+      for (int u = 0; u < n; ++u) {
+        if (!violated[o][u] || active[o][u]) continue;
+        for (int v = std::max(0, u - 2); v <= std::min(n - 1, u + 2); ++v) active[o][v] = 1;
+        added = true;
+      }
+    }
+    return added;
+  }
+
   Plan hold(PlanStatus status, std::string reason) const {
     Plan plan = hold_plan(p_, p_.start_m, status, std::move(reason));
     plan.formulation = to_string(params_.formulation);
@@ -141,8 +174,9 @@ class PlanRun {
   }
 
   Plan finish_with_seed(const Formulated& f, const Seeded& seed) const {
+    // Pruning found no room for anything better: the incumbent is optimal.
     SolveOutcome fake;
-    fake.result = SolveResult::feasible;
+    fake.result = SolveResult::infeasible;
     return finish(f, fake, seed);
   }
 
@@ -156,9 +190,11 @@ class PlanRun {
                                                         : PlanStatus::feasible_time_limit;
       plan.best_bound = out.best_bound;
     } else if (seed) {
-      positions = seed->positions;  // CBC found nothing better in time: keep the incumbent
-      plan.status = PlanStatus::feasible_time_limit;
-      plan.best_bound = out.best_bound;
+      // Nothing better than the incumbent: proven (search exhausted) or not found in time.
+      positions = seed->positions;
+      const bool proven = out.result == SolveResult::infeasible;
+      plan.status = proven ? PlanStatus::optimal : PlanStatus::feasible_time_limit;
+      plan.best_bound = proven ? seed->objective : out.best_bound;
     } else {
       const bool infeasible = out.result == SolveResult::infeasible;
       plan = hold(infeasible ? PlanStatus::infeasible : PlanStatus::solver_error,

@@ -3,23 +3,24 @@
 #include <cmath>
 #include <numbers>
 
+
 namespace helmsman::planner {
 
 PlanningProblem paper_problem(int steps) {
+  // Same numbers as config/scenarios/paper.yaml (obstacle placement read off the paper).
   PlanningProblem p;
   p.start_m = {0.7, 0.4};
   p.goal_m = {2.2, 17.5};
-  p.dt_s = 60.0 / steps;  // the same 60 s crossing whatever the resolution
+  p.dt_s = 120.0 / steps;  // the same 120 s horizon whatever the resolution
   p.steps = steps;
-  p.nominal_speed_mps = 0.35;
+  p.nominal_speed_mps = 0.3;
   p.max_speed_mps = 0.5;
-  p.max_accel_mps2 = 0.15;
+  p.max_accel_mps2 = 0.1;
   p.start_velocity_mps = Vec2{0.0, 0.0};
   p.safety_margin_m = 2.0;
-  const double east = std::numbers::pi / 2.0;  // tugs lying along the route
-  p.obstacles = {Obstacle::rectangle(1, {1.0, 4.5}, east, 1.0, 0.3),
-                 Obstacle::rectangle(2, {1.7, 9.0}, east, 1.0, 0.3),
-                 Obstacle::rectangle(3, {1.8, 13.5}, east, 1.0, 0.3)};
+  p.obstacles = {Obstacle::rectangle(1, {0.5, 3.4}, 0.0, 1.6, 0.3),
+                 Obstacle::rectangle(2, {2.1, 8.95}, 0.0, 1.6, 0.3),
+                 Obstacle::rectangle(3, {1.4, 14.5}, 0.0, 1.6, 0.3)};
   return p;
 }
 

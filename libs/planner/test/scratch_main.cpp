@@ -10,7 +10,9 @@ int main(int argc, char** argv) {
   auto clock = [] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   };
+  const int only = argc > 2 ? std::atoi(argv[2]) : -1;
   for (int f = 0; f < 3; ++f) {
+    if (only >= 0 && f != only) continue;
     PlannerParams params;
     params.formulation = f == 0 ? Formulation::paper : Formulation::ours;
     params.paper_semantics = f == 2;

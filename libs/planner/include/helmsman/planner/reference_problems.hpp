@@ -5,9 +5,9 @@
 
 namespace helmsman::planner {
 
-// Garofano et al. 2022 test: start (0.7, 0.4) m, goal (2.2, 17.5) m, three axis-aligned
-// tug-sized rectangles (1.0 x 0.3 m) on the straight line, safety margin two ship lengths.
-// The obstacle positions are read off the paper's figure, not published numbers.
+// Garofano et al. 2022 test as in config/scenarios/paper.yaml: start (0.7, 0.4) m, goal
+// (2.2, 17.5) m, three 1.6 x 0.3 m rectangles across the straight line, margin 2 m; 120 s
+// horizon, 0.5 m/s, 0.1 m/s^2.
 PlanningProblem paper_problem(int steps = 60);
 
 // Receding-horizon benchmark: a patrol leg with `count` vessels crossing and meeting it.
