@@ -1,0 +1,155 @@
+// helmsman-busbench: state-topic latency between two processes over the bus (Fast DDS),
+// as a ping-pong of VesselState samples with the QoS of helmsman/vessel_state.
+// One-way latency = round trip / 2 (same host, so no clock offset enters).
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "helmsman/bus/participant.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+// Same QoS as helmsman/vessel_state, on bench-only topic names.
+std::string bench_contract() {
+  const auto& q = helmsman::contract::embedded().topic("helmsman/vessel_state").qos;
+  auto rel = helmsman::contract::to_string(q.reliability);
+  auto dur = helmsman::contract::to_string(q.durability);
+  std::string qos = "{reliability: " + rel + ", durability: " + dur +
+                    ", history_depth: " + std::to_string(q.history_depth) + "}";
+  return "version: 1\nservices: [ping, pong]\ntopics:\n"
+         "  - {name: bench/ping, type: helmsman::msg::VesselState, qos: " + qos +
+         ", publishers: [ping], subscribers: [pong]}\n"
+         "  - {name: bench/pong, type: helmsman::msg::VesselState, qos: " + qos +
+         ", publishers: [pong], subscribers: [ping]}\n";
+}
+
+helmsman::bus::ParticipantConfig config(int domain) {
+  helmsman::bus::ParticipantConfig c;
+  c.domain = domain;
+  return c;
+}
+
+int run_pong(int domain, double seconds) {
+  const auto contract = helmsman::contract::parse(bench_contract(), "busbench");
+  helmsman::bus::Participant p(config(domain), contract, "pong", nullptr);
+  auto writer = p.writer<helmsman::msg::VesselState>("bench/pong");
+  auto reader = p.reader<helmsman::msg::VesselState>(
+      "bench/ping", [&](const auto& s, const auto&) { writer.write(s); });
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  return 0;
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  for (std::string line; std::getline(f, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+int run_ping(const char* self, int domain, int samples, bool json) {
+  pid_t child = fork();
+  if (child == 0) {
+    execl(self, self, "pong", "--domain", std::to_string(domain).c_str(), nullptr);
+    _exit(127);
+  }
+  const auto contract = helmsman::contract::parse(bench_contract(), "busbench");
+  helmsman::bus::Participant p(config(domain), contract, "ping", nullptr);
+  auto writer = p.writer<helmsman::msg::VesselState>("bench/ping");
+  std::mutex m;
+  std::condition_variable cv;
+  std::uint64_t last_seq = 0;
+  auto reader = p.reader<helmsman::msg::VesselState>("bench/pong", [&](const auto& s, const auto&) {
+    std::lock_guard lock(m);
+    last_seq = s.header().seq();
+    cv.notify_all();
+  });
+  const auto deadline = Clock::now() + 20s;
+  while ((writer.matched() == 0 || reader.matched() == 0) && Clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  if (writer.matched() == 0 || reader.matched() == 0) {
+    std::cerr << "busbench: pong process not discovered\n";
+    kill(child, SIGKILL);
+    return 1;
+  }
+  std::vector<double> one_way_us;
+  int lost = 0;
+  helmsman::msg::VesselState s;
+  s.vessel_id("own");
+  for (int i = 1; i <= samples + 100; ++i) {  // the first 100 warm up
+    s.header().seq(static_cast<std::uint64_t>(i));
+    const auto t0 = Clock::now();
+    writer.write(s);
+    std::unique_lock lock(m);
+    if (!cv.wait_for(lock, 100ms, [&] { return last_seq == static_cast<std::uint64_t>(i); })) {
+      ++lost;
+      continue;
+    }
+    const double rtt_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    if (i > 100) one_way_us.push_back(rtt_us / 2.0);
+  }
+  kill(child, SIGTERM);
+  waitpid(child, nullptr, 0);
+  if (one_way_us.size() < 10) {
+    std::cerr << "busbench: too few round trips\n";
+    return 1;
+  }
+  const double p50 = percentile(one_way_us, 0.5), p99 = percentile(one_way_us, 0.99);
+  std::cerr << "state-topic latency, loopback, Fast DDS 2.9 (one way = RTT/2) over "
+            << one_way_us.size() << " samples: p50 " << p50 << " us, p99 " << p99 << " us, lost "
+            << lost << "\nmachine: " << cpu_model() << ", "
+            << std::thread::hardware_concurrency() << " cores\n";
+  if (json) {
+    std::cout << nlohmann::json{{"samples", one_way_us.size()}, {"lost", lost},
+                                {"state_latency_p50_us", p50}, {"state_latency_p99_us", p99},
+                                {"cpu", cpu_model()},
+                                {"cores", std::thread::hardware_concurrency()}}.dump()
+              << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mode = argc > 1 ? argv[1] : "";
+  int domain = 42, samples = 2000;
+  bool json = false;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--json") json = true;
+    else if (a == "--domain" && i + 1 < argc) domain = std::atoi(argv[++i]);
+    else if (a == "--samples" && i + 1 < argc) samples = std::atoi(argv[++i]);
+    else mode = "bad";
+  }
+  if (mode == "--help" || mode == "-h") {
+    std::cout << "usage: helmsman-busbench run [--samples N] [--domain D] [--json]\n"
+                 "State-topic latency between two processes over Fast DDS (ping-pong).\n";
+    return 0;
+  }
+  if (domain < 0 || domain > 232 || samples < 10) mode = "bad";
+  if (mode == "pong") return run_pong(domain, 60.0);
+  if (mode == "run") return run_ping(argv[0], domain, samples, json);
+  std::cerr << "usage: helmsman-busbench run [--samples N] [--domain D] [--json]\n";
+  return 2;
+}
