@@ -1,0 +1,23 @@
+# MILP path planner (libs/planner). Units in every key; see helmsman/planner/params.hpp.
+milp:
+  formulation: ours           # ours | paper (Garofano et al. 2022 baseline)
+  cost_x: 1.0                 # weight of |x - x_ref| per step [1/m]
+  cost_y: 1.0                 # weight of |y - y_ref| per step [1/m]
+  speed_polygon_sides: 16     # sides of the polygon inscribed in the speed circle [-]
+  accel_polygon_sides: 8      # sides of the polygon inscribed in the acceleration circle [-]
+  time_limit_s: 20.0          # CBC wall-clock limit for a global plan [s]
+  threads: 1                  # CBC threads [-]
+  relative_gap: 1.0e-6        # optimality gap to stop at [-]
+  paper_big_m_m: 100.0        # the paper formulation's single big-M [m]
+  clearance_buffer_m: 0.001   # extra clearance inside the MILP against round-off [m]
+  use_geometric_seed: true    # initial incumbent from a visibility-graph path
+receding:
+  horizon_steps: 30           # N [-]
+  dt_s: 0.5                   # plan step [s]
+  replan_period_s: 0.5        # replanning interval [s]
+  solver_time_limit_s: 0.08   # CBC limit per replan [s]
+limits:
+  max_speed_mps: 0.5          # own ship speed limit [m/s]
+  max_accel_mps2: 0.1         # acceleration limit [m/s^2]; 0 switches it off
+  nominal_speed_mps: 0.3      # reference speed in receding mode [m/s]
+  safety_margin_m: 2.0        # clearance to every obstacle footprint [m]

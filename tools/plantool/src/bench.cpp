@@ -1,0 +1,197 @@
+// The planner benchmark: figures for the paper scenario, receding horizon and scaling.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "helmsman/planner/milp_planner.hpp"
+#include "helmsman/planner/path_checker.hpp"
+#include "helmsman/planner/receding_planner.hpp"
+#include "helmsman/planner/reference_problems.hpp"
+#include "support.hpp"
+
+namespace helmsman::plantool {
+namespace {
+
+using nlohmann::json;
+using namespace helmsman::planner;
+
+struct Series {
+  std::vector<double> seconds;
+  Plan last;
+};
+
+Series run_global(const PlanningProblem& problem, PlannerParams params, int runs) {
+  Series s;
+  const MilpPlanner planner(params, now_s);
+  for (int i = 0; i < runs; ++i) {
+    s.last = planner.plan(problem);
+    s.seconds.push_back(s.last.solve_time_s);
+  }
+  return s;
+}
+
+PlannerParams params_with(Formulation f, int threads, double limit_s, bool paper_semantics) {
+  PlannerParams p;
+  p.formulation = f;
+  p.threads = threads;
+  p.time_limit_s = limit_s;
+  p.paper_semantics = paper_semantics;
+  return p;
+}
+
+json series_json(const Series& s) {
+  return {{"median_s", quantile(s.seconds, 0.5)}, {"p99_s", quantile(s.seconds, 0.99)},
+          {"runs", s.seconds.size()},           {"plan", plan_json(s.last, false)}};
+}
+
+json bench_global(int runs, int threads) {
+  const PlanningProblem problem = paper_problem(60);
+  std::fprintf(stderr, "global: paper scenario, N = %d, dt = %.2f s, %d runs ours, %d paper\n",
+               problem.steps, problem.dt_s, runs, std::max(1, runs / 2));
+  const Series ours = run_global(problem, params_with(Formulation::ours, threads, 60, false), runs);
+  const Series same =
+      run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
+  const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
+                                  std::max(1, runs / 2));
+  const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
+  const double sm = quantile(same.seconds, 0.5);
+  std::fprintf(stderr,
+               "  ours  %-20s obj %9.4f  median %.3f s  (%d binaries)\n"
+               "  ours, paper semantics %-8s obj %9.4f  median %.3f s\n"
+               "  paper %-20s obj %9.4f  median %.3f s  (%d binaries)  speedup %.1fx / %.1fx\n",
+               to_string(ours.last.status), ours.last.objective, om, ours.last.binaries,
+               to_string(same.last.status), same.last.objective, sm, to_string(paper.last.status),
+               paper.last.objective, pm, paper.last.binaries, pm / om, pm / sm);
+  return {{"steps", problem.steps},
+          {"dt_s", problem.dt_s},
+          {"ours_median_s", om},
+          {"ours_p99_s", quantile(ours.seconds, 0.99)},
+          {"paper_median_s", pm},
+          {"paper_p99_s", quantile(paper.seconds, 0.99)},
+          {"speedup", pm / om},
+          {"ours_objective", ours.last.objective},
+          {"paper_objective", paper.last.objective},
+          {"ours_status", to_string(ours.last.status)},
+          {"paper_status", to_string(paper.last.status)},
+          {"paper_reason", paper.last.reason},
+          {"ours_paper_semantics_objective", same.last.objective},
+          {"ours_paper_semantics_median_s", sm},
+          {"ours_paper_semantics_speedup", pm / sm},
+          {"ours", series_json(ours)},
+          {"ours_paper_semantics", series_json(same)},
+          {"paper", series_json(paper)}};
+}
+
+// Position after dt along a timed plan.
+Vec2 advance(const Plan& plan, double dt) {
+  const auto& pts = plan.points;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+    if (dt <= pts[k + 1].t_s) {
+      const double s = (dt - pts[k].t_s) / (pts[k + 1].t_s - pts[k].t_s);
+      return pts[k].position_m + s * (pts[k + 1].position_m - pts[k].position_m);
+    }
+  }
+  return pts.back().position_m;
+}
+
+json bench_receding(int replans, int threads) {
+  RecedingParams rp;  // N = 30, dt 0.5 s, 2 Hz, 80 ms solver limit
+  VesselLimits limits;
+  limits.safety_margin_m = 1.0;
+  RecedingHorizonPlanner planner(params_with(Formulation::ours, threads, 1, false), rp, limits,
+                                 now_s);
+  const PathChecker executed({limits.max_speed_mps, std::nullopt, limits.safety_margin_m});
+  ReplanInput in;
+  in.position_m = {0.0, -2.0};
+  in.velocity_mps = Vec2{0.0, 0.0};
+  in.goal_m = {0.0, 40.0};
+  std::vector<double> ms;
+  std::map<std::string, int> statuses;
+  int unsafe_steps = 0, goals = 0;
+  for (int i = 0; i < replans; ++i) {
+    in.now_s = rp.replan_period_s * i;
+    in.obstacles = moving_traffic(5, in.now_s);
+    const Plan plan = planner.replan(in);
+    ms.push_back(1e3 * plan.solve_time_s);
+    ++statuses[to_string(plan.status)];
+    const Vec2 next = advance(plan, rp.replan_period_s);
+    // Judge the executed step against the obstacles as they really move (t from now).
+    const auto step = timed_points({in.position_m, next}, rp.replan_period_s);
+    unsafe_steps += executed.check(step, in.obstacles).ok ? 0 : 1;
+    in.velocity_mps = (1.0 / rp.replan_period_s) * (next - in.position_m);
+    in.position_m = next;
+    if (norm(in.goal_m - in.position_m) < 0.5) {
+      in.goal_m = in.goal_m.y > 20.0 ? Vec2{0.0, 0.0} : Vec2{0.0, 40.0};
+      ++goals;
+    }
+  }
+  json st = statuses;
+  std::fprintf(stderr, "receding: %d replans, N = %d, 5 moving vessels: p50 %.1f ms, p99 %.1f ms, "
+               "max %.1f ms, unsafe executed steps %d, legs completed %d\n",
+               replans, rp.horizon_steps, quantile(ms, 0.5), quantile(ms, 0.99),
+               quantile(ms, 1.0), unsafe_steps, goals);
+  std::fprintf(stderr, "  statuses: %s\n", st.dump().c_str());
+  return {{"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)},
+          {"max_ms", quantile(ms, 1.0)}, {"replans", replans},
+          {"horizon_steps", rp.horizon_steps}, {"solver_time_limit_s", rp.solver_time_limit_s},
+          {"statuses", st}, {"unsafe_executed_steps", unsafe_steps}, {"legs_completed", goals}};
+}
+
+PlanningProblem scaling_problem(int steps, int obstacles) {
+  PlanningProblem p;
+  p.start_m = {0.0, 0.0};
+  p.goal_m = {0.0, 60.0};
+  p.nominal_speed_mps = 0.5;
+  p.max_speed_mps = 0.7;
+  p.max_accel_mps2 = 0.2;
+  p.start_velocity_mps = Vec2{0.0, 0.0};
+  p.safety_margin_m = 1.0;
+  p.steps = steps;
+  p.dt_s = 180.0 / steps;
+  for (int i = 0; i < obstacles; ++i) {
+    const double y = 60.0 * (i + 1) / (obstacles + 1);
+    const double x = (i % 2 == 0 ? 0.4 : -0.4) + 0.1 * i;
+    p.obstacles.push_back(Obstacle::rectangle(i + 1, {x, y}, 0.3 * i, 1.5, 0.5));
+  }
+  return p;
+}
+
+json bench_scaling(int threads) {
+  json rows = json::array();
+  std::fprintf(stderr, "scaling (ours, 5 s limit): steps x obstacles -> seconds status\n");
+  for (int steps : {20, 40, 60, 80, 100, 120}) {
+    for (int obstacles : {1, 2, 5, 10}) {
+      const Series s = run_global(scaling_problem(steps, obstacles),
+                                  params_with(Formulation::ours, threads, 5.0, false), 1);
+      std::fprintf(stderr, "  %3d x %2d: %7.3f s %s\n", steps, obstacles, s.seconds[0],
+                   to_string(s.last.status));
+      rows.push_back({{"steps", steps}, {"obstacles", obstacles}, {"seconds", s.seconds[0]},
+                      {"status", to_string(s.last.status)}, {"binaries", s.last.binaries}});
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+int run_bench(const Args& args) {
+  const int runs = std::max(1, args.integer("--runs", 5));
+  const int threads = std::max(1, args.integer("--threads", 1));
+  const int replans = std::max(1, args.integer("--replans", 240));
+  json out{{"machine", machine_info()}, {"threads", threads}};
+  std::fprintf(stderr, "machine: %s, %d cores; CBC threads %d\n",
+               out["machine"]["cpu"].get<std::string>().c_str(),
+               out["machine"]["cores"].get<int>(), threads);
+  out["global"] = bench_global(runs, threads);
+  out["receding"] = bench_receding(replans, threads);
+  if (args.has("--scaling")) out["scaling"] = bench_scaling(threads);
+  if (args.has("--json")) std::cout << out.dump() << std::endl;
+  const std::string ours = out["global"]["ours_status"];
+  const bool ok = (ours == "optimal" || ours == "feasible_time_limit") &&
+                  out["receding"]["unsafe_executed_steps"] == 0;
+  return ok ? kExitOk : kExitFailed;
+}
+
+}  // namespace helmsman::plantool

@@ -1,0 +1,105 @@
+#include "support.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+namespace helmsman::plantool {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+nlohmann::json machine_info() {
+  std::string model = "unknown";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return {{"cpu", model}, {"cores", std::thread::hardware_concurrency()}};
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+nlohmann::json plan_json(const planner::Plan& plan, bool with_points) {
+  nlohmann::json j{{"status", planner::to_string(plan.status)},
+                   {"reason", plan.reason},
+                   {"formulation", plan.formulation},
+                   {"objective", plan.objective},
+                   {"best_bound", plan.best_bound},
+                   {"gap", plan.gap},
+                   {"solve_time_s", plan.solve_time_s},
+                   {"variables", plan.variables},
+                   {"binaries", plan.binaries},
+                   {"constraints", plan.constraints},
+                   {"warm_start_used", plan.warm_start_used},
+                   {"verified", plan.verified},
+                   {"min_clearance_m", plan.min_clearance_m}};
+  if (with_points) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : plan.points) {
+      pts.push_back({p.t_s, p.position_m.x, p.position_m.y, p.velocity_mps.x, p.velocity_mps.y});
+    }
+    j["points_t_x_y_vx_vy"] = pts;
+  }
+  return j;
+}
+
+void write_csv(const std::string& path, const std::vector<planner::PlanPoint>& points) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "t_s,x_m,y_m,vx_mps,vy_mps\n";
+  for (const auto& p : points) {
+    out << p.t_s << ',' << p.position_m.x << ',' << p.position_m.y << ',' << p.velocity_mps.x
+        << ',' << p.velocity_mps.y << '\n';
+  }
+}
+
+std::vector<planner::Obstacle> traffic_at(const scenario::Scenario& s, double t_s) {
+  std::vector<planner::Obstacle> out;
+  int id = 1000;
+  for (const auto& v : s.traffic) {
+    const scenario::TrafficState st = scenario::traffic_state_at(v, t_s);
+    const auto& dims = s.classes.at(v.vessel_class);
+    out.push_back(planner::Obstacle::rectangle(id++, {st.pose.x_m, st.pose.y_m}, st.pose.psi_rad,
+                                               dims.length_m, dims.beam_m,
+                                               {st.velocity_north_mps, st.velocity_east_mps}));
+    out.back().margin_growth_mps = 0.02;  // prediction uncertainty [m/s]
+  }
+  return out;
+}
+
+planner::PlanningProblem problem_from(const scenario::Scenario& s, int steps, double horizon_s) {
+  planner::PlanningProblem p;
+  p.start_m = {s.start.x_m, s.start.y_m};
+  p.goal_m = {s.goal.x_m, s.goal.y_m};
+  for (const auto& w : s.waypoints) p.waypoints_m.push_back({w.x_m, w.y_m});
+  p.nominal_speed_mps = s.nominal_speed_mps;
+  p.safety_margin_m = s.safety_margin_m;
+  p.steps = steps;
+  p.dt_s = horizon_s / steps;
+  p.start_velocity_mps = planner::Vec2{0.0, 0.0};
+  int id = 1;
+  for (const auto& o : s.obstacles) {
+    planner::Obstacle obstacle;
+    obstacle.id = id++;
+    for (const auto& v : o.vertices) obstacle.shape.vertices.push_back({v.x_m, v.y_m});
+    p.obstacles.push_back(obstacle);
+  }
+  for (auto& o : traffic_at(s, 0.0)) p.obstacles.push_back(o);
+  return p;
+}
+
+}  // namespace helmsman::plantool

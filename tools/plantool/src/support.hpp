@@ -1,0 +1,25 @@
+#pragma once
+// Shared pieces of the plantool commands: the wall clock, machine facts, statistics, JSON.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "helmsman/planner/problem.hpp"
+#include "helmsman/scenario/scenario.hpp"
+
+namespace helmsman::plantool {
+
+double now_s();  // steady clock [s]
+nlohmann::json machine_info();
+// q in [0, 1], nearest-rank on a copy.
+double quantile(std::vector<double> values, double q);
+nlohmann::json plan_json(const planner::Plan& plan, bool with_points);
+void write_csv(const std::string& path, const std::vector<planner::PlanPoint>& points);
+
+// Scenario -> planning problem at t = 0: static obstacles as polygons, traffic as boxes of
+// their class moving at their current velocity.
+planner::PlanningProblem problem_from(const scenario::Scenario& s, int steps, double horizon_s);
+std::vector<planner::Obstacle> traffic_at(const scenario::Scenario& s, double t_s);
+
+}  // namespace helmsman::plantool
