@@ -1,0 +1,225 @@
+#include "conversions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace helmsman::simulator {
+namespace {
+
+msg::MessageHeader header(std::int64_t stamp_ns, const char* frame, std::uint64_t seq) {
+  msg::MessageHeader h;
+  h.stamp_ns(stamp_ns);
+  h.frame_id(frame);
+  h.seq(seq);
+  return h;
+}
+
+msg::ObstacleClass obstacle_class(scenario::VesselClass c) {
+  return c == scenario::VesselClass::kTugboat ? msg::OBSTACLE_TUGBOAT
+                                              : msg::OBSTACLE_OFFSHORE_VESSEL;
+}
+
+msg::Obstacle truth_obstacle(const std::string& id, msg::ObstacleClass c,
+                             const scenario::Pose2& pose, double length_m, double width_m) {
+  msg::Obstacle o;
+  o.id(id);
+  o.obstacle_class(c);
+  o.pose().x(pose.x_m);
+  o.pose().y(pose.y_m);
+  o.pose().psi(pose.psi_rad);
+  o.length(length_m);
+  o.width(width_m);
+  o.covariance().fill(0.0);  // exact
+  o.confidence(1.0);
+  o.source(msg::SOURCE_GROUND_TRUTH);
+  return o;
+}
+
+msg::Obstacle static_obstacle(const scenario::StaticObstacle& s) {
+  const bool box = s.shape == scenario::StaticObstacle::Shape::kBox;
+  const auto c = s.vessel_class ? obstacle_class(*s.vessel_class) : msg::OBSTACLE_STATIC;
+  scenario::Pose2 pose{s.box.centre.x_m, s.box.centre.y_m, s.box.psi_rad};
+  if (!box) {  // polygon: centre at the vertex mean, size left 0, the outline is what counts
+    pose = {};
+    for (const auto& v : s.vertices) {
+      pose.x_m += v.x_m / static_cast<double>(s.vertices.size());
+      pose.y_m += v.y_m / static_cast<double>(s.vertices.size());
+    }
+  }
+  msg::Obstacle o = truth_obstacle(s.id, c, pose, box ? s.box.length_m : 0.0,
+                                   box ? s.box.width_m : 0.0);
+  for (const auto& v : s.vertices) {
+    msg::Point2D p;
+    p.x(v.x_m);
+    p.y(v.y_m);
+    o.polygon().push_back(p);
+  }
+  return o;
+}
+
+}  // namespace
+
+std::optional<AzimuthLayout> azimuth_layout(const vessel::VesselParams& p) {
+  if (p.azimuths.size() != 2) return std::nullopt;
+  AzimuthLayout l;
+  if (p.azimuths[0].id == "starboard" && p.azimuths[1].id == "port") return l;
+  if (p.azimuths[0].id == "port" && p.azimuths[1].id == "starboard") {
+    l.starboard = 1;
+    l.port = 0;
+    return l;
+  }
+  return std::nullopt;
+}
+
+bool is_finite(const msg::ThrusterCommand& c) {
+  return std::isfinite(c.starboard().propeller_speed()) && std::isfinite(c.starboard().angle()) &&
+         std::isfinite(c.port().propeller_speed()) && std::isfinite(c.port().angle()) &&
+         std::isfinite(c.bow_pwm());
+}
+
+vessel::ThrusterCommand to_vessel_command(const msg::ThrusterCommand& c, const AzimuthLayout& l) {
+  vessel::ThrusterCommand v;
+  v.azimuths.resize(l.count);
+  v.azimuths[l.starboard] = {c.starboard().propeller_speed(), c.starboard().angle()};
+  v.azimuths[l.port] = {c.port().propeller_speed(), c.port().angle()};
+  v.bow_pwm = c.bow_pwm();
+  return v;
+}
+
+vessel::ThrusterCommand zero_thrust(const vessel::ThrusterCommand& current) {
+  vessel::ThrusterCommand z = current;
+  for (auto& a : z.azimuths) a.speed_rps = 0.0;
+  z.bow_pwm = 0.0;
+  return z;
+}
+
+msg::VesselState measured_state(const vessel::MeasuredState& m, const vessel::SensorParams& p,
+                                std::int64_t epoch_ns, std::uint64_t seq) {
+  msg::VesselState s;
+  s.vessel_id(kOwnShipId);
+  const std::int64_t stamp = std::max(m.position_stamp_ns, m.heading_stamp_ns);
+  s.header(header(epoch_ns + stamp, "ned", seq));
+  s.pose().x(m.x_m);
+  s.pose().y(m.y_m);
+  s.pose().psi(m.psi_rad);
+  // GNSS gives velocity over ground in NED; the body components need the heading.
+  const double c = std::cos(m.psi_rad), sn = std::sin(m.psi_rad);
+  s.u(c * m.velocity_north_mps + sn * m.velocity_east_mps);
+  s.v(-sn * m.velocity_north_mps + c * m.velocity_east_mps);
+  s.r(m.r_radps);
+  std::uint32_t mask = 0;
+  if (m.position_valid) mask |= msg::STATE_POSITION_VALID;
+  if (m.heading_valid) mask |= msg::STATE_HEADING_VALID | msg::STATE_YAW_RATE_VALID;
+  if (m.position_valid && m.heading_valid) mask |= msg::STATE_VELOCITY_VALID;
+  s.valid_mask(mask);
+  s.position_std(p.gnss.position_noise_m);
+  s.heading_std(p.heading.heading_noise_rad);
+  s.quality(0.5 * (m.position_valid ? 1.0 : 0.0) + 0.5 * (m.heading_valid ? 1.0 : 0.0));
+  return s;
+}
+
+msg::VesselState own_truth(const vessel::VesselState& t, std::int64_t stamp_ns,
+                           std::uint64_t seq) {
+  msg::VesselState s;
+  s.vessel_id(kOwnShipId);
+  s.header(header(stamp_ns, "ned", seq));
+  s.pose().x(t.x_m);
+  s.pose().y(t.y_m);
+  s.pose().psi(t.psi_rad);
+  s.u(t.u_mps);
+  s.v(t.v_mps);
+  s.r(t.r_radps);
+  s.valid_mask(msg::STATE_POSITION_VALID | msg::STATE_HEADING_VALID | msg::STATE_VELOCITY_VALID |
+               msg::STATE_YAW_RATE_VALID);
+  s.quality(1.0);
+  return s;
+}
+
+msg::VesselState traffic_truth(const scenario::TrafficVessel& v, const scenario::TrafficState& t,
+                               std::int64_t stamp_ns, std::uint64_t seq) {
+  msg::VesselState s;
+  s.vessel_id(v.id);
+  s.header(header(stamp_ns, "ned", seq));
+  s.pose().x(t.pose.x_m);
+  s.pose().y(t.pose.y_m);
+  s.pose().psi(t.pose.psi_rad);
+  const double c = std::cos(t.pose.psi_rad), sn = std::sin(t.pose.psi_rad);
+  s.u(c * t.velocity_north_mps + sn * t.velocity_east_mps);
+  s.v(-sn * t.velocity_north_mps + c * t.velocity_east_mps);
+  s.r(0.0);  // playback turns instantly at way-points: no yaw rate between them
+  s.valid_mask(msg::STATE_POSITION_VALID | msg::STATE_HEADING_VALID | msg::STATE_VELOCITY_VALID |
+               msg::STATE_YAW_RATE_VALID);
+  s.quality(1.0);
+  return s;
+}
+
+msg::ObstacleList truth_obstacles(const scenario::Scenario& s, double scenario_time_s,
+                                  std::int64_t stamp_ns, std::uint64_t seq) {
+  msg::ObstacleList list;
+  list.source_id("truth");
+  list.header(header(stamp_ns, "ned", seq));
+  for (const auto& o : s.obstacles) list.obstacles().push_back(static_obstacle(o));
+  for (const auto& v : s.traffic) {
+    const auto t = scenario::traffic_state_at(v, scenario_time_s);
+    const auto dims = s.classes.find(v.vessel_class);
+    const double length = dims == s.classes.end() ? 0.0 : dims->second.length_m;
+    const double beam = dims == s.classes.end() ? 0.0 : dims->second.beam_m;
+    msg::Obstacle o = truth_obstacle(v.id, obstacle_class(v.vessel_class), t.pose, length, beam);
+    o.velocity().vx(t.velocity_north_mps);
+    o.velocity().vy(t.velocity_east_mps);
+    list.obstacles().push_back(o);
+  }
+  return list;
+}
+
+msg::Mission mission(const scenario::Scenario& s, double goal_tolerance_m, std::int64_t stamp_ns) {
+  msg::Mission m;
+  m.vessel_id(kOwnShipId);
+  m.header(header(stamp_ns, "ned", 0));
+  m.mission_id(s.name);
+  m.start().x(s.start.x_m);
+  m.start().y(s.start.y_m);
+  m.start().psi(s.start.psi_rad);
+  m.goal().x(s.goal.x_m);
+  m.goal().y(s.goal.y_m);
+  for (const auto& p : s.waypoints) {
+    msg::Waypoint w;
+    w.position().x(p.x_m);
+    w.position().y(p.y_m);
+    w.speed(s.nominal_speed_mps);
+    m.waypoints().push_back(w);
+  }
+  m.nominal_speed(s.nominal_speed_mps);
+  m.safety_margin(s.safety_margin_m);
+  m.goal_tolerance(goal_tolerance_m);
+  return m;
+}
+
+void camera_frame(const camera::Frame& f, const std::string& camera_id, std::int64_t stamp_ns,
+                  std::uint64_t seq, msg::CameraFrame& out) {
+  out.camera_id(camera_id);
+  out.header(header(stamp_ns, "camera", seq));
+  auto& k = out.intrinsics();
+  k.width(static_cast<std::uint32_t>(f.intrinsics.width_px));
+  k.height(static_cast<std::uint32_t>(f.intrinsics.height_px));
+  k.fx(f.intrinsics.fx_px);
+  k.fy(f.intrinsics.fy_px);
+  k.cx(f.intrinsics.cx_px);
+  k.cy(f.intrinsics.cy_px);
+  const auto& p = f.camera_pose.position_ned_m;
+  out.position({p.x(), p.y(), p.z()});
+  out.orientation(f.camera_pose.orientation_wxyz());
+  out.color_rgb8().assign(f.rgb.begin(), f.rgb.end());
+  // The renderer's depth unit is depth_scale_m (1 mm by default), the message's is 1 mm.
+  if (f.depth_scale_m == 0.001) {
+    out.depth_mm().assign(f.depth_mm.begin(), f.depth_mm.end());
+  } else {
+    out.depth_mm().resize(f.depth_mm.size());
+    for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {
+      const double mm = std::round(f.depth_mm[i] * f.depth_scale_m * 1000.0);
+      out.depth_mm()[i] = static_cast<std::uint16_t>(std::min(mm, 65535.0));
+    }
+  }
+}
+
+}  // namespace helmsman::simulator
