@@ -16,5 +16,6 @@ target_include_directories(contract_endpoints_test PRIVATE ${CMAKE_CURRENT_SOURC
 target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_DDSCHECK="$<TARGET_FILE:helmsman-ddscheck>"
   HELMSMAN_MONITOR="$<TARGET_FILE:helmsman-monitor>"
+  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor)
+add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator)

@@ -52,7 +52,8 @@ TEST(EndpointsNegative, DurabilityMismatchIsFound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
-                         ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR}),
+                         ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR},
+                                           ServiceBinary{"simulator", HELMSMAN_SIMULATOR}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

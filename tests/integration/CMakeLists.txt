@@ -9,3 +9,10 @@ add_test(NAME multihost_discovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost.
   $<TARGET_FILE:helmsman-monitor>)
 set_tests_properties(multihost_discovery PROPERTIES LABELS integration TIMEOUT 60
   SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+helmsman_test(simulator_integration_test SOURCES simulator_test.cpp LIBS helmsman::bus
+  LABEL integration TIMEOUT 60)
+target_include_directories(simulator_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
+target_compile_definitions(simulator_integration_test PRIVATE
+  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>")
+add_dependencies(simulator_integration_test helmsman-simulator)
