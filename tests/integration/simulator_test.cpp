@@ -5,6 +5,7 @@
 // delivers D435i-sized RGB-D frames, and a bad config key exits with 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -55,18 +56,24 @@ bool eventually(const std::function<bool()>& done, std::chrono::milliseconds tim
   return done();
 }
 
-// Latest samples of one topic, thread-safe, as seen by one contract service.
+// Samples of one topic and their transport latency (reception - source timestamp),
+// thread-safe, as seen by one contract service.
 template <class T>
 class Recorder {
  public:
   Recorder(bus::Participant& p, const std::string& topic)
-      : reader_(p.reader<T>(topic, [this](const T& s, const bus::SampleMeta&) {
+      : reader_(p.reader<T>(topic, [this](const T& s, const bus::SampleMeta& meta) {
           std::lock_guard lock(m_);
           samples_.push_back(s);
+          latencies_ns_.push_back(meta.reception_timestamp_ns - meta.source_timestamp_ns);
         })) {}
   std::vector<T> samples() const {
     std::lock_guard lock(m_);
     return samples_;
+  }
+  std::vector<std::int64_t> latencies_ns() const {
+    std::lock_guard lock(m_);
+    return latencies_ns_;
   }
   std::size_t size() const {
     std::lock_guard lock(m_);
@@ -75,13 +82,24 @@ class Recorder {
   void clear() {
     std::lock_guard lock(m_);
     samples_.clear();
+    latencies_ns_.clear();
   }
 
  private:
   mutable std::mutex m_;
   std::vector<T> samples_;
+  std::vector<std::int64_t> latencies_ns_;
   bus::Reader<T> reader_;
 };
+
+// Quantile q of the values (sorted copy), in microseconds. For information only: latency
+// figures belong to benchmarks, not to pass/fail tests.
+double quantile_us(std::vector<std::int64_t> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  return static_cast<double>(v[i]) * 1e-3;
+}
 
 // The simulator under test plus the services around it.
 class SimulatorUnderTest {
@@ -190,7 +208,10 @@ TEST(Simulator, VesselStateAtSensorRatesWithFiniteValuesAndTheMission) {
   const auto states = sim.states().samples();
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const double rate_hz = static_cast<double>(states.size()) / seconds;
-  std::cout << "vessel_state rate " << rate_hz << " Hz over " << seconds << " s\n";
+  const auto latency = sim.states().latencies_ns();
+  std::cout << "vessel_state rate " << rate_hz << " Hz over " << seconds
+            << " s; loopback latency p50 " << quantile_us(latency, 0.5) << " us, p99 "
+            << quantile_us(latency, 0.99) << " us\n";
   // Heading at 16 Hz and GNSS at 5 Hz (some instants coincide): between 16 and 21 Hz.
   EXPECT_GE(rate_hz, 13.0);
   EXPECT_LE(rate_hz, 24.0);
@@ -259,15 +280,16 @@ TEST(Simulator, NonFiniteCommandsAreRejectedAndOutOfRangeClamped) {
 
 TEST(Simulator, CameraFramesAreD435iSizedWithValidDepth) {
   SimulatorUnderTest sim("camera: {rate_hz: 10}\n");
-  bus::Participant perception(on_domain(sim.domain()), contract::embedded(), "perception",
-                              nullptr);
+  bus::Participant perception(on_domain(sim.domain()), contract::embedded(), "perception", nullptr);
   Recorder<msg::CameraFrame> frames(perception, "helmsman/camera_frame");
   ASSERT_TRUE(sim.wait_until_running()) << sim.log();
   ASSERT_TRUE(eventually([&] { return frames.size() > 0; }, 5s)) << sim.log();
   frames.clear();
   std::this_thread::sleep_for(2s);
   const auto got = frames.samples();
-  std::cout << "camera frames in 2 s: " << got.size() << "\n";
+  const auto latency = frames.latencies_ns();
+  std::cout << "camera frames in 2 s: " << got.size() << "; latency p50 "
+            << quantile_us(latency, 0.5) << " us, max " << quantile_us(latency, 1.0) << " us\n";
   ASSERT_GE(got.size(), 6u) << "camera well below its 10 Hz";
   const auto& f = got.back();
   ASSERT_EQ(f.intrinsics().width(), 848u);
@@ -292,10 +314,10 @@ TEST(Simulator, CameraFramesAreD435iSizedWithValidDepth) {
 
 TEST(Simulator, BadConfigurationExitsTwoNamingTheKey) {
   const std::string err = temp_path("config_stderr.txt");
-  ChildProcess typo({HELMSMAN_SIMULATOR, "--config",
-                     write_file("typo.yaml", "step_rate_hz: 100\nstep_rat_hz: 50\n"), "--run-for",
-                     "5"},
-                    err);
+  ChildProcess typo(
+      {HELMSMAN_SIMULATOR, "--config",
+       write_file("typo.yaml", "step_rate_hz: 100\nstep_rat_hz: 50\n"), "--run-for", "5"},
+      err);
   EXPECT_EQ(typo.wait_for_exit(10s), 2);
   EXPECT_NE(read_file(err).find("step_rat_hz"), std::string::npos) << read_file(err);
   ChildProcess range({HELMSMAN_SIMULATOR, "--config",
@@ -303,10 +325,10 @@ TEST(Simulator, BadConfigurationExitsTwoNamingTheKey) {
                      err);
   EXPECT_EQ(range.wait_for_exit(10s), 2);
   EXPECT_NE(read_file(err).find("camera.rate_hz"), std::string::npos) << read_file(err);
-  ChildProcess missing({HELMSMAN_SIMULATOR, "--config",
-                        write_file("missing.yaml", "scenario: no/such/scenario.yaml\n"),
-                        "--run-for", "5"},
-                       err);
+  ChildProcess missing(
+      {HELMSMAN_SIMULATOR, "--config",
+       write_file("missing.yaml", "scenario: no/such/scenario.yaml\n"), "--run-for", "5"},
+      err);
   EXPECT_EQ(missing.wait_for_exit(10s), 2);
   EXPECT_NE(read_file(err).find("scenario"), std::string::npos) << read_file(err);
 }

@@ -40,9 +40,9 @@ class CameraWorker {
   std::string camera_id_;
   bus::Writer<msg::CameraFrame> writer_;
   node::Diagnostics& diagnostics_;
-  camera::Frame frame_;        // reused buffers (render thread only)
-  msg::CameraFrame message_;   // reused buffers (render thread only)
-  std::uint64_t seq_ = 0;      // render thread only
+  camera::Frame frame_;       // reused buffers (render thread only)
+  msg::CameraFrame message_;  // reused buffers (render thread only)
+  std::uint64_t seq_ = 0;     // render thread only
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -46,8 +46,8 @@ msg::Obstacle static_obstacle(const scenario::StaticObstacle& s) {
       pose.y_m += v.y_m / static_cast<double>(s.vertices.size());
     }
   }
-  msg::Obstacle o = truth_obstacle(s.id, c, pose, box ? s.box.length_m : 0.0,
-                                   box ? s.box.width_m : 0.0);
+  msg::Obstacle o =
+      truth_obstacle(s.id, c, pose, box ? s.box.length_m : 0.0, box ? s.box.width_m : 0.0);
   for (const auto& v : s.vertices) {
     msg::Point2D p;
     p.x(v.x_m);
@@ -118,8 +118,7 @@ msg::VesselState measured_state(const vessel::MeasuredState& m, const vessel::Se
   return s;
 }
 
-msg::VesselState own_truth(const vessel::VesselState& t, std::int64_t stamp_ns,
-                           std::uint64_t seq) {
+msg::VesselState own_truth(const vessel::VesselState& t, std::int64_t stamp_ns, std::uint64_t seq) {
   msg::VesselState s;
   s.vessel_id(kOwnShipId);
   s.header(header(stamp_ns, "ned", seq));

@@ -41,8 +41,7 @@ vessel::ThrusterCommand zero_thrust(const vessel::ThrusterCommand& current);
 msg::VesselState measured_state(const vessel::MeasuredState& m, const vessel::SensorParams& p,
                                 std::int64_t epoch_ns, std::uint64_t seq);
 
-msg::VesselState own_truth(const vessel::VesselState& s, std::int64_t stamp_ns,
-                           std::uint64_t seq);
+msg::VesselState own_truth(const vessel::VesselState& s, std::int64_t stamp_ns, std::uint64_t seq);
 msg::VesselState traffic_truth(const scenario::TrafficVessel& v, const scenario::TrafficState& s,
                                std::int64_t stamp_ns, std::uint64_t seq);
 

@@ -10,17 +10,17 @@ namespace helmsman::simulator {
 
 struct CameraSettings {
   bool enabled = true;
-  double rate_hz = 10.0;          // frames per second, (0, 30]
+  double rate_hz = 10.0;  // frames per second, (0, 30]
   std::string camera_id = "d435i";
-  double max_range_m = 10.0;      // depth beyond this is reported missing, m
+  double max_range_m = 10.0;  // depth beyond this is reported missing, m
 };
 
 struct SimulatorSettings {
-  std::string scenario_path;      // resolved, existing scenario file
-  double step_rate_hz = 100.0;    // node step (lock-step to the wall clock), Hz
-  double truth_rate_hz = 20.0;    // ground-truth topics, Hz
+  std::string scenario_path;        // resolved, existing scenario file
+  double step_rate_hz = 100.0;      // node step (lock-step to the wall clock), Hz
+  double truth_rate_hz = 20.0;      // ground-truth topics, Hz
   double command_timeout_s = 0.25;  // actuator watchdog: no command this long -> zero thrust, s
-  double goal_tolerance_m = 0.5;  // radius published in the mission, m
+  double goal_tolerance_m = 0.5;    // radius published in the mission, m
   CameraSettings camera;
 };
 

@@ -74,9 +74,8 @@ void SimulatorService::activate(node::Context& ctx) {
         ctx.bus.writer<msg::CameraFrame>("helmsman/camera_frame"), ctx.diagnostics);
   }
   command_reader_.emplace(ctx.bus.reader<msg::ThrusterCommand>(
-      kCommandTopic, [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) {
-        on_command(c);
-      }));
+      kCommandTopic,
+      [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) { on_command(c); }));
   spdlog::info("scenario '{}' ({}), vessel {}, {} obstacles, {} traffic; camera {}", scenario_.name,
                settings_.scenario_path, vessel_params_.name, scenario_.obstacles.size(),
                scenario_.traffic.size(),
@@ -142,7 +141,8 @@ void SimulatorService::apply_watchdog(std::int64_t now_ns, bool received) {
       spdlog::info("thruster commands resumed");
       diagnostics_->report("thruster_command_resumed", node::Level::kOk, "commands back");
       break;
-    case CommandWatchdog::Transition::kNone: break;
+    case CommandWatchdog::Transition::kNone:
+      break;
   }
   if (received && watchdog_->state() == CommandWatchdog::State::kFresh) {
     vessel_->command(last_command_);
