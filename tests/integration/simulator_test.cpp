@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -309,6 +310,13 @@ TEST(Simulator, CameraFramesAreD435iSizedWithValidDepth) {
   const auto& q = f.orientation();
   EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-9);
   EXPECT_LT(f.position()[2], 0.0) << "camera below the waterline";
+  // orientation maps optical vectors to NED: the optical axis (0, 0, 1) must point along the
+  // paper scenario's start heading, tilted down by the mount's 0.1 rad pitch.
+  const auto [w, x, y, z] = std::array<double, 4>{q[0], q[1], q[2], q[3]};
+  const double north = 2 * (x * z + w * y), east = 2 * (y * z - w * x),
+               down = 1 - 2 * (x * x + y * y);
+  EXPECT_NEAR(std::atan2(east, north), 1.4834, 0.02) << "optical axis not along the heading";
+  EXPECT_NEAR(down, std::sin(0.1), 0.02) << "optical axis not pitched down by the mount";
   EXPECT_EQ(sim.stop(), 0) << sim.log();
 }
 
