@@ -46,7 +46,7 @@ vessel::VesselParams tito_neri() {
   return vessel::load_vessel_params(HELMSMAN_SOURCE_DIR "/config/vessels/tito_neri.yaml");
 }
 
-TEST(Conversions, CommandMapsByAzimuthIdAndNanIsNotFinite) {
+TEST(SimulatorConversions, CommandMapsByAzimuthIdAndNanIsNotFinite) {
   const auto layout = azimuth_layout(tito_neri());
   ASSERT_TRUE(layout);
   msg::ThrusterCommand c;
@@ -71,7 +71,7 @@ TEST(Conversions, CommandMapsByAzimuthIdAndNanIsNotFinite) {
   EXPECT_FALSE(is_finite(c));
 }
 
-TEST(Conversions, OtherLayoutIsRefused) {
+TEST(SimulatorConversions, OtherLayoutIsRefused) {
   auto p = tito_neri();
   p.azimuths[0].id = "centre";
   EXPECT_FALSE(azimuth_layout(p));
@@ -79,7 +79,7 @@ TEST(Conversions, OtherLayoutIsRefused) {
   EXPECT_FALSE(azimuth_layout(p));
 }
 
-TEST(Conversions, MeasuredStateRotatesVelocityAndSetsValidity) {
+TEST(SimulatorConversions, MeasuredStateRotatesVelocityAndSetsValidity) {
   vessel::MeasuredState m;
   m.position_valid = true;
   m.heading_valid = true;
@@ -105,7 +105,7 @@ scenario::Scenario scenario_file(const char* name) {
   return scenario::load(std::string(HELMSMAN_SOURCE_DIR "/config/scenarios/") + name);
 }
 
-TEST(Conversions, TruthObstaclesAndMissionFromScenario) {
+TEST(SimulatorConversions, TruthObstaclesAndMissionFromScenario) {
   const auto s = scenario_file("head_on.yaml");
   ASSERT_FALSE(s.traffic.empty());
   const auto list = truth_obstacles(s, 2.0, 5, 1);
@@ -124,7 +124,7 @@ TEST(Conversions, TruthObstaclesAndMissionFromScenario) {
   EXPECT_EQ(m.vessel_id(), "own");
 }
 
-TEST(SceneBuilder, EveryObstacleAndTrafficVesselIsABody) {
+TEST(SimulatorScene, EveryObstacleAndTrafficVesselIsABody) {
   const auto s = scenario_file("harbour.yaml");
   const auto scene = build_scene(s, s.start, 1.0);
   ASSERT_EQ(scene.bodies.size(), s.obstacles.size() + s.traffic.size());
@@ -138,7 +138,7 @@ TEST(SceneBuilder, EveryObstacleAndTrafficVesselIsABody) {
   EXPECT_DOUBLE_EQ(scene.own_ship.x_m, s.start.x_m);
 }
 
-TEST(SceneBuilder, PolygonBecomesItsCoveringBox) {
+TEST(SimulatorScene, PolygonBecomesItsCoveringBox) {
   scenario::Scenario s;
   scenario::StaticObstacle o;
   o.shape = scenario::StaticObstacle::Shape::kPolygon;
@@ -153,7 +153,7 @@ TEST(SceneBuilder, PolygonBecomesItsCoveringBox) {
   EXPECT_EQ(b.body_class, camera::BodyClass::kStaticBox);
 }
 
-TEST(Settings, DefaultsResolveThePaperScenarioAndRangesAreChecked) {
+TEST(SimulatorSettings, DefaultsResolveThePaperScenarioAndRangesAreChecked) {
   auto cfg = config::Reader::from_string("{}", "<defaults>");
   const auto s = read_settings(cfg, HELMSMAN_SOURCE_DIR, 0.25);
   EXPECT_NE(s.scenario_path.find("paper.yaml"), std::string::npos);
