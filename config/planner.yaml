@@ -11,11 +11,13 @@ milp:
   paper_big_m_m: 100.0        # the paper formulation's single big-M [m]
   clearance_buffer_m: 0.001   # extra clearance inside the MILP against round-off [m]
   use_geometric_seed: true    # initial incumbent from a visibility-graph path
+  cut_generators: true        # CBC default cut generators
+  min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
 receding:
   horizon_steps: 30           # N [-]
   dt_s: 0.5                   # plan step [s]
   replan_period_s: 0.5        # replanning interval [s]
-  solver_time_limit_s: 0.08   # CBC limit per replan [s]
+  solver_time_limit_s: 0.07   # limit per replan, model building included [s]
 limits:
   max_speed_mps: 0.5          # own ship speed limit [m/s]
   max_accel_mps2: 0.1         # acceleration limit [m/s^2]; 0 switches it off

@@ -18,6 +18,8 @@ namespace helmsman::planner::detail {
 
 namespace {
 
+constexpr double kShortLimitS = 0.5;
+
 double coin_bound(double v) {
   if (v == kInf) return COIN_DBL_MAX;
   if (v == -kInf) return -COIN_DBL_MAX;
@@ -53,6 +55,13 @@ std::vector<std::string> arguments(const SolverSettings& s, std::optional<double
                                 "elapsed", "-threads", std::to_string(threads), "-sec",
                                 std::to_string(s.time_limit_s), "-ratioGap",
                                 std::to_string(s.relative_gap)};
+  if (!s.cuts) args.insert(args.end(), {"-cuts", "off"});
+  if (s.time_limit_s < kShortLimitS) {
+    // CBC checks its limit only between nodes; its root work (preprocessing, cut rounds,
+    // heuristics, strong branching) would overrun a limit of tens of milliseconds.
+    args.insert(args.end(), {"-preprocess", "off", "-cuts", "off", "-heuristicsOnOff", "off",
+                             "-strong", "0", "-trust", "0"});
+  }
   if (cutoff) {
     char text[64];
     std::snprintf(text, sizeof text, "%.17g", *cutoff);

@@ -49,6 +49,7 @@ struct SolverSettings {
   double time_limit_s = 10.0;
   int threads = 1;
   double relative_gap = 1e-6;
+  bool cuts = true;
 };
 
 enum class SolveResult { optimal, feasible, infeasible, no_solution_in_time, error };

@@ -50,13 +50,20 @@ std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p
   std::optional<Seeded> best;
   for (const auto& seed : seeds) {
     auto s = solve_seed(base, seed);
+    // Re-pick the faces the LP optimum clears best and solve again: a cheap local descent
+    // that moves each face switch to where it costs least.
+    for (int i = 0; s && i < 8; ++i) {
+      auto next = solve_seed(base, s->positions);
+      if (!next || next->objective >= s->objective - 1e-9) break;
+      s = std::move(next);
+    }
     if (s && (!best || s->objective < best->objective)) best = std::move(s);
   }
   return best;
 }
 
 detail::SolverSettings settings_of(const PlannerParams& params) {
-  return {params.time_limit_s, params.threads, params.relative_gap};
+  return {params.time_limit_s, params.threads, params.relative_gap, params.cut_generators};
 }
 
 void count_model(const Formulated& f, Plan& plan) {
@@ -109,7 +116,8 @@ namespace {
 
 class PlanRun {
  public:
-  PlanRun(const PlanningProblem& p, const PlannerParams& params) : p_(p), params_(params) {}
+  PlanRun(const PlanningProblem& p, const PlannerParams& params, const SecondsClock& clock)
+      : p_(p), params_(params), clock_(clock), started_s_(clock ? clock() : 0.0) {}
 
   Plan run(const std::optional<std::vector<Vec2>>& warm_start) {
     const detail::ModelOptions options = detail::options_for(params_);
@@ -137,20 +145,30 @@ class PlanRun {
     const auto units = detail::unit_endpoints(p_, options);
     options.active.assign(p_.obstacles.size(), std::vector<char>(units.size(), 0));
     detail::SolverSettings settings = settings_of(params_);
-    double spent = 0.0;
+    double solver_s = 0.0;
     for (int round = 0;; ++round) {
       Formulated f = detail::formulate(p_, params_, options, bound);
       if (f.infeasible) {
-        return seed ? finish_with_seed(f, *seed) : hold(PlanStatus::infeasible, *f.infeasible);
+        return seed ? finish_with_seed(f, *seed, true) : hold(PlanStatus::infeasible, *f.infeasible);
       }
-      settings.time_limit_s = std::max(1e-3, params_.time_limit_s - spent);
+      const double left = params_.time_limit_s - elapsed_s(solver_s);
+      if (seed && round > 0 && left < params_.min_round_share * params_.time_limit_s) {
+        return finish_with_seed(f, *seed, false);
+      }
+      settings.time_limit_s = std::max(1e-3, left);
       const SolveOutcome out = detail::solve_milp(f.model, settings, bound);
-      spent += out.seconds;
-      if (out.values.empty() || spent >= params_.time_limit_s) return finish(f, out, seed);
+      solver_s += out.seconds;
+      if (out.values.empty() || elapsed_s(solver_s) >= params_.time_limit_s) {
+        return finish(f, out, seed);
+      }
       const auto missing = detail::violated_units(p_, options, detail::positions_of(f, out.values));
       if (!activate(options.active, missing)) return finish(f, out, seed);
     }
   }
+
+  // The time limit covers the whole plan() call when the caller gave a clock (model
+  // building and seed LPs included), else CBC's own time.
+  double elapsed_s(double solver_s) const { return clock_ ? clock_() - started_s_ : solver_s; }
 
   // Adds violated units and their neighbours; false if nothing new was violated.
   static bool activate(std::vector<std::vector<char>>& active,
@@ -173,10 +191,10 @@ class PlanRun {
     return plan;
   }
 
-  Plan finish_with_seed(const Formulated& f, const Seeded& seed) const {
-    // Pruning found no room for anything better: the incumbent is optimal.
+  // proven: pruning found no room for anything better, so the incumbent is optimal.
+  Plan finish_with_seed(const Formulated& f, const Seeded& seed, bool proven) const {
     SolveOutcome fake;
-    fake.result = SolveResult::infeasible;
+    fake.result = proven ? SolveResult::infeasible : SolveResult::no_solution_in_time;
     return finish(f, fake, seed);
   }
 
@@ -235,6 +253,8 @@ class PlanRun {
 
   const PlanningProblem& p_;
   const PlannerParams& params_;
+  const SecondsClock& clock_;
+  double started_s_;
 };
 
 }  // namespace
@@ -247,7 +267,7 @@ Plan MilpPlanner::plan(const PlanningProblem& problem,
     plan = hold_plan(problem, problem.start_m, PlanStatus::invalid_input, *reason);
     plan.formulation = to_string(params_.formulation);
   } else {
-    plan = PlanRun(problem, params_).run(warm_start);
+    plan = PlanRun(problem, params_, clock_).run(warm_start);
   }
   if (plan.status == PlanStatus::invalid_input || plan.status == PlanStatus::infeasible ||
       plan.status == PlanStatus::check_failed || plan.status == PlanStatus::solver_error) {

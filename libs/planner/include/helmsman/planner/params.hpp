@@ -20,13 +20,17 @@ struct PlannerParams {
   int speed_polygon_sides = 16;
   // Sides of the polygon inscribed in the acceleration circle (ours); >= 4.
   int accel_polygon_sides = 8;
-  double time_limit_s = 20.0;  // CBC wall-clock limit [s]
+  double time_limit_s = 20.0;  // wall-clock limit of one plan (caller clock, else CBC) [s]
   int threads = 1;             // CBC threads (1 or 2 on the target machine)
   double relative_gap = 1e-6;  // stop when (objective - bound) / objective below this [-]
   double paper_big_m_m = 100.0;  // the paper's single big-M [m]
   // Extra clearance inside the MILP so solver round-off never fails the exact checker [m].
   double clearance_buffer_m = 1e-3;
-  bool use_geometric_seed = true;  // ours: initial incumbent from a visibility-graph path
+  bool use_geometric_seed = true;
+  bool cut_generators = true;  // CBC's default cut generators
+  // Do not start another lazy round with less than this share of the time limit left when
+  // an incumbent exists: CBC's preprocessing and root overrun tiny limits.
+  double min_round_share = 0.3;  // ours: initial incumbent from a visibility-graph path
   // ours, diagnostics: keep the paper's semantics (per-axis speed, boxes, samples only,
   // no acceleration) but use all the speed-ups, to show both reach the same optimum.
   bool paper_semantics = false;
