@@ -34,5 +34,3 @@ if(HELMSMAN_TESTS)
     LIBS helmsman::planner
     LABEL unit)
 endif()
-add_executable(planner_scratch test/scratch_main.cpp)
-target_link_libraries(planner_scratch PRIVATE helmsman::planner)

@@ -5,7 +5,6 @@
 #include <CbcSolver.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -51,9 +50,18 @@ void load(const LinearModel& model, OsiClpSolverInterface& solver) {
 std::vector<std::string> arguments(const SolverSettings& s, std::optional<double> cutoff) {
   // CBC's "threads 0" is the serial code path; n >= 2 starts n worker threads.
   const int threads = s.threads <= 1 ? 0 : s.threads;
-  std::vector<std::string> args{"helmsman-planner", "-log", "0", "-slog", "0", "-timeMode",
-                                "elapsed", "-threads", std::to_string(threads), "-sec",
-                                std::to_string(s.time_limit_s), "-ratioGap",
+  std::vector<std::string> args{"helmsman-planner",
+                                "-log",
+                                "0",
+                                "-slog",
+                                "0",
+                                "-timeMode",
+                                "elapsed",
+                                "-threads",
+                                std::to_string(threads),
+                                "-sec",
+                                std::to_string(s.time_limit_s),
+                                "-ratioGap",
                                 std::to_string(s.relative_gap)};
   if (!s.cuts) args.insert(args.end(), {"-cuts", "off"});
   if (s.time_limit_s < kShortLimitS) {

@@ -51,8 +51,10 @@ std::vector<StepBox> step_boxes(const PlanningProblem& p, const PlannerParams& p
 
 // Range of dot(n, p) over a box.
 std::pair<double, double> dot_range(Vec2 n, const StepBox& b) {
-  const double lo = (n.x > 0 ? n.x * b.x_lo : n.x * b.x_hi) + (n.y > 0 ? n.y * b.y_lo : n.y * b.y_hi);
-  const double hi = (n.x > 0 ? n.x * b.x_hi : n.x * b.x_lo) + (n.y > 0 ? n.y * b.y_hi : n.y * b.y_lo);
+  const double lo =
+      (n.x > 0 ? n.x * b.x_lo : n.x * b.x_hi) + (n.y > 0 ? n.y * b.y_lo : n.y * b.y_hi);
+  const double hi =
+      (n.x > 0 ? n.x * b.x_hi : n.x * b.x_lo) + (n.y > 0 ? n.y * b.y_hi : n.y * b.y_lo);
   return {lo, hi};
 }
 
@@ -85,10 +87,10 @@ class Builder {
     for (int k = 0; k <= p_.steps; ++k) {
       const StepBox b = o_.tight ? boxes_[k] : StepBox{};
       const bool first = k == 0;
-      f_.x.push_back(m.add_column(first ? p_.start_m.x : b.x_lo, first ? p_.start_m.x : b.x_hi,
-                                  0.0, false));
-      f_.y.push_back(m.add_column(first ? p_.start_m.y : b.y_lo, first ? p_.start_m.y : b.y_hi,
-                                  0.0, false));
+      f_.x.push_back(
+          m.add_column(first ? p_.start_m.x : b.x_lo, first ? p_.start_m.x : b.x_hi, 0.0, false));
+      f_.y.push_back(
+          m.add_column(first ? p_.start_m.y : b.y_lo, first ? p_.start_m.y : b.y_hi, 0.0, false));
       const Vec2 r = p_.reference_at(k);
       const int wx = m.add_column(0.0, kInf, params_.cost_x, false);
       const int wy = m.add_column(0.0, kInf, params_.cost_y, false);
@@ -109,8 +111,7 @@ class Builder {
         continue;
       }
       add_polygon_limit({{f_.x[k + 1], 1.0}, {f_.x[k], -1.0}},
-                        {{f_.y[k + 1], 1.0}, {f_.y[k], -1.0}}, {0.0, 0.0}, step,
-                        o_.speed_sides);
+                        {{f_.y[k + 1], 1.0}, {f_.y[k], -1.0}}, {0.0, 0.0}, step, o_.speed_sides);
     }
   }
 
@@ -118,13 +119,13 @@ class Builder {
     const double dv = *p_.max_accel_mps2 * p_.dt_s * p_.dt_s;
     if (p_.start_velocity_mps) {
       const Vec2 v0 = p_.dt_s * *p_.start_velocity_mps;
-      add_polygon_limit({{f_.x[1], 1.0}, {f_.x[0], -1.0}}, {{f_.y[1], 1.0}, {f_.y[0], -1.0}},
-                        v0, dv, o_.accel_sides);
+      add_polygon_limit({{f_.x[1], 1.0}, {f_.x[0], -1.0}}, {{f_.y[1], 1.0}, {f_.y[0], -1.0}}, v0,
+                        dv, o_.accel_sides);
     }
     for (int k = 0; k + 1 < p_.steps; ++k) {
       add_polygon_limit({{f_.x[k + 2], 1.0}, {f_.x[k + 1], -2.0}, {f_.x[k], 1.0}},
-                        {{f_.y[k + 2], 1.0}, {f_.y[k + 1], -2.0}, {f_.y[k], 1.0}}, {0.0, 0.0},
-                        dv, o_.accel_sides);
+                        {{f_.y[k + 2], 1.0}, {f_.y[k + 1], -2.0}, {f_.y[k], 1.0}}, {0.0, 0.0}, dv,
+                        o_.accel_sides);
     }
   }
 
@@ -394,8 +395,7 @@ double clearance(const std::vector<HalfPlane>& face, const std::vector<int>& end
 
 // Greedy state schedule of a path: stay in front while the front face holds, move behind
 // as soon as the back face holds, beside on the side the path first takes.
-void assign_pass(const PassOnce& pass, const std::vector<Vec2>& path,
-                 std::vector<double>& values) {
+void assign_pass(const PassOnce& pass, const std::vector<Vec2>& path, std::vector<double>& values) {
   constexpr double kTol = -1e-7;
   bool past_front = false, past_back = false;
   std::optional<bool> left;

@@ -22,9 +22,9 @@ struct StepBox {
 // outside one of `faces` of one obstacle. faces[f][e] is face f at endpoint e.
 struct ObstacleUnit {
   int obstacle = 0;
-  std::vector<int> endpoints;               // step indices
+  std::vector<int> endpoints;  // step indices
   std::vector<std::vector<HalfPlane>> faces;
-  std::vector<int> binaries;                // column per face, -1 for a forced face
+  std::vector<int> binaries;  // column per face, -1 for a forced face
 };
 
 // A static rectangle passed once along the route (ours): per unit u two monotone binaries,

@@ -149,7 +149,8 @@ class PlanRun {
     for (int round = 0;; ++round) {
       Formulated f = detail::formulate(p_, params_, options, bound);
       if (f.infeasible) {
-        return seed ? finish_with_seed(f, *seed, true) : hold(PlanStatus::infeasible, *f.infeasible);
+        return seed ? finish_with_seed(f, *seed, true)
+                    : hold(PlanStatus::infeasible, *f.infeasible);
       }
       const double left = params_.time_limit_s - elapsed_s(solver_s);
       if (seed && round > 0 && left < params_.min_round_share * params_.time_limit_s) {
@@ -205,7 +206,7 @@ class PlanRun {
     if (!out.values.empty()) {
       positions = detail::positions_of(f, out.values);
       plan.status = out.result == SolveResult::optimal ? PlanStatus::optimal
-                                                        : PlanStatus::feasible_time_limit;
+                                                       : PlanStatus::feasible_time_limit;
       plan.best_bound = out.best_bound;
     } else if (seed) {
       // Nothing better than the incumbent: proven (search exhausted) or not found in time.

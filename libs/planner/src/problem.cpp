@@ -4,14 +4,12 @@
 
 namespace helmsman::planner {
 
-Obstacle Obstacle::rectangle(int id, Vec2 centre, double psi_rad, double length_m,
-                             double width_m, Vec2 velocity_mps) {
+Obstacle Obstacle::rectangle(int id, Vec2 centre, double psi_rad, double length_m, double width_m,
+                             Vec2 velocity_mps) {
   return {id, rotated_rectangle(centre, psi_rad, length_m, width_m), velocity_mps, 0.0};
 }
 
-ConvexPolygon Obstacle::shape_at(double t_s) const {
-  return translated(shape, t_s * velocity_mps);
-}
+ConvexPolygon Obstacle::shape_at(double t_s) const { return translated(shape, t_s * velocity_mps); }
 
 double Obstacle::margin_at(double safety_margin_m, double t_s) const {
   return safety_margin_m + margin_growth_mps * std::max(0.0, t_s);
@@ -44,14 +42,22 @@ Vec2 PlanningProblem::reference_at(int k) const {
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::optimal: return "optimal";
-    case PlanStatus::feasible_time_limit: return "feasible_time_limit";
-    case PlanStatus::infeasible: return "infeasible";
-    case PlanStatus::invalid_input: return "invalid_input";
-    case PlanStatus::fallback_previous: return "fallback_previous";
-    case PlanStatus::hold: return "hold";
-    case PlanStatus::check_failed: return "check_failed";
-    case PlanStatus::solver_error: return "solver_error";
+    case PlanStatus::optimal:
+      return "optimal";
+    case PlanStatus::feasible_time_limit:
+      return "feasible_time_limit";
+    case PlanStatus::infeasible:
+      return "infeasible";
+    case PlanStatus::invalid_input:
+      return "invalid_input";
+    case PlanStatus::fallback_previous:
+      return "fallback_previous";
+    case PlanStatus::hold:
+      return "hold";
+    case PlanStatus::check_failed:
+      return "check_failed";
+    case PlanStatus::solver_error:
+      return "solver_error";
   }
   return "unknown";
 }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-
 namespace helmsman::planner {
 
 PlanningProblem paper_problem(int steps) {
@@ -35,8 +34,8 @@ std::vector<Obstacle> moving_traffic(int count, double t_s) {
     const double x = phase < 0.5 ? -12.0 + 48.0 * phase : 36.0 - 48.0 * phase;
     const double vx = phase < 0.5 ? speed : -speed;
     const double y = 5.0 + 7.0 * i;
-    out.push_back(Obstacle::rectangle(10 + i, {x, y}, vx > 0 ? 0.0 : std::numbers::pi, 1.0,
-                                      0.3, {vx, 0.0}));
+    out.push_back(
+        Obstacle::rectangle(10 + i, {x, y}, vx > 0 ? 0.0 : std::numbers::pi, 1.0, 0.3, {vx, 0.0}));
     out.back().margin_growth_mps = 0.01;
   }
   return out;

@@ -1,9 +1,9 @@
+#include "helmsman/planner/geometry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "helmsman/planner/geometry.hpp"
 
 namespace helmsman::planner {
 namespace {

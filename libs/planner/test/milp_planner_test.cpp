@@ -1,10 +1,11 @@
+#include "helmsman/planner/milp_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
 
 namespace helmsman::planner {
@@ -157,8 +158,7 @@ TEST(MilpPlanner, UnavoidableCollisionIsInfeasibleWithHold) {
 
 TEST(MilpPlanner, AvoidsACrossingVesselInContinuousTime) {
   PlanningProblem p = single_obstacle();
-  p.obstacles = {Obstacle::rectangle(5, {10.0, -8.0}, std::numbers::pi / 2, 2.0, 0.6,
-                                     {0.0, 0.8})};
+  p.obstacles = {Obstacle::rectangle(5, {10.0, -8.0}, std::numbers::pi / 2, 2.0, 0.6, {0.0, 0.8})};
   p.obstacles[0].margin_growth_mps = 0.02;
   const Plan plan = MilpPlanner(params_for(Formulation::ours)).plan(p);
   ASSERT_TRUE(is_usable(plan.status)) << plan.reason;

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "helmsman/planner/params_yaml.hpp"
+
+#include <gtest/gtest.h>
 
 namespace helmsman::planner {
 namespace {

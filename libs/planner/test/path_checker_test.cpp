@@ -1,9 +1,10 @@
+#include "helmsman/planner/path_checker.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "helmsman/planner/milp_planner.hpp"
-#include "helmsman/planner/path_checker.hpp"
 
 namespace helmsman::planner {
 namespace {

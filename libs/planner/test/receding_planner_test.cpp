@@ -1,7 +1,8 @@
+#include "helmsman/planner/receding_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include "helmsman/planner/path_checker.hpp"
-#include "helmsman/planner/receding_planner.hpp"
 #include "helmsman/planner/reference_problems.hpp"
 
 namespace helmsman::planner {
@@ -26,9 +27,8 @@ TEST(RecedingHorizonPlanner, EveryPublishedPlanIsSafeOrAHold) {
     ASSERT_FALSE(plan.points.empty());
     if (is_usable(plan.status)) {
       EXPECT_TRUE(plan.verified) << to_string(plan.status);
-      EXPECT_TRUE(PathChecker::for_problem(planner.problem_for(in))
-                      .check(plan.points, in.obstacles)
-                      .ok);
+      EXPECT_TRUE(
+          PathChecker::for_problem(planner.problem_for(in)).check(plan.points, in.obstacles).ok);
     } else {
       EXPECT_EQ(plan.status, PlanStatus::hold) << plan.reason;
     }

@@ -42,8 +42,10 @@ PlannerParams params_with(Formulation f, int threads, double limit_s, bool paper
 }
 
 json series_json(const Series& s) {
-  return {{"median_s", quantile(s.seconds, 0.5)}, {"p99_s", quantile(s.seconds, 0.99)},
-          {"runs", s.seconds.size()},           {"plan", plan_json(s.last, false)}};
+  return {{"median_s", quantile(s.seconds, 0.5)},
+          {"p99_s", quantile(s.seconds, 0.99)},
+          {"runs", s.seconds.size()},
+          {"plan", plan_json(s.last, false)}};
 }
 
 json bench_global(int runs, int threads) {
@@ -51,8 +53,7 @@ json bench_global(int runs, int threads) {
   std::fprintf(stderr, "global: paper scenario, N = %d, dt = %.2f s, %d runs ours, %d paper\n",
                problem.steps, problem.dt_s, runs, std::max(1, runs / 2));
   const Series ours = run_global(problem, params_with(Formulation::ours, threads, 60, false), runs);
-  const Series same =
-      run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
+  const Series same = run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
   const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
                                   std::max(1, runs / 2));
   const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
@@ -128,15 +129,21 @@ json bench_receding(int replans, int threads) {
     }
   }
   json st = statuses;
-  std::fprintf(stderr, "receding: %d replans, N = %d, 5 moving vessels: p50 %.1f ms, p99 %.1f ms, "
+  std::fprintf(stderr,
+               "receding: %d replans, N = %d, 5 moving vessels: p50 %.1f ms, p99 %.1f ms, "
                "max %.1f ms, unsafe executed steps %d, legs completed %d\n",
-               replans, rp.horizon_steps, quantile(ms, 0.5), quantile(ms, 0.99),
-               quantile(ms, 1.0), unsafe_steps, goals);
+               replans, rp.horizon_steps, quantile(ms, 0.5), quantile(ms, 0.99), quantile(ms, 1.0),
+               unsafe_steps, goals);
   std::fprintf(stderr, "  statuses: %s\n", st.dump().c_str());
-  return {{"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)},
-          {"max_ms", quantile(ms, 1.0)}, {"replans", replans},
-          {"horizon_steps", rp.horizon_steps}, {"solver_time_limit_s", rp.solver_time_limit_s},
-          {"statuses", st}, {"unsafe_executed_steps", unsafe_steps}, {"legs_completed", goals}};
+  return {{"p50_ms", quantile(ms, 0.5)},
+          {"p99_ms", quantile(ms, 0.99)},
+          {"max_ms", quantile(ms, 1.0)},
+          {"replans", replans},
+          {"horizon_steps", rp.horizon_steps},
+          {"solver_time_limit_s", rp.solver_time_limit_s},
+          {"statuses", st},
+          {"unsafe_executed_steps", unsafe_steps},
+          {"legs_completed", goals}};
 }
 
 PlanningProblem scaling_problem(int steps, int obstacles) {
@@ -167,8 +174,11 @@ json bench_scaling(int threads) {
                                   params_with(Formulation::ours, threads, 5.0, false), 1);
       std::fprintf(stderr, "  %3d x %2d: %7.3f s %s\n", steps, obstacles, s.seconds[0],
                    to_string(s.last.status));
-      rows.push_back({{"steps", steps}, {"obstacles", obstacles}, {"seconds", s.seconds[0]},
-                      {"status", to_string(s.last.status)}, {"binaries", s.last.binaries}});
+      rows.push_back({{"steps", steps},
+                      {"obstacles", obstacles},
+                      {"seconds", s.seconds[0]},
+                      {"status", to_string(s.last.status)},
+                      {"binaries", s.last.binaries}});
     }
   }
   return rows;
@@ -182,8 +192,8 @@ int run_bench(const Args& args) {
   const int replans = std::max(1, args.integer("--replans", 240));
   json out{{"machine", machine_info()}, {"threads", threads}};
   std::fprintf(stderr, "machine: %s, %d cores; CBC threads %d\n",
-               out["machine"]["cpu"].get<std::string>().c_str(),
-               out["machine"]["cores"].get<int>(), threads);
+               out["machine"]["cpu"].get<std::string>().c_str(), out["machine"]["cores"].get<int>(),
+               threads);
   out["global"] = bench_global(runs, threads);
   out["receding"] = bench_receding(replans, threads);
   if (args.has("--scaling")) out["scaling"] = bench_scaling(threads);

@@ -36,14 +36,14 @@ int dispatch(int argc, char** argv) {
     }
   }
   if (command == "bench") {
-    auto args = Args::parse(argc, argv, 2, {"--json", "--scaling"},
-                            {"--runs", "--threads", "--replans"});
+    auto args =
+        Args::parse(argc, argv, 2, {"--json", "--scaling"}, {"--runs", "--threads", "--replans"});
     return args ? run_bench(*args) : kExitUsage;
   }
   if (command == "plan") {
-    auto args = Args::parse(argc, argv, 2, {"--json"},
-                            {"--scenario", "--mode", "--formulation", "--steps", "--config",
-                             "--csv"});
+    auto args =
+        Args::parse(argc, argv, 2, {"--json"},
+                    {"--scenario", "--mode", "--formulation", "--steps", "--config", "--csv"});
     return args ? run_plan(*args) : kExitUsage;
   }
   std::fprintf(stderr, "unknown command '%s'\n%s", command.c_str(), kUsage);

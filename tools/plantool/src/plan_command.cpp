@@ -46,7 +46,8 @@ int plan_global(const scenario::Scenario& s, const PlannerConfig& cfg, const Arg
   PlanningProblem problem = problem_from(s, steps, horizon);
   apply_limits(problem, cfg.limits);
   const Plan plan = MilpPlanner(cfg.milp, now_s).plan(problem);
-  std::fprintf(stderr, "%s: %s (%s) objective %.4f gap %.2g, %.3f s, %d vars / %d binaries / %d rows\n",
+  std::fprintf(stderr,
+               "%s: %s (%s) objective %.4f gap %.2g, %.3f s, %d vars / %d binaries / %d rows\n",
                s.name.c_str(), to_string(plan.status), plan.formulation.c_str(), plan.objective,
                plan.gap, plan.solve_time_s, plan.variables, plan.binaries, plan.constraints);
   if (!plan.reason.empty()) std::fprintf(stderr, "  reason: %s\n", plan.reason.c_str());
@@ -89,8 +90,11 @@ int plan_receding(const scenario::Scenario& s, const PlannerConfig& cfg, const A
   std::fprintf(stderr, "%s receding: %zu replans, p50 %.1f ms, p99 %.1f ms, %d holds, goal %s\n",
                s.name.c_str(), ms.size(), quantile(ms, 0.5), quantile(ms, 0.99), unusable,
                reached ? "reached" : "not reached");
-  out["receding"] = {{"replans", ms.size()}, {"p50_ms", quantile(ms, 0.5)},
-                     {"p99_ms", quantile(ms, 0.99)}, {"holds", unusable}, {"goal_reached", reached}};
+  out["receding"] = {{"replans", ms.size()},
+                     {"p50_ms", quantile(ms, 0.5)},
+                     {"p99_ms", quantile(ms, 0.99)},
+                     {"holds", unusable},
+                     {"goal_reached", reached}};
   if (args.has("--csv")) write_csv(args.get("--csv", ""), executed);
   return reached ? kExitOk : kExitFailed;
 }
@@ -115,7 +119,8 @@ int run_plan(const Args& args) {
   }
   const scenario::Scenario s = scenario::load(args.get("--scenario", ""));
   json out{{"scenario", s.name}, {"mode", mode}, {"machine", machine_info()}};
-  const int rc = mode == "global" ? plan_global(s, cfg, args, out) : plan_receding(s, cfg, args, out);
+  const int rc =
+      mode == "global" ? plan_global(s, cfg, args, out) : plan_receding(s, cfg, args, out);
   out["ok"] = rc == kExitOk;
   if (args.has("--json")) std::cout << out.dump() << std::endl;
   return rc;

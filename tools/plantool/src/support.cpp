@@ -10,8 +10,7 @@
 namespace helmsman::plantool {
 
 double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 nlohmann::json machine_info() {
@@ -62,8 +61,8 @@ void write_csv(const std::string& path, const std::vector<planner::PlanPoint>& p
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t_s,x_m,y_m,vx_mps,vy_mps\n";
   for (const auto& p : points) {
-    out << p.t_s << ',' << p.position_m.x << ',' << p.position_m.y << ',' << p.velocity_mps.x
-        << ',' << p.velocity_mps.y << '\n';
+    out << p.t_s << ',' << p.position_m.x << ',' << p.position_m.y << ',' << p.velocity_mps.x << ','
+        << p.velocity_mps.y << '\n';
   }
 }
 

@@ -20,9 +20,9 @@ struct PlannerParams {
   int speed_polygon_sides = 16;
   // Sides of the polygon inscribed in the acceleration circle (ours); >= 4.
   int accel_polygon_sides = 8;
-  double time_limit_s = 20.0;  // wall-clock limit of one plan (caller clock, else CBC) [s]
-  int threads = 1;             // CBC threads (1 or 2 on the target machine)
-  double relative_gap = 1e-6;  // stop when (objective - bound) / objective below this [-]
+  double time_limit_s = 20.0;    // wall-clock limit of one plan (caller clock, else CBC) [s]
+  int threads = 1;               // CBC threads (1 or 2 on the target machine)
+  double relative_gap = 1e-6;    // stop when (objective - bound) / objective below this [-]
   double paper_big_m_m = 100.0;  // the paper's single big-M [m]
   // Extra clearance inside the MILP so solver round-off never fails the exact checker [m].
   double clearance_buffer_m = 1e-3;

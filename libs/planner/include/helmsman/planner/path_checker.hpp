@@ -14,8 +14,8 @@ namespace helmsman::planner {
 
 struct CheckResult {
   bool ok = true;
-  std::string violation;       // first violation found, empty if ok
-  int segment = -1;            // index k of the offending segment k -> k+1
+  std::string violation;  // first violation found, empty if ok
+  int segment = -1;       // index k of the offending segment k -> k+1
   int obstacle_id = -1;
   double min_clearance_m = 1e300;  // smallest (distance - demanded clearance) seen
   double max_speed_mps = 0.0;
@@ -26,7 +26,7 @@ struct CheckerLimits {
   double max_speed_mps = 0.0;
   std::optional<double> max_accel_mps2;
   double safety_margin_m = 0.0;
-  double tolerance_m = 1e-6;     // distances and per-step displacements [m]
+  double tolerance_m = 1e-6;  // distances and per-step displacements [m]
 };
 
 class PathChecker {

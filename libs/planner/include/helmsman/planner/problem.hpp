@@ -14,12 +14,12 @@ namespace helmsman::planner {
 // velocity. Its uncertainty grows the required clearance linearly with the prediction time.
 struct Obstacle {
   int id = 0;
-  ConvexPolygon shape;          // footprint at t = 0 [m, NED]
-  Vec2 velocity_mps;            // predicted translation [m/s]
+  ConvexPolygon shape;             // footprint at t = 0 [m, NED]
+  Vec2 velocity_mps;               // predicted translation [m/s]
   double margin_growth_mps = 0.0;  // extra clearance per second of prediction [m/s]
 
-  static Obstacle rectangle(int id, Vec2 centre, double psi_rad, double length_m,
-                            double width_m, Vec2 velocity_mps = {});
+  static Obstacle rectangle(int id, Vec2 centre, double psi_rad, double length_m, double width_m,
+                            Vec2 velocity_mps = {});
   ConvexPolygon shape_at(double t_s) const;
   // Clearance demanded at prediction time t: safety margin plus the grown uncertainty.
   double margin_at(double safety_margin_m, double t_s) const;
@@ -60,7 +60,7 @@ const char* to_string(PlanStatus status);
 bool is_usable(PlanStatus status);
 
 struct PlanPoint {
-  double t_s = 0.0;   // since the problem's start
+  double t_s = 0.0;  // since the problem's start
   Vec2 position_m;
   Vec2 velocity_mps;  // towards the next sample (zero at the last one)
 };
@@ -69,15 +69,15 @@ struct Plan {
   PlanStatus status = PlanStatus::solver_error;
   std::string reason;  // human-readable why, for non-optimal statuses
   std::vector<PlanPoint> points;
-  double objective = 0.0;      // L1 deviation cost of the returned points
-  double best_bound = 0.0;     // solver's lower bound
-  double gap = 0.0;            // relative optimality gap
-  double solve_time_s = 0.0;   // whole plan() call, by the caller's clock or CBC's timer
+  double objective = 0.0;     // L1 deviation cost of the returned points
+  double best_bound = 0.0;    // solver's lower bound
+  double gap = 0.0;           // relative optimality gap
+  double solve_time_s = 0.0;  // whole plan() call, by the caller's clock or CBC's timer
   int variables = 0;
   int binaries = 0;
   int constraints = 0;
   bool warm_start_used = false;
-  bool verified = false;       // the PathChecker accepted the points
+  bool verified = false;         // the PathChecker accepted the points
   double min_clearance_m = 0.0;  // checker: least (distance - demanded clearance)
   std::string formulation;
   // Diagnostics only: a solver path the checker refused (never to be followed).

@@ -12,9 +12,9 @@
 namespace helmsman::planner {
 
 struct RecedingParams {
-  int horizon_steps = 30;           // N [-]
-  double dt_s = 0.5;                // step of the plan [s]
-  double replan_period_s = 0.5;     // caller's replanning interval [s] (2 Hz)
+  int horizon_steps = 30;             // N [-]
+  double dt_s = 0.5;                  // step of the plan [s]
+  double replan_period_s = 0.5;       // caller's replanning interval [s] (2 Hz)
   double solver_time_limit_s = 0.07;  // limit per replan, model building included [s]
 };
 
