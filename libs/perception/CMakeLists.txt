@@ -1,0 +1,31 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(helmsman_perception
+  src/assignment.cpp
+  src/bearing.cpp
+  src/bev.cpp
+  src/depth_processing.cpp
+  src/detector.cpp
+  src/pipeline.cpp
+  src/point_cloud.cpp
+  src/tracker.cpp
+  src/types.cpp
+  src/water_plane.cpp
+  src/world.cpp)
+add_library(helmsman::perception ALIAS helmsman_perception)
+target_include_directories(helmsman_perception PUBLIC include)
+target_link_libraries(helmsman_perception PUBLIC helmsman::camera Eigen3::Eigen)
+helmsman_warnings(helmsman_perception)
+
+if(HELMSMAN_TESTS)
+  helmsman_test(perception_test
+    SOURCES test/depth_processing_test.cpp test/detector_test.cpp test/bearing_test.cpp
+            test/tracker_test.cpp test/world_test.cpp
+    LIBS helmsman::perception)
+endif()
+
+if(HELMSMAN_BENCHMARKS)
+  add_executable(perception_bench bench/perception_bench.cpp)
+  target_link_libraries(perception_bench PRIVATE helmsman::perception benchmark::benchmark_main)
+  helmsman_warnings(perception_bench)
+endif()

@@ -1,0 +1,83 @@
+#pragma once
+// Stage 1: vessel detection on an aligned RGB-D frame, behind an interface so a learned
+// detector can replace the default weight-free one.
+
+#include <memory>
+#include <vector>
+
+#include "helmsman/camera/frame.hpp"
+#include "helmsman/perception/depth_processing.hpp"
+#include "helmsman/perception/types.hpp"
+#include "helmsman/perception/water_plane.hpp"
+
+namespace helmsman::perception {
+
+struct Detection {
+  ImageBox box;  // full-resolution pixels
+  VesselClass vessel_class = VesselClass::kUnknown;
+  double score = 0.0;   // 0..1
+  int label = -1;       // id in DetectorOutput::labels, -1 = box only (no pixel mask)
+  int pixel_count = 0;  // processed-depth pixels of the object, count
+};
+
+struct DetectorOutput {
+  std::vector<Detection> detections;
+  // Per processed-depth pixel: the Detection::label it belongs to, -1 = none. May be
+  // empty for a detector that gives boxes only.
+  std::vector<int> labels;
+};
+
+struct DetectorInput {
+  const camera::Frame& frame;  // colour at full resolution
+  const DepthImage& depth;     // processed depth (maybe decimated)
+  const WaterPlane& water;
+};
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  // Replaces out's contents, reusing its buffers.
+  virtual void detect(const DetectorInput& input, DetectorOutput& out) = 0;
+};
+
+// Tells the classes apart by the hull's chromaticity r/(r+g+b), g/(r+g+b), which does not
+// change with shading; the paint comes from the class table.
+struct ColourClassifierParams {
+  double hull_band_max_height_m = 0.08;  // pixels below this height are hull side, m
+  double max_chroma_distance = 0.15;     // farther from every class: unknown, chroma units
+};
+
+struct AboveWaterDetectorParams {
+  double min_height_m = 0.03;           // pixels this far above the water stand on it, m
+  double max_height_m = 5.0;            // higher: not a vessel (spray, bridge deck), m
+  double link_delta_m = 0.10;           // neighbours join if their depths differ less than this
+  double link_delta_per_range2 = 0.01;  // ... plus this times range squared, 1/m
+  int min_pixels = 8;                   // smaller objects are noise, processed-depth pixels
+  double min_peak_height_m = 0.05;      // an object must reach this height somewhere, m
+  // Components whose image boxes touch and whose bird's-eye bounds come this close are
+  // one object (a deck seen at a grazing angle breaks up row by row), m.
+  double merge_gap_m = 0.10;
+  ColourClassifierParams colour;
+  ClassTable classes;
+};
+
+// Default detector, no weights: keeps depth pixels standing above the water plane,
+// groups them into connected components (8-neighbour, depth-continuous) on the processed
+// depth image, joins components that are one object in the bird's-eye view, boxes each
+// and classifies it by hull colour.
+class AboveWaterDetector final : public Detector {
+ public:
+  explicit AboveWaterDetector(AboveWaterDetectorParams params);
+  void detect(const DetectorInput& input, DetectorOutput& out) override;
+
+ private:
+  AboveWaterDetectorParams params_;
+  std::vector<float> height_m_;  // scratch: height above water per processed pixel
+  std::vector<int> parent_;      // scratch: union-find forest
+};
+
+// Class of an object from the mean hull chromaticity of the given colour pixels.
+VesselClass classify_by_colour(double chroma_r, double chroma_g, const ClassTable& classes,
+                               const ColourClassifierParams& params);
+
+}  // namespace helmsman::perception

@@ -1,0 +1,99 @@
+#pragma once
+// The perception pipeline over one aligned RGB-D frame: depth processing, water plane,
+// detection, ROI cloud, median clustering, bearing, NED estimate, tracking. Pure: the
+// time is the frame's stamp. Every stage is a public member so that a benchmark can time
+// the stages one by one; observe() and step() run them in order.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "helmsman/camera/frame.hpp"
+#include "helmsman/perception/bearing.hpp"
+#include "helmsman/perception/bev.hpp"
+#include "helmsman/perception/depth_processing.hpp"
+#include "helmsman/perception/detector.hpp"
+#include "helmsman/perception/point_cloud.hpp"
+#include "helmsman/perception/tracker.hpp"
+#include "helmsman/perception/types.hpp"
+#include "helmsman/perception/water_plane.hpp"
+
+namespace helmsman::perception {
+
+// Position noise of one single-frame estimate: sigma = floor + per_range2 * r^2.
+struct MeasurementNoiseParams {
+  double position_sigma_floor_m = 0.03;      // m
+  double position_sigma_per_range2 = 0.002;  // 1/m
+};
+
+struct PerceptionParams {
+  DepthProcessingParams depth;
+  WaterPlaneParams water;
+  AboveWaterDetectorParams detector;  // for the default detector
+  RoiCloudParams roi;
+  MedianClusterParams cluster;
+  ProfileFitParams bearing;  // for the default bearing estimator
+  MeasurementNoiseParams measurement;
+  TrackerParams tracker;
+  ClassTable classes;
+  int min_cluster_points = 5;  // fewer points after clustering: no estimate, count
+};
+
+// Throws std::invalid_argument naming the first bad field.
+void validate(const PerceptionParams& params);
+
+// One object in one frame, in NED.
+struct ObjectEstimate {
+  Detection detection;
+  VesselClass vessel_class = VesselClass::kUnknown;
+  Eigen::Vector2d position_ne_m = Eigen::Vector2d::Zero();               // footprint centre, m
+  Eigen::Matrix2d position_covariance_m2 = Eigen::Matrix2d::Identity();  // m^2
+  double heading_rad = 0.0;                                              // NED, [-pi, pi]
+  double flip_margin = 0.0;                             // BearingEstimate::flip_margin
+  double length_m = 0.0, beam_m = 0.0, height_m = 0.0;  // m
+  double range_m = 0.0;                                 // horizontal, camera to centre, m
+  int points = 0;                                       // cluster size, count
+};
+
+class PerceptionPipeline {
+ public:
+  explicit PerceptionPipeline(PerceptionParams params);  // default detector and estimator
+  PerceptionPipeline(PerceptionParams params, std::unique_ptr<Detector> detector,
+                     std::unique_ptr<BearingEstimator> bearing);
+
+  // Stages, in order; each uses the previous one's result for the same frame.
+  const DepthImage& process_depth(const camera::Frame& frame);
+  const WaterPlaneFit& fit_water(const camera::Frame& frame);
+  const DetectorOutput& detect(const camera::Frame& frame);
+  const std::vector<ObjectEstimate>& estimate_objects(const camera::Frame& frame);
+  const std::vector<Track>& track(const camera::Frame& frame);
+
+  // Single-frame estimates (no tracking).
+  const std::vector<ObjectEstimate>& observe(const camera::Frame& frame);
+  // observe() then the tracker at frame.stamp_ns; returns every track (see Track::confirmed).
+  const std::vector<Track>& step(const camera::Frame& frame);
+
+  // BEV image of the last cluster of detection index i (for a learned estimator / display).
+  void bev_of(std::size_t i, BevImage& out, const BevParams& params = {}) const;
+
+  const PerceptionParams& params() const { return params_; }
+  void reset();  // forgets the temporal filter's history and every track
+
+ private:
+  ObjectEstimate estimate_one(const camera::Frame& frame, const Detection& d,
+                              std::vector<CloudPoint>& cloud);
+
+  PerceptionParams params_;
+  std::unique_ptr<Detector> detector_;
+  std::unique_ptr<BearingEstimator> bearing_;
+  TemporalDepthFilter temporal_;
+  MultiObjectTracker tracker_;
+  DepthImage depth_;
+  WaterPlaneFit water_;
+  DetectorOutput detections_;
+  std::vector<std::vector<CloudPoint>> clouds_;
+  std::vector<ObjectEstimate> estimates_;
+  std::vector<TrackMeasurement> measurements_;
+};
+
+}  // namespace helmsman::perception

@@ -1,0 +1,167 @@
+#include "helmsman/perception/pipeline.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace helmsman::perception {
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw std::invalid_argument("perception parameter " + field + ": " + why);
+}
+
+double high_quantile_height(const std::vector<CloudPoint>& cloud) {
+  std::vector<double> h(cloud.size());
+  std::transform(cloud.begin(), cloud.end(), h.begin(),
+                 [](const CloudPoint& p) { return p.height_m; });
+  auto it = h.begin() + std::ptrdiff_t(0.98 * double(h.size() - 1));
+  std::nth_element(h.begin(), it, h.end());
+  return *it;
+}
+
+}  // namespace
+
+void validate(const PerceptionParams& p) {
+  validate(p.depth);
+  require(p.water.stride_px >= 1, "water.stride_px", "must be >= 1");
+  require(p.water.inlier_band_m > 0, "water.inlier_band_m", "must be > 0");
+  require(p.detector.min_height_m >= 0 && p.detector.min_height_m < p.detector.max_height_m,
+          "detector.min_height_m", "must be >= 0 and below max_height_m");
+  require(p.detector.min_pixels >= 1, "detector.min_pixels", "must be >= 1");
+  require(p.roi.min_height_m < p.roi.max_height_m, "roi.min_height_m",
+          "must be below max_height_m");
+  require(p.bearing.coarse_step_rad > 0 && p.bearing.fine_step_rad > 0 &&
+              p.bearing.fine_step_rad <= p.bearing.coarse_step_rad,
+          "bearing.fine_step_rad", "steps must be > 0 and fine <= coarse");
+  require(p.bearing.max_bins >= 1, "bearing.max_bins", "must be >= 1");
+  require(p.tracker.gate_chi2 > 0, "tracker.gate_chi2", "must be > 0");
+  require(p.tracker.confirm_hits >= 1, "tracker.confirm_hits", "must be >= 1");
+  require(p.measurement.position_sigma_floor_m > 0, "measurement.position_sigma_floor_m",
+          "must be > 0");
+  require(p.min_cluster_points >= 3, "min_cluster_points", "must be >= 3");
+}
+
+PerceptionPipeline::PerceptionPipeline(PerceptionParams params)
+    : PerceptionPipeline(params, std::make_unique<AboveWaterDetector>(params.detector),
+                         std::make_unique<ProfileFitBearingEstimator>(params.bearing)) {}
+
+PerceptionPipeline::PerceptionPipeline(PerceptionParams params, std::unique_ptr<Detector> detector,
+                                       std::unique_ptr<BearingEstimator> bearing)
+    : params_(std::move(params)),
+      detector_(std::move(detector)),
+      bearing_(std::move(bearing)),
+      temporal_(params_.depth.temporal),
+      tracker_(params_.tracker) {
+  validate(params_);
+  if (!detector_ || !bearing_)
+    throw std::invalid_argument("perception: detector and bearing needed");
+}
+
+void PerceptionPipeline::reset() {
+  temporal_.reset();
+  tracker_.reset();
+}
+
+const DepthImage& PerceptionPipeline::process_depth(const camera::Frame& frame) {
+  decimate(frame.depth_mm, frame.depth_scale_m, frame.intrinsics, params_.depth.decimation, depth_);
+  spatial_filter(params_.depth.spatial, depth_);
+  temporal_.apply(depth_);
+  fill_holes(params_.depth.hole_fill, depth_);
+  return depth_;
+}
+
+const WaterPlaneFit& PerceptionPipeline::fit_water(const camera::Frame& frame) {
+  water_ = refine_water_plane(depth_, water_plane_from_pose(frame.camera_pose), params_.water);
+  return water_;
+}
+
+const DetectorOutput& PerceptionPipeline::detect(const camera::Frame& frame) {
+  detector_->detect({frame, depth_, water_.plane}, detections_);
+  return detections_;
+}
+
+ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, const Detection& d,
+                                                std::vector<CloudPoint>& cloud) {
+  ObjectEstimate e;
+  e.detection = d;
+  e.vessel_class = d.vessel_class;
+  const camera::CameraPose& pose = frame.camera_pose;
+  extract_roi_cloud(depth_, d.box, detections_.labels, d.label, water_.plane, pose, params_.roi,
+                    cloud);
+  const bool known = d.vessel_class != VesselClass::kUnknown;
+  const VesselClassInfo* vessel = known ? &params_.classes[d.vessel_class] : nullptr;
+  // An unknown object (quay, buoy) has no size to cluster by: the detection is the cluster.
+  if (known) median_cluster(cloud, pose.position_ned_m, *vessel, params_.cluster);
+  e.points = int(cloud.size());
+  if (e.points < params_.min_cluster_points) return e;
+  const int edge = depth_.scale;  // the box touches the image side within one processed pixel
+  BearingInput in{cloud,
+                  pose.position_ned_m.head<2>(),
+                  d.vessel_class,
+                  vessel,
+                  1.0 / depth_.intrinsics.fx_px,
+                  d.box.u_min <= edge,
+                  d.box.u_max >= frame.width() - edge};
+  const BearingEstimate b = bearing_->estimate(in);
+  if (!b.valid) {
+    e.points = 0;
+    return e;
+  }
+  e.position_ne_m = b.centre_ne_m;
+  e.heading_rad = b.heading_rad;
+  e.flip_margin = b.flip_margin;
+  e.length_m = b.length_m;
+  e.beam_m = b.beam_m;
+  e.height_m = high_quantile_height(cloud);
+  e.range_m = (b.centre_ne_m - pose.position_ned_m.head<2>()).norm();
+  const MeasurementNoiseParams& m = params_.measurement;
+  const double sigma =
+      m.position_sigma_floor_m + m.position_sigma_per_range2 * e.range_m * e.range_m;
+  e.position_covariance_m2 = Eigen::Matrix2d::Identity() * sigma * sigma;
+  return e;
+}
+
+const std::vector<ObjectEstimate>& PerceptionPipeline::estimate_objects(
+    const camera::Frame& frame) {
+  estimates_.clear();
+  clouds_.resize(detections_.detections.size());
+  for (std::size_t i = 0; i < detections_.detections.size(); ++i) {
+    ObjectEstimate e = estimate_one(frame, detections_.detections[i], clouds_[i]);
+    if (e.points >= params_.min_cluster_points) estimates_.push_back(e);
+  }
+  return estimates_;
+}
+
+const std::vector<Track>& PerceptionPipeline::track(const camera::Frame& frame) {
+  measurements_.clear();
+  for (const ObjectEstimate& e : estimates_) {
+    measurements_.push_back({e.position_ne_m, e.position_covariance_m2, e.heading_rad,
+                             e.flip_margin, e.vessel_class, e.length_m, e.beam_m, e.height_m});
+  }
+  tracker_.update(frame.stamp_ns, measurements_);
+  return tracker_.tracks();
+}
+
+const std::vector<ObjectEstimate>& PerceptionPipeline::observe(const camera::Frame& frame) {
+  process_depth(frame);
+  fit_water(frame);
+  detect(frame);
+  return estimate_objects(frame);
+}
+
+const std::vector<Track>& PerceptionPipeline::step(const camera::Frame& frame) {
+  observe(frame);
+  return track(frame);
+}
+
+void PerceptionPipeline::bev_of(std::size_t i, BevImage& out, const BevParams& params) const {
+  const std::vector<CloudPoint> none;
+  const auto& cloud = i < clouds_.size() ? clouds_[i] : none;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const CloudPoint& p : cloud) centre += p.ned_m.head<2>();
+  if (!cloud.empty()) centre /= double(cloud.size());
+  make_bev_image(cloud, centre, params, out);
+}
+
+}  // namespace helmsman::perception

@@ -1,0 +1,33 @@
+#include "helmsman/perception/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace helmsman::perception {
+
+const char* to_string(VesselClass c) {
+  switch (c) {
+    case VesselClass::kTugboat:
+      return "tugboat";
+    case VesselClass::kOffshoreVessel:
+      return "offshore_vessel";
+    case VesselClass::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
+double intersection_over_union(const ImageBox& a, const ImageBox& b) {
+  const ImageBox overlap{std::max(a.u_min, b.u_min), std::max(a.v_min, b.v_min),
+                         std::min(a.u_max, b.u_max), std::min(a.v_max, b.v_max)};
+  const double inter = double(overlap.area());
+  const double uni = double(a.area()) + double(b.area()) - inter;
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+double wrap_angle(double a_rad) {
+  a_rad = std::remainder(a_rad, 2 * std::numbers::pi);
+  return a_rad;
+}
+
+}  // namespace helmsman::perception

@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "helmsman/perception/pipeline.hpp"
+#include "test_scenes.hpp"
+
+namespace helmsman::perception {
+namespace {
+
+using camera::BodyClass;
+
+TEST(Pipeline, EmptySceneGivesNoObstacle) {
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    EXPECT_TRUE(pipeline.observe(test::render_scene({}, seed)).empty()) << seed;
+  }
+}
+
+TEST(Pipeline, ZeroDepthNeverGivesAnObstacle) {
+  camera::Frame f = test::render_scene(test::one_body(BodyClass::kTugboat, 3, 0, 0));
+  std::fill(f.depth_mm.begin(), f.depth_mm.end(), std::uint16_t{0});
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  EXPECT_TRUE(pipeline.observe(f).empty());
+}
+
+TEST(Detector, NanDepthNeverGivesAnObstacle) {
+  const camera::Frame f = test::render_scene(test::one_body(BodyClass::kTugboat, 3, 0, 0));
+  DepthImage depth;
+  decimate(f.depth_mm, f.depth_scale_m, f.intrinsics, {}, depth);
+  std::fill(depth.depth_m.begin(), depth.depth_m.end(), std::numeric_limits<float>::quiet_NaN());
+  spatial_filter({}, depth);
+  fill_holes({}, depth);
+  const WaterPlane water = water_plane_from_pose(f.camera_pose);
+  AboveWaterDetector detector{AboveWaterDetectorParams{}};
+  DetectorOutput out;
+  detector.detect({f, depth, water}, out);
+  EXPECT_TRUE(out.detections.empty());
+}
+
+TEST(Detector, FindsBothClassesAndBoxesThemInTheImage) {
+  camera::Scene scene;
+  scene.bodies = {camera::default_body(1, BodyClass::kTugboat, 3.0, -1.0, 0.5),
+                  camera::default_body(2, BodyClass::kOffshoreVessel, 5.0, 1.5, -1.2)};
+  const camera::Frame f = test::render_scene(scene);
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  pipeline.process_depth(f);
+  pipeline.fit_water(f);
+  const DetectorOutput& out = pipeline.detect(f);
+  ASSERT_EQ(out.detections.size(), 2u);
+  for (const Detection& d : out.detections) {
+    // The body mask at the box centre belongs to the body of the detected class.
+    const std::uint32_t id =
+        f.body_mask[f.index((d.box.u_min + d.box.u_max) / 2, (d.box.v_min + d.box.v_max) / 2)];
+    EXPECT_EQ(d.vessel_class, id == 1 ? VesselClass::kTugboat : VesselClass::kOffshoreVessel);
+  }
+}
+
+struct KnownPose {
+  BodyClass body_class;
+  double x, y, psi;
+};
+
+class KnownVessel : public ::testing::TestWithParam<KnownPose> {};
+
+TEST_P(KnownVessel, GivesItsPoseAndSizeBack) {
+  const KnownPose k = GetParam();
+  const camera::Frame f = test::render_scene(test::one_body(k.body_class, k.x, k.y, k.psi));
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  const auto& objects = pipeline.observe(f);
+  ASSERT_EQ(objects.size(), 1u);
+  const ObjectEstimate& o = objects[0];
+  const camera::BodyDimensions dims = camera::default_dimensions(k.body_class);
+  EXPECT_LT((o.position_ne_m - Eigen::Vector2d(k.x, k.y)).norm(), 0.10);
+  EXPECT_LT(std::abs(wrap_angle(o.heading_rad - k.psi)), std::numbers::pi / 8);
+  EXPECT_NEAR(o.length_m, dims.length_m, 0.1);
+  EXPECT_NEAR(o.beam_m, dims.beam_m, 0.05);
+  EXPECT_GT(o.height_m, dims.height_m);  // the superstructure stands above the hull
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, KnownVessel,
+                         ::testing::Values(KnownPose{BodyClass::kTugboat, 3.0, 0.3, 1.2},
+                                           KnownPose{BodyClass::kTugboat, 2.0, -0.5, -2.4},
+                                           KnownPose{BodyClass::kOffshoreVessel, 4.0, 0.8, 0.4},
+                                           KnownPose{BodyClass::kOffshoreVessel, 5.0, -1.0, 2.9}));
+
+TEST(Pipeline, StaticBoxIsAnUnknownObstacleWithItsExtent) {
+  camera::Scene scene;
+  camera::Body box = camera::default_body(1, BodyClass::kStaticBox, 4.0, 0.0, 1.5707963);
+  box.dimensions = {1.5, 0.4, 0.3};
+  scene.bodies.push_back(box);
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  const auto& objects = pipeline.observe(test::render_scene(scene));
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_EQ(objects[0].vessel_class, VesselClass::kUnknown);
+  // Broadside: the seen face is 1.5 m long, 0.2 m in front of the centre.
+  EXPECT_NEAR(objects[0].length_m, 1.5, 0.15);
+  EXPECT_NEAR(objects[0].position_ne_m.y(), 0.0, 0.1);
+}
+
+TEST(ColourClassifier, UsesHullChromaticity) {
+  const ClassTable t;
+  const ColourClassifierParams p;
+  EXPECT_EQ(classify_by_colour(150 / 210.0, 32 / 210.0, t, p), VesselClass::kTugboat);
+  EXPECT_EQ(classify_by_colour(32 / 202.0, 52 / 202.0, t, p), VesselClass::kOffshoreVessel);
+  EXPECT_EQ(classify_by_colour(1 / 3.0, 1 / 3.0, t, p), VesselClass::kUnknown);  // grey
+}
+
+}  // namespace
+}  // namespace helmsman::perception

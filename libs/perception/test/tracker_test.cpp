@@ -1,0 +1,128 @@
+#include "helmsman/perception/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "helmsman/perception/assignment.hpp"
+
+namespace helmsman::perception {
+namespace {
+
+constexpr std::int64_t kPeriodNs = 33'333'333;  // 30 Hz
+
+TrackMeasurement at(double x, double y, double sigma = 0.05) {
+  TrackMeasurement m;
+  m.position_ne_m = {x, y};
+  m.covariance_m2 = Eigen::Matrix2d::Identity() * sigma * sigma;
+  m.vessel_class = VesselClass::kTugboat;
+  m.length_m = 1.0;
+  return m;
+}
+
+TEST(Assignment, FindsTheMinimumCostMatching) {
+  Eigen::MatrixXd c(3, 3);
+  c << 4, 1, 3,  //
+      2, 0, 5,   //
+      3, 2, 2;
+  EXPECT_EQ(solve_assignment(c, 100), (std::vector<int>{1, 0, 2}));
+}
+
+TEST(Assignment, RespectsForbiddenPairsAndRectangularShapes) {
+  Eigen::MatrixXd c(2, 3);
+  c << 1, 50, 50,  //
+      50, 50, 2;
+  EXPECT_EQ(solve_assignment(c, 10), (std::vector<int>{0, 2}));
+  Eigen::MatrixXd d(3, 1);
+  d << 50, 3, 1;
+  EXPECT_EQ(solve_assignment(d, 10), (std::vector<int>{-1, -1, 0}));
+}
+
+TEST(Tracker, FollowsAConstantVelocityTargetWithTheRightVelocityAndOneId) {
+  MultiObjectTracker tracker;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const Eigen::Vector2d v(0.3, -0.2);
+  std::uint32_t id = 0;
+  for (int k = 0; k < 150; ++k) {
+    const Eigen::Vector2d p = Eigen::Vector2d(4.0, 1.0) + v * (k * 1.0 / 30);
+    tracker.update(k * kPeriodNs, {at(p.x() + noise(rng), p.y() + noise(rng))});
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    if (k == 0) id = tracker.tracks()[0].id;
+    EXPECT_EQ(tracker.tracks()[0].id, id);
+  }
+  const Track& t = tracker.tracks()[0];
+  EXPECT_TRUE(t.confirmed);
+  EXPECT_NEAR(t.state(2), v.x(), 0.05);
+  EXPECT_NEAR(t.state(3), v.y(), 0.05);
+  EXPECT_LT(t.covariance(2, 2), 0.01);  // velocity sigma under 0.1 m/s
+  EXPECT_GT(t.covariance(2, 2), 0.0);
+}
+
+TEST(Tracker, CrossingTargetsKeepTheirIds) {
+  MultiObjectTracker tracker;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  // A goes north-east, B goes north-west; they meet at (5, 0) after 5 s.
+  const auto a = [](double t) { return Eigen::Vector2d(2.5 + 0.5 * t, -2.5 + 0.5 * t); };
+  const auto b = [](double t) { return Eigen::Vector2d(2.5 + 0.5 * t, 2.5 - 0.5 * t); };
+  std::uint32_t id_a = 0, id_b = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = k / 30.0;
+    std::vector<TrackMeasurement> ms = {at(a(t).x() + noise(rng), a(t).y() + noise(rng)),
+                                        at(b(t).x() + noise(rng), b(t).y() + noise(rng))};
+    if (k % 2) std::swap(ms[0], ms[1]);  // the detector's order means nothing
+    tracker.update(k * kPeriodNs, ms);
+    ASSERT_EQ(tracker.tracks().size(), 2u) << k;
+    const auto& tr = tracker.tracks();
+    const auto id_near = [&](const Eigen::Vector2d& p) {
+      return (tr[0].state.head<2>() - p).norm() < (tr[1].state.head<2>() - p).norm() ? tr[0].id
+                                                                                     : tr[1].id;
+    };
+    if (k == 0) {
+      id_a = id_near(a(t));
+      id_b = id_near(b(t));
+      ASSERT_NE(id_a, id_b);
+    } else if (std::abs(t - 5.0) > 0.3) {  // right at the crossing "nearest" means nothing
+      EXPECT_EQ(id_near(a(t)), id_a) << "t = " << t;
+      EXPECT_EQ(id_near(b(t)), id_b) << "t = " << t;
+    }
+  }
+}
+
+TEST(Tracker, ConfirmsAfterHitsAndDropsLostTracks) {
+  MultiObjectTracker tracker;
+  tracker.update(0, {at(3, 0)});
+  EXPECT_FALSE(tracker.tracks()[0].confirmed);
+  tracker.update(kPeriodNs, {at(3, 0)});
+  tracker.update(2 * kPeriodNs, {at(3, 0)});
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  EXPECT_EQ(tracker.confirmed_tracks().size(), 1u);
+  // A lone false alarm is dropped after one miss; the confirmed track coasts for 1 s.
+  tracker.update(3 * kPeriodNs, {at(3, 0), at(8, 4)});
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  tracker.update(4 * kPeriodNs, {});
+  tracker.update(5 * kPeriodNs, {});
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(2 * kPeriodNs + 1'100'000'000, {});
+  EXPECT_TRUE(tracker.tracks().empty());
+  // Ids are never reused.
+  tracker.update(3'000'000'000, {at(1, 1)});
+  EXPECT_EQ(tracker.tracks()[0].id, 3u);
+}
+
+TEST(Tracker, CourseResolvesAnUnsureBowStern) {
+  MultiObjectTracker tracker;
+  for (int k = 0; k < 60; ++k) {
+    TrackMeasurement m = at(2.0 + 0.01 * k, 0.0);
+    // Moving north, but the hull shape keeps (unsurely) saying south.
+    m.heading_rad = 3.1;
+    m.flip_margin = 0.5;
+    tracker.update(k * kPeriodNs, {m});
+  }
+  EXPECT_LT(std::abs(tracker.tracks()[0].heading_rad), 0.1);
+}
+
+}  // namespace
+}  // namespace helmsman::perception
