@@ -1,0 +1,46 @@
+#pragma once
+// Line-of-sight path following: heading reference towards a point one look-ahead distance
+// down the path from the closest point, optionally with integral action on the cross-track
+// error (ILOS, rejects a steady drift) and compensated for the measured sideslip.
+
+#include <cstddef>
+
+#include "helmsman/control/trajectory.hpp"
+
+namespace helmsman::control {
+
+struct LosParams {
+  double lookahead_m = 0.5;                  // look-ahead distance Delta
+  double tangent_preview_m = 0.2;            // path direction taken this far ahead of the closest
+                                             // point: the slow yaw dynamics start a turn early
+  double integral_gain_per_s = 0.0;          // ILOS: cross-track integral rate, 0 = plain LOS
+  double max_integral_m = 0.5;               // clamp of the integrated cross-track term
+  double min_speed_for_sideslip_mps = 0.05;  // below this the sideslip is not compensated
+  std::size_t search_back_segments = 5;      // closest-point search window around the
+  std::size_t search_ahead_segments = 80;    // previous one (no jumps across the path)
+};
+
+struct LosOutput {
+  double heading_ref_rad = 0.0;
+  double course_ref_rad = 0.0;  // before sideslip compensation
+  double cross_track_m = 0.0;   // > 0 to starboard of the path
+  double along_m = 0.0;
+  double path_tangent_rad = 0.0;
+};
+
+class LosGuidance {
+ public:
+  explicit LosGuidance(const LosParams& p);
+  // Position in NED, body velocity (u, v) for the sideslip; dt_s for the integral.
+  LosOutput update(const Trajectory& path, double x_m, double y_m, double u_mps, double v_mps,
+                   double dt_s);
+  void reset();
+
+ private:
+  LosParams p_;
+  std::size_t segment_ = 0;
+  double integral_m_ = 0.0;
+  bool primed_ = false;
+};
+
+}  // namespace helmsman::control

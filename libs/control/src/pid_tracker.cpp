@@ -1,0 +1,65 @@
+#include <algorithm>
+#include <cmath>
+
+#include "helmsman/control/tracking_controller.hpp"
+
+namespace helmsman::control {
+
+PidTrackerParams pid_tracker_params(const vessel::VesselParams& v, const NomotoModel& nomoto,
+                                    double settling_time_s) {
+  PidTrackerParams p;
+  p.autopilot.design = design_heading_autopilot(nomoto, {settling_time_s, 0.0});
+  p.autopilot.nomoto_k_per_s = nomoto.k_per_s;
+  p.speed.surge_damping_ns_per_m = v.hull.damping.d11_ns_per_m;
+  p.speed.surge_quadratic_ns2_per_m2 = v.hull.damping.x_uu_ns2_per_m2;
+  if (!v.azimuths.empty()) {
+    p.speed.thrust_coefficient_ns2 = v.azimuths[0].thrust_coefficient_ns2;
+    p.speed.max_propeller_rps = v.azimuths[0].max_speed_rps;
+  }
+  p.speed.thruster_count = static_cast<int>(v.azimuths.size());
+  return p;
+}
+
+PidTracker::PidTracker(const PidTrackerParams& p, std::size_t azimuth_count)
+    : p_(p), azimuths_(azimuth_count), los_(p.los), autopilot_(p.autopilot), speed_(p.speed) {}
+
+void PidTracker::reset() {
+  los_.reset();
+  autopilot_.reset();
+  speed_.reset();
+}
+
+ControlOutput PidTracker::update(std::int64_t now_ns, const vessel::VesselState& s,
+                                 const Trajectory& traj, double dt) {
+  ControlOutput out;
+  const TrajectorySample ref = traj.at(now_ns);
+  const LosOutput los = los_.update(traj, s.x_m, s.y_m, s.u_mps, s.v_mps, dt);
+  const double u_ref = std::hypot(ref.vx_mps, ref.vy_mps);
+  const TrajectorySample soon =
+      traj.at(now_ns + static_cast<std::int64_t>(p_.speed_preview_s * 1e9));
+  out.along_track_lag_m = ref.along_m - los.along_m;
+  const double n =
+      speed_.update(std::hypot(soon.vx_mps, soon.vy_mps), out.along_track_lag_m, s.u_mps, dt);
+  out.cross_track_m = los.cross_track_m;
+  out.heading_error_rad = wrap_angle(los.heading_ref_rad - s.psi_rad);
+  // Feedforward on the path's turn rate at the vessel's own speed.
+  const TrajectorySample ahead =
+      traj.at(now_ns + static_cast<std::int64_t>(p_.feedforward_preview_s * 1e9));
+  const double r_ff = u_ref > 1e-6 ? ahead.course_rate_radps * std::max(s.u_mps, 0.0) / u_ref : 0.0;
+  const double delta = autopilot_.update(out.heading_error_rad, r_ff, dt);
+  // Yaw moment per steering angle grows with n^2: hold the designed loop gain.
+  const double ratio = p_.design_propeller_rps / std::max(std::abs(n), 1e-3);
+  const double gain = std::min(ratio * ratio, p_.max_gain_schedule);
+  const double steer =
+      std::abs(n) < p_.min_steering_rps
+          ? 0.0
+          : std::clamp(delta * gain, -p_.autopilot.max_steering_rad, p_.autopilot.max_steering_rad);
+  out.saturated = autopilot_.saturated() || steer != delta * gain;
+  // Reversed propellers (braking) reverse the steering moment too.
+  const double angle = n >= 0.0 ? -steer : steer;
+  out.command.azimuths.assign(azimuths_, {n, angle});
+  out.command.bow_pwm = 0.0;
+  return out;
+}
+
+}  // namespace helmsman::control

@@ -1,0 +1,83 @@
+#include "helmsman/control/tracking_case.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "helmsman/vessel/simulator.hpp"
+
+namespace helmsman::control {
+namespace {
+
+Polygon box(double x0, double x1, double y0, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+RunSample sample_of(const vessel::VesselSimulator& sim, double t_s) {
+  RunSample s;
+  s.t_s = t_s;
+  const auto& x = sim.truth();
+  s.x_m = x.x_m, s.y_m = x.y_m, s.psi_rad = x.psi_rad;
+  for (const auto& a : sim.thrusters().azimuths()) {
+    s.actuators.push_back(a.speed_rps());
+    s.actuators.push_back(a.angle_rad());
+  }
+  s.actuators.push_back(sim.thrusters().bow().pwm());
+  return s;
+}
+
+}  // namespace
+
+TrackingCase paper_like_case() {
+  TrackingCase c;
+  c.trajectory.legs = {{3.0, std::numbers::pi / 2.0}, {3.0, -std::numbers::pi / 4.0}, {2.0, 0.0}};
+  c.trajectory.speed_mps = 0.2;
+  c.trajectory.turn_radius_m = 1.5;
+  c.trajectory.hold_s = 20.0;
+  c.obstacles = {box(1.0, 2.0, -1.3, -0.7), box(5.3, 5.9, 2.0, 3.5)};
+  c.vessel_radius_m = 0.49;  // half the hull length
+  return c;
+}
+
+vessel::VesselState from_measured(const vessel::MeasuredState& m) {
+  const double c = std::cos(m.psi_rad), s = std::sin(m.psi_rad);
+  return {m.x_m,
+          m.y_m,
+          m.psi_rad,
+          c * m.velocity_north_mps + s * m.velocity_east_mps,
+          -s * m.velocity_north_mps + c * m.velocity_east_mps,
+          m.r_radps};
+}
+
+TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams& vp,
+                              TrackingController& ctl, const StepHook& hook) {
+  const Trajectory traj = make_trajectory(c.trajectory, 0);
+  const auto& spec = c.trajectory;
+  vessel::VesselState init{
+      spec.start_x_m, spec.start_y_m, spec.start_course_rad, spec.speed_mps, 0.0, 0.0};
+  vessel::VesselSimulator sim(vp, c.environment, init, c.seed);
+  TrackingRun run;
+  for (const auto& a : vp.azimuths) {
+    run.log.actuator_names.push_back(a.id + "_speed_rps");
+    run.log.actuator_names.push_back(a.id + "_angle_rad");
+  }
+  run.log.actuator_names.push_back("bow_pwm");
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.control_rate_hz));
+  const double dt = static_cast<double>(period_ns) * 1e-9;
+  const auto end_ns = static_cast<std::int64_t>(std::llround(traj.duration_s() * 1e9));
+  ctl.reset();
+  for (std::int64_t t = 0; t <= end_ns; t += period_ns) {
+    sim.advance_to(t);
+    const vessel::VesselState seen = c.measured_state ? from_measured(sim.measured()) : sim.truth();
+    auto step = [&] { return ctl.update(t, seen, traj, dt); };
+    const ControlOutput out = hook ? hook(step) : step();
+    sim.command(out.command);
+    run.max_residual_norm = std::max(run.max_residual_norm, out.tau_residual.norm());
+    run.solver_not_converged += out.solver_converged ? 0 : 1;
+    ++run.steps;
+    run.log.samples.push_back(sample_of(sim, static_cast<double>(t) * 1e-9));
+  }
+  run.kpis = compute_kpis(run.log, traj, c.obstacles, {5.0, c.vessel_radius_m});
+  return run;
+}
+
+}  // namespace helmsman::control

@@ -1,0 +1,84 @@
+// Closed loop on libs/vessel's model in lockstep: heading step with the analytical
+// autopilot, and the paper-like trajectory with PID and MPC.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "helmsman/control/tracking_case.hpp"
+#include "helmsman/vessel/simulator.hpp"
+
+namespace hc = helmsman::control;
+namespace hv = helmsman::vessel;
+
+namespace {
+
+hv::VesselParams vessel() {
+  return hv::load_vessel_params(std::string(HELMSMAN_SOURCE_DIR) +
+                                "/config/vessels/tito_neri.yaml");
+}
+
+void print(const char* name, const hc::TrackingRun& r) {
+  const auto& k = r.kpis;
+  std::printf(
+      "[%s] max_path_dev %.4f m  mean %.4f m  ss_err %.4f m  overshoot %.3f %%  "
+      "clearance %.3f m  residual %.3f\n",
+      name, k.max_path_deviation_m, k.mean_path_deviation_m, k.steady_state_error_m,
+      k.heading_overshoot_pct, k.min_clearance_m, r.max_residual_norm);
+  for (const auto& a : k.actuators) {
+    std::printf("   %-22s TV %9.3f  f_dom %.3f Hz\n", a.name.c_str(), a.total_variation,
+                a.dominant_frequency_hz);
+  }
+}
+
+}  // namespace
+
+// Heading step at steady surge with the autopilot designed for our identified K, T: the
+// steering is the stern azimuth angle, as in the identification.
+TEST(ClosedLoop, HeadingStepHasNoOvershootAndNoSteadyStateError) {
+  const hv::VesselParams vp = vessel();
+  hc::HeadingAutopilotParams ap;
+  ap.design = hc::design_heading_autopilot({0.674, 6.01}, {8.0, 0.0});
+  ap.yaw_rate_feedforward = false;
+  hc::HeadingAutopilot pilot(ap);
+  const double speed_rps = 20.0;  // the identification's surge condition
+  hv::VesselSimulator sim(vp, {}, {0, 0, 0, 0.29, 0, 0}, 3);
+  const double step = 20.0 * std::numbers::pi / 180.0, dt = 0.05;
+  std::vector<double> psi;
+  for (int k = 0; k <= 60 * 20; ++k) {
+    const auto t = static_cast<std::int64_t>(k) * 50'000'000;
+    sim.advance_to(t);
+    const double delta = pilot.update(hc::wrap_angle(step - sim.truth().psi_rad), 0.0, dt);
+    sim.command({{{speed_rps, -delta}, {speed_rps, -delta}}, 0.0});
+    psi.push_back(sim.truth().psi_rad);
+  }
+  const double overshoot = hc::heading_overshoot_pct(psi, step);
+  const double final_err = std::abs(psi.back() - step);
+  std::printf("heading step 20 deg: overshoot %.3f %%, final error %.4f deg\n", overshoot,
+              final_err * 180.0 / std::numbers::pi);
+  EXPECT_LT(overshoot, 0.5);
+  EXPECT_LT(final_err, 0.1 * std::numbers::pi / 180.0);
+}
+
+TEST(ClosedLoop, PidTracksPaperLikeTrajectory) {
+  const hv::VesselParams vp = vessel();
+  auto p = hc::pid_tracker_params(vp, {0.674, 6.01}, 5.0);
+  hc::PidTracker pid(p, vp.azimuths.size());
+  const auto run = hc::run_tracking_case(hc::paper_like_case(), vp, pid);
+  print("pid", run);
+  EXPECT_LE(run.kpis.max_path_deviation_m, 0.23);
+  EXPECT_LT(run.kpis.steady_state_error_m, 0.05);
+  EXPECT_TRUE(run.kpis.obstacles_avoided);
+}
+
+TEST(ClosedLoop, MpcTracksPaperLikeTrajectory) {
+  const hv::VesselParams vp = vessel();
+  hc::MpcTracker mpc(hc::mpc_tracker_params(vp), vp.hull);
+  const auto run = hc::run_tracking_case(hc::paper_like_case(), vp, mpc);
+  print("mpc", run);
+  EXPECT_LE(run.kpis.max_path_deviation_m, 0.02);
+  EXPECT_LT(run.kpis.steady_state_error_m, 0.01);
+  EXPECT_TRUE(run.kpis.obstacles_avoided);
+}
