@@ -48,6 +48,26 @@ json series_json(const Series& s) {
           {"plan", plan_json(s.last, false)}};
 }
 
+// The paper's path judged on clearance alone (its own per-axis speed bound, no
+// acceleration limit): does it cut corners between the samples?
+json paper_geometry(const PlanningProblem& problem, const Plan& plan) {
+  const auto& pts = plan.rejected_points.empty() ? plan.points : plan.rejected_points;
+  const PathChecker clearance_only(
+      {std::sqrt(2.0) * problem.max_speed_mps, std::nullopt, problem.safety_margin_m});
+  const CheckResult r = clearance_only.check(pts, problem.obstacles);
+  const CheckResult full = PathChecker::for_problem(problem).check(pts, problem.obstacles);
+  std::fprintf(stderr,
+               "  paper path: clearance %s (min %.3f m), speed max %.3f m/s, accel max "
+               "%.3f m/s^2\n",
+               r.ok ? "ok" : r.violation.c_str(), r.min_clearance_m, full.max_speed_mps,
+               full.max_accel_mps2);
+  return {{"clearance_ok", r.ok},
+          {"min_clearance_m", r.min_clearance_m},
+          {"violation", r.violation},
+          {"max_speed_mps", full.max_speed_mps},
+          {"max_accel_mps2", full.max_accel_mps2}};
+}
+
 json bench_global(int runs, int threads) {
   const PlanningProblem problem = paper_problem(60);
   std::fprintf(stderr, "global: paper scenario, N = %d, dt = %.2f s, %d runs ours, %d paper\n",
@@ -77,6 +97,7 @@ json bench_global(int runs, int threads) {
           {"ours_status", to_string(ours.last.status)},
           {"paper_status", to_string(paper.last.status)},
           {"paper_reason", paper.last.reason},
+          {"paper_path_geometry", paper_geometry(problem, paper.last)},
           {"ours_paper_semantics_objective", same.last.objective},
           {"ours_paper_semantics_median_s", sm},
           {"ours_paper_semantics_speedup", pm / sm},
