@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace helmsman::config {
@@ -204,6 +205,30 @@ std::vector<std::string> Reader::texts(std::string_view key) {
     out.push_back(n[i].Scalar());
   }
   return out;
+}
+
+std::string Reader::existing_file(std::string_view key, const std::string& fallback_value,
+                                  const std::string& fallback_root) {
+  namespace fs = std::filesystem;
+  const std::string value = text_or(key, fallback_value);
+  const fs::path p(value);
+  if (p.is_absolute()) {
+    if (!fs::exists(p)) fail(key, "file '" + value + "' does not exist");
+    return value;
+  }
+  if (fs::exists(p)) return fs::absolute(p).lexically_normal().string();
+  if (fs::exists(fs::path(file_))) {
+    for (fs::path d = fs::absolute(fs::path(file_)).parent_path();; d = d.parent_path()) {
+      if (fs::exists(d / p)) return (d / p).lexically_normal().string();
+      if (d.parent_path() == d) break;
+    }
+  }
+  if (!fallback_root.empty() && fs::exists(fs::path(fallback_root) / p)) {
+    return (fs::path(fallback_root) / p).lexically_normal().string();
+  }
+  fail(key, "file '" + value + "' not found in the working directory, next to " + file_ +
+                " or its parent directories" +
+                (fallback_root.empty() ? std::string() : " or in " + fallback_root));
 }
 
 Reader Reader::child(std::string_view key) {

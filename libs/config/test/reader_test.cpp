@@ -1,6 +1,10 @@
 #include "helmsman/config/reader.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 using helmsman::config::ConfigError;
 using helmsman::config::Range;
@@ -76,6 +80,25 @@ TEST(ConfigReader, IntegerRejectsFractions) {
   auto r = Reader::from_string("n: 2.5\nm: 7\n", "i.yaml");
   EXPECT_NE(error_of([&] { r.integer("n", 0, 10); }).reason().find("integer"), std::string::npos);
   EXPECT_EQ(r.integer("m", 0, 10), 7);
+}
+
+TEST(ConfigReader, ExistingFileSearchesWorkingDirParentsAndRoot) {
+  const std::string root =
+      std::filesystem::path(::testing::TempDir() + "/cfgroot" + std::to_string(getpid()))
+          .lexically_normal()
+          .string();
+  std::filesystem::create_directories(root + "/config/sub");
+  std::ofstream(root + "/config/planner.yaml") << "a: 1\n";
+  std::ofstream(root + "/config/sub/svc.yaml") << "planner_file: config/planner.yaml\n";
+  auto r = Reader::load_file(root + "/config/sub/svc.yaml");
+  EXPECT_EQ(r.existing_file("planner_file", "x"), root + "/config/planner.yaml");
+  auto d = Reader::from_string("{}", "<defaults>");
+  EXPECT_EQ(d.existing_file("planner_file", "config/planner.yaml", root),
+            root + "/config/planner.yaml");
+  EXPECT_NE(error_of([&] { d.existing_file("other", "config/none.yaml", root); })
+                .reason()
+                .find("not found"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -73,6 +73,12 @@ class Reader {
                               Range range = kAny);
   std::vector<std::string> texts(std::string_view key);
 
+  // A file named by the config, existing. A relative path is looked up in the working
+  // directory, then next to this config file and in each parent directory, then under
+  // fallback_root (e.g. the source tree) when given.
+  std::string existing_file(std::string_view key, const std::string& fallback_value,
+                            const std::string& fallback_root = "");
+
   Reader child(std::string_view key);
   std::optional<Reader> child_if(std::string_view key);
   // A list of maps, e.g. obstacles: [{...}, {...}].
