@@ -8,7 +8,7 @@
 namespace helmsman::planner {
 namespace {
 
-TEST(Geometry, RotatedRectangleCornersAndContainment) {
+TEST(PlannerGeometry, RotatedRectangleCornersAndContainment) {
   // 4 m long along east (psi = pi/2), 2 m wide.
   const ConvexPolygon r = rotated_rectangle({0.0, 0.0}, std::numbers::pi / 2, 4.0, 2.0);
   EXPECT_TRUE(is_convex(r));
@@ -19,7 +19,7 @@ TEST(Geometry, RotatedRectangleCornersAndContainment) {
   EXPECT_NEAR(distance({4.0, 6.0}, r), std::hypot(3.0, 4.0), 1e-12);
 }
 
-TEST(Geometry, OutwardFacesPointAway) {
+TEST(PlannerGeometry, OutwardFacesPointAway) {
   const ConvexPolygon r = rotated_rectangle({1.0, 1.0}, 0.3, 2.0, 1.0);
   for (const HalfPlane& f : outward_faces(r, 0.5)) {
     EXPECT_LT(dot(f.normal, {1.0, 1.0}), f.offset);  // the centre is inside every face
@@ -27,7 +27,7 @@ TEST(Geometry, OutwardFacesPointAway) {
   }
 }
 
-TEST(Geometry, SegmentCrossing) {
+TEST(PlannerGeometry, SegmentCrossing) {
   const ConvexPolygon sq{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
   EXPECT_TRUE(segment_crosses(sq, {-1.0, 0.5}, {2.0, 0.5}));
   EXPECT_FALSE(segment_crosses(sq, {-1.0, 1.5}, {2.0, 1.5}));
