@@ -337,27 +337,49 @@ BearingEstimate ProfileFitBearingEstimator::estimate(const BearingInput& in) {
   const Observation obs = observe(in, params_);
   if (obs.bins.empty() && !obs.has_superstructure) return fallback_.estimate(in);
   PoseFitter fitter(obs, *in.vessel, params_);
-  Candidate best;
   const int steps = std::max(4, int(std::lround(2 * kPi / params_.coarse_step_rad)));
   const double step = 2 * kPi / steps;
+  std::vector<Candidate> grid{std::size_t(steps)};
   for (int i = 0; i < steps; ++i) {
     const double psi = -kPi + i * step;
     const auto [centre, cost] = fitter.fit(psi);
-    if (cost < best.cost) best = {psi, centre, cost};
+    grid[std::size_t(i)] = {psi, centre, cost};
   }
-  if (!(best.cost < kInfinity)) return fallback_.estimate(in);
-  best = refine(fitter, best, 0.5 * step, params_.fine_step_rad);
-  // The same search around the opposite heading says how sure the bow/stern choice is.
-  Candidate flipped{best.psi + kPi, Vec2::Zero(), kInfinity};
-  std::tie(flipped.centre, flipped.cost) = fitter.fit(flipped.psi);
-  flipped = refine(fitter, flipped, step, params_.coarse_step_rad / 4);
+  // The cost is sharp near the camera, so refine several basins of the grid, not only
+  // the lowest; the opposite heading of the best is always among them.
+  std::vector<Candidate> seeds;
+  for (int i = 0; i < steps; ++i) {
+    const Candidate& c = grid[std::size_t(i)];
+    if (c.cost <= grid[std::size_t((i + 1) % steps)].cost &&
+        c.cost <= grid[std::size_t((i + steps - 1) % steps)].cost && std::isfinite(c.cost)) {
+      seeds.push_back(c);
+    }
+  }
+  if (seeds.empty()) return fallback_.estimate(in);
+  std::sort(seeds.begin(), seeds.end(),
+            [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  seeds.resize(std::min<std::size_t>(seeds.size(), std::size_t(params_.refined_basins)));
+  const int opposite = (int(std::lround((seeds[0].psi + kPi) / step)) + steps / 2) % steps;
+  seeds.push_back(grid[std::size_t(opposite)]);
+  std::vector<Candidate> refined;
+  for (const Candidate& c : seeds)
+    refined.push_back(refine(fitter, c, 0.5 * step, params_.fine_step_rad));
+  const Candidate best =
+      *std::min_element(refined.begin(), refined.end(),
+                        [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  // How much worse the best pose with bow and stern swapped is: the hull shape's certainty.
+  double flipped_cost = kInfinity;
+  for (const Candidate& c : refined) {
+    if (std::abs(wrap_angle(c.psi - best.psi - kPi)) < kPi / 4)
+      flipped_cost = std::min(flipped_cost, c.cost);
+  }
   BearingEstimate out;
   out.valid = true;
   out.heading_rad = best.psi;
   out.centre_ne_m = in.camera_ne_m + best.centre;
   out.length_m = in.vessel->length_m;
   out.beam_m = in.vessel->beam_m;
-  out.flip_margin = std::isfinite(flipped.cost) ? flipped.cost - best.cost : kInfinity;
+  out.flip_margin = std::isfinite(flipped_cost) ? flipped_cost - best.cost : kInfinity;
   return out;
 }
 

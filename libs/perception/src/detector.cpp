@@ -1,6 +1,7 @@
 #include "helmsman/perception/detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -46,8 +47,8 @@ struct ComponentStats {
   int u_max = -1, v_max = -1;
   int pixels = 0;
   float peak_height_m = 0.0f;
-  double chroma_r = 0.0, chroma_g = 0.0;
-  int chroma_samples = 0;
+  std::array<int, 3> colour_votes{};  // per VesselClass value, count
+  int colour_samples = 0;
   // Bird's-eye bounds of the component's points, NED north/east, m.
   double north_min = std::numeric_limits<double>::infinity(), north_max = -north_min;
   double east_min = north_min, east_max = -north_min;
@@ -65,9 +66,8 @@ struct ComponentStats {
     v_max = std::max(v_max, o.v_max);
     pixels += o.pixels;
     peak_height_m = std::max(peak_height_m, o.peak_height_m);
-    chroma_r += o.chroma_r;
-    chroma_g += o.chroma_g;
-    chroma_samples += o.chroma_samples;
+    for (std::size_t k = 0; k < colour_votes.size(); ++k) colour_votes[k] += o.colour_votes[k];
+    colour_samples += o.colour_samples;
     north_min = std::min(north_min, o.north_min);
     north_max = std::max(north_max, o.north_max);
     east_min = std::min(east_min, o.east_min);
@@ -107,19 +107,32 @@ std::vector<int> merge_components(std::vector<ComponentStats>& stats, double gap
   return into;
 }
 
-void add_colour(const camera::Frame& frame, int u_full, int v_full, ComponentStats& s) {
+// One vote per hull-band pixel: a pixel on the silhouette's edge often shows water or sky,
+// which would drag a mean colour away from every class; a vote just goes to no class.
+void add_colour(const camera::Frame& frame, int u_full, int v_full, const ClassTable& classes,
+                const ColourClassifierParams& params, ComponentStats& s) {
   const std::uint8_t* px = &frame.rgb[3 * frame.index(u_full, v_full)];
   const double sum = double(px[0]) + px[1] + px[2];
+  ++s.colour_samples;
   if (sum < 30.0) return;  // too dark for a stable chromaticity
-  s.chroma_r += px[0] / sum;
-  s.chroma_g += px[1] / sum;
-  ++s.chroma_samples;
+  ++s.colour_votes[std::size_t(classify_by_colour(px[0] / sum, px[1] / sum, classes, params))];
+}
+
+VesselClass decide_class(const ComponentStats& s, double min_fraction) {
+  const auto& v = s.colour_votes;
+  const auto tug = std::size_t(VesselClass::kTugboat);
+  const auto osv = std::size_t(VesselClass::kOffshoreVessel);
+  const VesselClass c = v[tug] >= v[osv] ? VesselClass::kTugboat : VesselClass::kOffshoreVessel;
+  const int votes = v[std::size_t(c)];
+  return votes > 0 && votes >= min_fraction * s.colour_samples ? c : VesselClass::kUnknown;
 }
 
 // Labels every standing pixel with its component, gathers per-component statistics.
 std::vector<ComponentStats> label_components(const DetectorInput& in, const std::vector<float>& h,
-                                             std::vector<int>& parent, double hull_band_m,
+                                             std::vector<int>& parent,
+                                             const AboveWaterDetectorParams& params,
                                              std::vector<int>& labels) {
+  const double hull_band_m = params.colour.hull_band_max_height_m;
   const DepthImage& depth = in.depth;
   const int s = depth.scale;
   std::vector<ComponentStats> stats;
@@ -145,7 +158,9 @@ std::vector<ComponentStats> label_components(const DetectorInput& in, const std:
       const Eigen::Vector3d p =
           camera::backproject(depth.intrinsics, u + 0.5, v + 0.5, depth.depth_m[i]);
       c.add_point(in.frame.camera_pose.to_world(p));
-      if (h[i] < hull_band_m) add_colour(in.frame, u * s + s / 2, v * s + s / 2, c);
+      if (h[i] < hull_band_m) {
+        add_colour(in.frame, u * s + s / 2, v * s + s / 2, params.classes, params.colour, c);
+      }
     }
   }
   return stats;
@@ -155,14 +170,22 @@ std::vector<ComponentStats> label_components(const DetectorInput& in, const std:
 
 VesselClass classify_by_colour(double chroma_r, double chroma_g, const ClassTable& classes,
                                const ColourClassifierParams& params) {
+  // Hue about the grey point: haze and shade mix grey in, which lowers the saturation
+  // but keeps the hue.
+  constexpr double kGrey = 1.0 / 3.0;
+  if (std::hypot(chroma_r - kGrey, chroma_g - kGrey) < params.min_saturation) {
+    return VesselClass::kUnknown;
+  }
+  const double hue = std::atan2(chroma_g - kGrey, chroma_r - kGrey);
   VesselClass best = VesselClass::kUnknown;
-  double best_distance = params.max_chroma_distance;
+  double best_difference = params.max_hue_difference_rad;
   for (VesselClass c : {VesselClass::kTugboat, VesselClass::kOffshoreVessel}) {
     const auto& rgb = classes[c].hull_rgb;
     const double sum = double(rgb[0]) + rgb[1] + rgb[2];
-    const double d = std::hypot(chroma_r - rgb[0] / sum, chroma_g - rgb[1] / sum);
-    if (d < best_distance) {
-      best_distance = d;
+    const double class_hue = std::atan2(rgb[1] / sum - kGrey, rgb[0] / sum - kGrey);
+    const double difference = std::abs(wrap_angle(hue - class_hue));
+    if (difference < best_difference) {
+      best_difference = difference;
       best = c;
     }
   }
@@ -199,8 +222,7 @@ void AboveWaterDetector::detect(const DetectorInput& in, DetectorOutput& out) {
       }
     }
   }
-  std::vector<ComponentStats> stats =
-      label_components(in, height_m_, parent_, params_.colour.hull_band_max_height_m, out.labels);
+  std::vector<ComponentStats> stats = label_components(in, height_m_, parent_, params_, out.labels);
   const std::vector<int> into = merge_components(stats, params_.merge_gap_m);
   // Keep the plausible components; renumber the label image to detection indices.
   std::vector<int> detection_of(stats.size(), -1);
@@ -214,11 +236,7 @@ void AboveWaterDetector::detect(const DetectorInput& in, DetectorOutput& out) {
     d.box = {st.u_min * s, st.v_min * s, (st.u_max + 1) * s, (st.v_max + 1) * s};
     d.label = int(out.detections.size());
     d.pixel_count = st.pixels;
-    if (st.chroma_samples > 0) {
-      d.vessel_class =
-          classify_by_colour(st.chroma_r / st.chroma_samples, st.chroma_g / st.chroma_samples,
-                             params_.classes, params_.colour);
-    }
+    d.vessel_class = decide_class(st, params_.colour.min_vote_fraction);
     // More pixels and a taller object: more certainly something on the water.
     d.score = std::min(1.0, st.pixels / 50.0) * std::min(1.0, st.peak_height_m / 0.1);
     detection_of[c] = d.label;

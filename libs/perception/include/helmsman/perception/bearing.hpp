@@ -75,6 +75,7 @@ struct ProfileFitParams {
   double profile_weight = 12.0;               // the profile's total weight vs one edge term
   double superstructure_weight = 1.0;         // count
   int pose_iterations = 3;                    // centre updates per heading, count
+  int refined_basins = 4;                     // lowest grid minima refined, count
 };
 class ProfileFitBearingEstimator final : public BearingEstimator {
  public:

@@ -40,11 +40,14 @@ class Detector {
   virtual void detect(const DetectorInput& input, DetectorOutput& out) = 0;
 };
 
-// Tells the classes apart by the hull's chromaticity r/(r+g+b), g/(r+g+b), which does not
-// change with shading; the paint comes from the class table.
+// Tells the classes apart by the hue of the hull's chromaticity r/(r+g+b), g/(r+g+b)
+// about grey, which neither shading nor haze changes; the paint comes from the class
+// table. Every hull-side pixel votes.
 struct ColourClassifierParams {
   double hull_band_max_height_m = 0.08;  // pixels below this height are hull side, m
-  double max_chroma_distance = 0.15;     // farther from every class: unknown, chroma units
+  double min_saturation = 0.06;          // greyer pixels vote for no class, chroma units
+  double max_hue_difference_rad = 0.35;  // farther in hue from every class: no vote, rad
+  double min_vote_fraction = 0.2;        // fewer votes for the leading class: unknown, 0..1
 };
 
 struct AboveWaterDetectorParams {
@@ -76,7 +79,7 @@ class AboveWaterDetector final : public Detector {
   std::vector<int> parent_;      // scratch: union-find forest
 };
 
-// Class of an object from the mean hull chromaticity of the given colour pixels.
+// Class whose hull paint is nearest in hue to a chromaticity; unknown if grey or far.
 VesselClass classify_by_colour(double chroma_r, double chroma_g, const ClassTable& classes,
                                const ColourClassifierParams& params);
 

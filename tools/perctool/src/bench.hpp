@@ -1,0 +1,13 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+namespace helmsman::perctool {
+
+struct BenchOptions {
+  int frames = 300;  // timed frames, count
+};
+
+// Times every stage on 848x480 frames of the five-vessel scene, one thread.
+nlohmann::json run_bench(const BenchOptions& options);
+
+}  // namespace helmsman::perctool
