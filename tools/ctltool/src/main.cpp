@@ -1,0 +1,229 @@
+// helmsman-ctltool: offline control evaluation on the simulated vessel.
+//   helmsman-ctltool track --controller pid|mpc [--json] [--vessel FILE] [--measured]
+//   helmsman-ctltool bench [--json] [--vessel FILE]
+// Human text on stderr; with --json exactly one JSON object on stdout.
+// Exit codes: 0 ok, 1 failed (bad config, KPI target missed), 2 bad usage.
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "helmsman/control/tracking_case.hpp"
+
+namespace {
+
+namespace hc = helmsman::control;
+namespace hv = helmsman::vessel;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kOk = 0, kFailed = 1, kUsage = 2;
+constexpr double kPidTarget = 0.23, kMpcTarget = 0.02;  // m, max path deviation
+
+constexpr const char* kHelp = R"(usage: helmsman-ctltool <command> [options]
+
+commands:
+  track     closed-loop lockstep tracking of the paper-like trajectory (0.2 m/s, 90 and 45
+            degree turns, two obstacles) on the vessel model; prints the KPI table
+  bench     MPC solve time p50/p99 over the MPC tracking run, allocation time, machine
+
+options:
+  --controller pid|mpc   track: the controller (default pid)
+  --measured             track: the controller sees the sensor model, not the truth
+  --vessel FILE          vessel config (default config/vessels/tito_neri.yaml)
+  --json                 exactly one JSON object on stdout (text goes to stderr)
+  -h, --help             this text
+
+track exits 1 when the max path deviation misses its target (PID 0.23 m, MPC 0.02 m).
+exit status: 0 ok, 1 failed, 2 bad usage
+)";
+
+struct Args {
+  std::string command;
+  std::string controller = "pid";
+  std::string vessel;
+  bool json = false, measured = false, help = false;
+};
+
+std::optional<Args> parse(int argc, char** argv, std::string& error) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= argc) return std::nullopt;
+      return std::string(argv[++i]);
+    };
+    if (s == "--json") {
+      a.json = true;
+    } else if (s == "--measured") {
+      a.measured = true;
+    } else if (s == "-h" || s == "--help" || s == "help") {
+      a.help = true;
+    } else if (s == "--controller" || s == "--vessel") {
+      const auto v = value();
+      if (!v) return error = s + " needs a value", std::nullopt;
+      (s == "--controller" ? a.controller : a.vessel) = *v;
+    } else if (s.rfind("--", 0) == 0 || !a.command.empty()) {
+      return error = "unexpected argument " + s, std::nullopt;
+    } else {
+      a.command = s;
+    }
+  }
+  if (a.help) return a;
+  if (a.command != "track" && a.command != "bench") {
+    return error = "command must be track or bench", std::nullopt;
+  }
+  if (a.controller != "pid" && a.controller != "mpc") {
+    return error = "--controller must be pid or mpc, got '" + a.controller + "'", std::nullopt;
+  }
+  return a;
+}
+
+std::string default_vessel() {
+  const std::string rel = "config/vessels/tito_neri.yaml";
+  if (std::filesystem::exists(rel)) return rel;
+  return std::string(HELMSMAN_SOURCE_DIR) + "/" + rel;
+}
+
+std::unique_ptr<hc::TrackingController> make_controller(const std::string& name,
+                                                        const hv::VesselParams& vp) {
+  if (name == "mpc") return std::make_unique<hc::MpcTracker>(hc::mpc_tracker_params(vp), vp.hull);
+  // Identified by helmsman-simtool identify on this vessel: K = 0.674, T = 6.01.
+  return std::make_unique<hc::PidTracker>(hc::pid_tracker_params(vp, {0.674, 6.01}, 5.0),
+                                          vp.azimuths.size());
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+nlohmann::json track(const Args& a, const hv::VesselParams& vp, bool& ok) {
+  auto ctl = make_controller(a.controller, vp);
+  auto c = hc::paper_like_case();
+  c.measured_state = a.measured;
+  const auto run = hc::run_tracking_case(c, vp, *ctl);
+  const auto& k = run.kpis;
+  const double target = a.controller == "mpc" ? kMpcTarget : kPidTarget;
+  ok = k.max_path_deviation_m <= target;
+  nlohmann::json j{{"controller", a.controller},
+                   {"measured_state", a.measured},
+                   {"success", ok && k.obstacles_avoided},
+                   {"collisions", k.obstacles_avoided ? 0 : 1},
+                   {"max_path_deviation_m", k.max_path_deviation_m},
+                   {"max_path_deviation_target_m", target},
+                   {"mean_path_deviation_m", k.mean_path_deviation_m},
+                   {"steady_state_error_m", k.steady_state_error_m},
+                   {"heading_overshoot_pct", k.heading_overshoot_pct},
+                   {"min_clearance_m", k.min_clearance_m},
+                   {"max_unallocated_tau", run.max_residual_norm},
+                   {"solver_not_converged", run.solver_not_converged},
+                   {"control_steps", run.steps}};
+  for (const auto& act : k.actuators) {
+    j["actuator_total_variation"][act.name] = act.total_variation;
+    j["actuator_dominant_frequency_hz"][act.name] = act.dominant_frequency_hz;
+  }
+  std::cerr << "track " << a.controller << (a.measured ? " (sensor state)" : " (true state)")
+            << "\n  max path deviation  " << k.max_path_deviation_m << " m (target <= " << target
+            << ")\n  mean path deviation " << k.mean_path_deviation_m
+            << " m\n  steady-state error  " << k.steady_state_error_m
+            << " m\n  heading overshoot   " << k.heading_overshoot_pct
+            << " %\n  min clearance       " << k.min_clearance_m << " m\n";
+  for (const auto& act : k.actuators) {
+    std::cerr << "  " << act.name << ": total variation " << act.total_variation << ", dominant "
+              << act.dominant_frequency_hz << " Hz\n";
+  }
+  return j;
+}
+
+nlohmann::json bench(const hv::VesselParams& vp) {
+  // MPC: every solve of the closed-loop tracking run, by the wall clock.
+  auto ctl = make_controller("mpc", vp);
+  std::vector<double> solve_ms, iterations;
+  const auto hook = [&](const std::function<hc::ControlOutput()>& step) {
+    const auto t0 = Clock::now();
+    auto out = step();
+    solve_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    iterations.push_back(out.solver_iterations);
+    return out;
+  };
+  hc::run_tracking_case(hc::paper_like_case(), vp, *ctl, hook);
+  // Allocation: random feasible requests.
+  hc::ThrustAllocator alloc(hc::allocator_params(vp));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> alloc_us;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d tau(2.0 * u(rng), 1.5 * u(rng), 0.6 * u(rng));
+    const auto t0 = Clock::now();
+    const auto a = alloc.allocate(tau, 0.05);
+    alloc_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    if (!a.tau_achieved.allFinite()) throw std::runtime_error("allocation not finite");
+  }
+  const hc::MpcParams mp;
+  nlohmann::json j{{"mpc_solve_p50_ms", percentile(solve_ms, 0.5)},
+                   {"mpc_solve_p99_ms", percentile(solve_ms, 0.99)},
+                   {"mpc_solve_max_ms", percentile(solve_ms, 1.0)},
+                   {"mpc_solves", solve_ms.size()},
+                   {"mpc_qp_iterations_p50", percentile(iterations, 0.5)},
+                   {"mpc_qp_iterations_p99", percentile(iterations, 0.99)},
+                   {"mpc_prediction_horizon", mp.prediction_horizon},
+                   {"mpc_control_horizon", mp.control_horizon},
+                   {"mpc_step_s", mp.step_s},
+                   {"mpc_solver", "condensed QP, dense ADMM (Eigen)"},
+                   {"allocation_p50_us", percentile(alloc_us, 0.5)},
+                   {"allocation_p99_us", percentile(alloc_us, 0.99)},
+                   {"cpu_model", cpu_model()},
+                   {"cores", std::thread::hardware_concurrency()}};
+  std::cerr << "MPC solve (Np " << mp.prediction_horizon << ", Nc " << mp.control_horizon << ", "
+            << solve_ms.size() << " solves, includes linearisation, condensing and "
+            << "allocation): p50 " << j["mpc_solve_p50_ms"] << " ms, p99 " << j["mpc_solve_p99_ms"]
+            << " ms, max " << j["mpc_solve_max_ms"] << " ms\nallocation: p50 "
+            << j["allocation_p50_us"] << " us, p99 " << j["allocation_p99_us"]
+            << " us\nmachine: " << j["cpu_model"].get<std::string>() << ", " << j["cores"]
+            << " cores\n";
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string error;
+  const auto args = parse(argc, argv, error);
+  if (!args) {
+    std::cerr << "helmsman-ctltool: " << error << "\n\n" << kHelp;
+    return kUsage;
+  }
+  if (args->help) {
+    std::cerr << kHelp;
+    return kOk;
+  }
+  try {
+    const auto vp = hv::load_vessel_params(args->vessel.empty() ? default_vessel() : args->vessel);
+    bool ok = true;
+    const nlohmann::json j = args->command == "track" ? track(*args, vp, ok) : bench(vp);
+    if (args->json) std::cout << j.dump(2) << "\n";
+    return ok ? kOk : kFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman-ctltool: " << e.what() << "\n";
+    if (args->json) std::cout << nlohmann::json{{"error", e.what()}}.dump() << "\n";
+    return kFailed;
+  }
+}
