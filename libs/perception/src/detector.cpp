@@ -78,15 +78,28 @@ struct ComponentStats {
 // A deck or a sloping face seen at a grazing angle jumps in depth from row to row, so one
 // vessel can fall into several components: join those whose image boxes touch and whose
 // bird's-eye bounds overlap (with a gap allowance).
-bool same_object(const ComponentStats& a, const ComponentStats& b, double gap_m) {
-  const bool image_touch = a.u_min <= b.u_max + 1 && b.u_min <= a.u_max + 1 &&
-                           a.v_min <= b.v_max + 1 && b.v_min <= a.v_max + 1;
-  return image_touch && a.north_min <= b.north_max + gap_m && b.north_min <= a.north_max + gap_m &&
+bool bev_within(const ComponentStats& a, const ComponentStats& b, double gap_m) {
+  return a.north_min <= b.north_max + gap_m && b.north_min <= a.north_max + gap_m &&
          a.east_min <= b.east_max + gap_m && b.east_min <= a.east_max + gap_m;
 }
 
+bool same_object(const ComponentStats& a, const ComponentStats& b,
+                 const AboveWaterDetectorParams& p) {
+  const bool image_touch = a.u_min <= b.u_max + 1 && b.u_min <= a.u_max + 1 &&
+                           a.v_min <= b.v_max + 1 && b.v_min <= a.v_max + 1;
+  if (!image_touch) return false;
+  if (bev_within(a, b, p.merge_gap_m)) return true;
+  // A superstructure standing behind a hull face (the deck between too flat to be seen):
+  // the same columns, one on top of the other, up to a hull length apart.
+  const int overlap = std::min(a.u_max, b.u_max) - std::max(a.u_min, b.u_min) + 1;
+  const int narrower = std::min(a.u_max - a.u_min, b.u_max - b.u_min) + 1;
+  return overlap >= p.stacked_min_column_overlap * narrower &&
+         bev_within(a, b, p.stacked_merge_gap_m);
+}
+
 // Merges components into their partners; returns for each component the one it joined.
-std::vector<int> merge_components(std::vector<ComponentStats>& stats, double gap_m) {
+std::vector<int> merge_components(std::vector<ComponentStats>& stats,
+                                  const AboveWaterDetectorParams& params) {
   std::vector<int> into(stats.size());
   for (std::size_t i = 0; i < stats.size(); ++i) into[i] = int(i);
   for (bool merged = true; merged;) {
@@ -94,7 +107,7 @@ std::vector<int> merge_components(std::vector<ComponentStats>& stats, double gap
     for (std::size_t i = 0; i < stats.size(); ++i) {
       if (into[i] != int(i)) continue;
       for (std::size_t j = i + 1; j < stats.size(); ++j) {
-        if (into[j] != int(j) || !same_object(stats[i], stats[j], gap_m)) continue;
+        if (into[j] != int(j) || !same_object(stats[i], stats[j], params)) continue;
         stats[i].absorb(stats[j]);
         into[j] = int(i);
         merged = true;
@@ -203,8 +216,11 @@ void AboveWaterDetector::detect(const DetectorInput& in, DetectorOutput& out) {
     return hi > params_.min_height_m && hi < params_.max_height_m;  // false for NaN
   };
   const auto linked = [&](std::size_t a, std::size_t b) {
-    const float za = depth.depth_m[a], zb = depth.depth_m[b];
-    return std::abs(za - zb) < params_.link_delta_m + params_.link_delta_per_range2 * za * za;
+    const float za = depth.depth_m[a], zb = depth.depth_m[b], jump = std::abs(za - zb);
+    if (jump < params_.link_delta_m + params_.link_delta_per_range2 * za * za) return true;
+    // A deck seen at a grazing angle jumps in depth from row to row but not in height.
+    return jump < params_.flat_link_max_jump_m &&
+           std::abs(height_m_[a] - height_m_[b]) < params_.flat_link_height_m;
   };
   parent_.resize(depth.depth_m.size());
   for (int v = 0; v < h; ++v) {
@@ -223,7 +239,7 @@ void AboveWaterDetector::detect(const DetectorInput& in, DetectorOutput& out) {
     }
   }
   std::vector<ComponentStats> stats = label_components(in, height_m_, parent_, params_, out.labels);
-  const std::vector<int> into = merge_components(stats, params_.merge_gap_m);
+  const std::vector<int> into = merge_components(stats, params_);
   // Keep the plausible components; renumber the label image to detection indices.
   std::vector<int> detection_of(stats.size(), -1);
   out.detections.clear();

@@ -192,6 +192,22 @@ json tally_json(const Tally& t) {
           {"false_positives", t.false_positives}};
 }
 
+void report_frame(int index, const std::vector<GroundTruth>& gts,
+                  const std::vector<per::ObjectEstimate>& est, const std::vector<int>& of_gt) {
+  std::cerr << "frame " << index << ": " << gts.size() << " gt, " << est.size() << " est\n";
+  for (std::size_t e = 0; e < est.size(); ++e) {
+    if (std::find(of_gt.begin(), of_gt.end(), int(e)) != of_gt.end()) continue;
+    const per::ImageBox& b = est[e].detection.box;
+    double best_iou = 0.0;
+    for (const GroundTruth& g : gts)
+      best_iou = std::max(best_iou, per::intersection_over_union(g.box, b));
+    std::cerr << "  FALSE POSITIVE box " << b.u_min << "," << b.v_min << "-" << b.u_max << ","
+              << b.v_max << " class=" << per::to_string(est[e].vessel_class)
+              << " r=" << est[e].range_m << " points=" << est[e].points << " best_iou=" << best_iou
+              << "\n";
+  }
+}
+
 std::unique_ptr<per::BearingEstimator> make_bearing(const std::string& name,
                                                     const per::PerceptionParams& p) {
   if (name == "pca") return std::make_unique<per::PcaBearingEstimator>();
@@ -224,8 +240,7 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
     detections += int(est.size());
     false_positives += int(est.size()) -
                        int(std::count_if(of_gt.begin(), of_gt.end(), [](int e) { return e >= 0; }));
-    if (o.verbose)
-      std::cerr << "frame " << i << ": " << gts.size() << " gt, " << est.size() << " est\n";
+    if (o.verbose) report_frame(i, gts, est, of_gt);
     for (std::size_t g = 0; g < gts.size(); ++g) {
       Tally t;
       t.gt = 1;

@@ -55,11 +55,18 @@ struct AboveWaterDetectorParams {
   double max_height_m = 5.0;            // higher: not a vessel (spray, bridge deck), m
   double link_delta_m = 0.10;           // neighbours join if their depths differ less than this
   double link_delta_per_range2 = 0.01;  // ... plus this times range squared, 1/m
-  int min_pixels = 8;                   // smaller objects are noise, processed-depth pixels
-  double min_peak_height_m = 0.05;      // an object must reach this height somewhere, m
+  // Neighbours at the same height (a deck) join across a larger depth jump.
+  double flat_link_height_m = 0.015;  // height difference of one flat surface, m
+  double flat_link_max_jump_m = 0.6;  // largest depth jump along it, m
+  int min_pixels = 8;                 // smaller objects are noise, processed-depth pixels
+  double min_peak_height_m = 0.05;    // an object must reach this height somewhere, m
   // Components whose image boxes touch and whose bird's-eye bounds come this close are
   // one object (a deck seen at a grazing angle breaks up row by row), m.
   double merge_gap_m = 0.10;
+  // Components stacked in the same image columns (a superstructure above and behind the
+  // hull face, the deck between them too flat to see) join up to this apart, m ...
+  double stacked_merge_gap_m = 1.0;
+  double stacked_min_column_overlap = 0.7;  // ... if this share of the narrower's columns overlap
   ColourClassifierParams colour;
   ClassTable classes;
 };
