@@ -110,3 +110,35 @@ TEST(ColourClassifier, UsesHullChromaticity) {
 
 }  // namespace
 }  // namespace helmsman::perception
+
+namespace helmsman::perception {
+namespace {
+
+TEST(Pipeline, TracksAMovingVesselWithItsVelocityHeadingAndOneId) {
+  PerceptionPipeline pipeline{PerceptionParams{}};
+  camera::RgbdRenderer renderer(camera::RgbdRendererParams{}, 9);
+  const Eigen::Vector2d start(4.0, -1.0), velocity(0.1, 0.3);  // heading ~ 1.25 rad
+  const double heading = std::atan2(velocity.y(), velocity.x());
+  camera::Frame f;
+  std::uint32_t id = 0;
+  for (int k = 0; k < 60; ++k) {
+    const double t = k / 30.0;
+    const Eigen::Vector2d p = start + velocity * t;
+    renderer.render(test::one_body(BodyClass::kTugboat, p.x(), p.y(), heading),
+                    std::int64_t(k) * 33'333'333, f);
+    const auto& tracks = pipeline.step(f);
+    ASSERT_EQ(tracks.size(), 1u) << "frame " << k;
+    if (k == 0) id = tracks[0].id;
+    EXPECT_EQ(tracks[0].id, id);
+  }
+  const Track& t = pipeline.step(f)[0];
+  const Eigen::Vector2d p = start + velocity * (59 / 30.0);
+  EXPECT_TRUE(t.confirmed);
+  EXPECT_EQ(t.vessel_class, VesselClass::kTugboat);
+  EXPECT_LT((t.state.head<2>() - p).norm(), 0.08);
+  EXPECT_LT((t.state.tail<2>() - velocity).norm(), 0.1);
+  EXPECT_LT(std::abs(wrap_angle(t.heading_rad - heading)), std::numbers::pi / 8);
+}
+
+}  // namespace
+}  // namespace helmsman::perception

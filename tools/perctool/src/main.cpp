@@ -135,7 +135,9 @@ void print_bench(const json& r) {
   std::cerr << std::fixed << std::setprecision(2) << "perception bench: " << r["width"] << "x"
             << r["height"] << ", " << r["scene"].get<std::string>() << ", " << r["frames"]
             << " frames on 1 thread\n";
-  for (const auto& [name, s] : r["stages"].items()) {
+  for (const char* name :
+       {"depth_processing", "water_plane", "detection", "roi_cluster_bearing", "tracking"}) {
+    const json& s = r["stages"][name];
     std::cerr << "  " << std::setw(20) << name << " " << s["median_ms"].get<double>() << " ms (p90 "
               << s["p90_ms"].get<double>() << ")\n";
   }
