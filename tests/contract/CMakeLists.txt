@@ -17,5 +17,7 @@ target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_DDSCHECK="$<TARGET_FILE:helmsman-ddscheck>"
   HELMSMAN_MONITOR="$<TARGET_FILE:helmsman-monitor>"
   HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
+  HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator)
+add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator
+  helmsman-guidance)

@@ -53,7 +53,8 @@ TEST(EndpointsNegative, DurabilityMismatchIsFound) {
 
 INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                          ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR},
-                                           ServiceBinary{"simulator", HELMSMAN_SIMULATOR}),
+                                           ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
+                                          ServiceBinary{"guidance", HELMSMAN_GUIDANCE}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

@@ -16,3 +16,12 @@ target_include_directories(simulator_integration_test PRIVATE ${PROJECT_SOURCE_D
 target_compile_definitions(simulator_integration_test PRIVATE
   HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>")
 add_dependencies(simulator_integration_test helmsman-simulator)
+
+helmsman_test(guidance_integration_test SOURCES guidance_test.cpp LIBS helmsman::bus
+  LABEL integration TIMEOUT 90)
+target_include_directories(guidance_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
+target_compile_definitions(guidance_integration_test PRIVATE
+  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
+  HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
+  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(guidance_integration_test helmsman-simulator helmsman-guidance)

@@ -10,28 +10,13 @@
 
 #include "helmsman/bus/participant.hpp"
 #include "process.hpp"
+#include "support.hpp"
 
 namespace helmsman::test {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
-}
-
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 // Runs the monitor to completion; returns exit code and stderr.
 std::pair<int, std::string> run_monitor(std::vector<std::string> args) {

@@ -18,6 +18,7 @@
 
 #include "helmsman/bus/participant.hpp"
 #include "process.hpp"
+#include "support.hpp"
 
 namespace helmsman::test {
 namespace {
@@ -25,37 +26,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "/" + std::to_string(getpid()) + "_sim_" + name;
-}
-
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = temp_path(name);
-  std::ofstream(path) << text;
-  return path;
-}
-
-std::string read_file(const std::string& path) {
-  std::stringstream s;
-  s << std::ifstream(path).rdbuf();
-  return s.str();
-}
-
-bus::ParticipantConfig on_domain(int domain) {
-  bus::ParticipantConfig c;
-  c.domain = domain;
-  return c;
-}
-
-// Polls `done` until it holds or the timeout passes.
-bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-  const auto end = Clock::now() + timeout;
-  while (Clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return done();
-}
 
 // Samples of one topic and their transport latency (reception - source timestamp),
 // thread-safe, as seen by one contract service.

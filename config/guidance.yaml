@@ -1,0 +1,22 @@
+# helmsman-guidance service configuration. Every key is optional (the values below are
+# the defaults); an unknown key, wrong type or out-of-range value exits with code 2.
+
+# Planner tuning and limits (MILP, receding horizon, vessel limits), see that file. A
+# relative path is looked up in the working directory, next to this file and its parents,
+# then in the source tree.
+planner_file: config/planner.yaml
+
+# receding: replan every receding.replan_period_s from the current state (default);
+# global: one plan over the whole route per mission, like the paper.
+mode: receding
+
+vessel_id: own              # which vessel's state and mission to plan for
+state_timeout_s: 1.0        # no replanning from a vessel state older than this [s], 0.05..60
+obstacle_timeout_s: 3.0     # older obstacle lists are used predicted forward, and reported [s]
+margin_growth_mps: 0.05     # clearance growth per second of prediction for moving obstacles [m/s]
+global_max_steps: 240       # cap on the horizon N of a global plan [-], 10..2000
+
+# Read by the service skeleton (every service has them):
+heartbeat_period_s: 0.5     # helmsman/service_status period [s], 0.05..10
+dds:
+  domain: 0                 # DDS domain id, 0..232 (--domain overrides)

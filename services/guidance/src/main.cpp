@@ -1,0 +1,10 @@
+// helmsman-guidance: MILP path planning (COIN-OR CBC) over DDS.
+#include "guidance_service.hpp"
+
+int main(int argc, char** argv) {
+  helmsman::guidance::GuidanceService service;
+  return helmsman::node::run(
+      argc, argv, service,
+      "Plans a collision-free trajectory (MILP, COIN-OR CBC) from the vessel state, mission "
+      "and obstacles;\npublishes helmsman/trajectory and helmsman/plan_status.");
+}

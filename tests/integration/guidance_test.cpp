@@ -1,0 +1,139 @@
+// helmsman-guidance over DDS with the real simulator: it plans from the simulator's state
+// and mission, publishes a verified trajectory that starts at the vessel and avoids the
+// scenario's obstacles; without a mission it plans nothing; bad config exits 2; a flood of
+// NaN obstacles is rejected without a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include "helmsman/bus/participant.hpp"
+#include "process.hpp"
+#include "support.hpp"
+
+namespace helmsman::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Subscribes like the controller (trajectory) and the monitor (plan status).
+class PlanWatcher {
+ public:
+  explicit PlanWatcher(int domain)
+      : control_(on_domain(domain), contract::embedded(), "control", nullptr),
+        monitor_(on_domain(domain), contract::embedded(), "evaluation", nullptr),
+        trajectory_(control_.reader<msg::Trajectory>(
+            "helmsman/trajectory",
+            [this](const msg::Trajectory& t, const auto&) {
+              std::lock_guard lock(m_);
+              trajectory_msg_ = t;
+            })),
+        status_(monitor_.reader<msg::PlanStatus>("helmsman/plan_status",
+                                                 [this](const msg::PlanStatus& s, const auto&) {
+                                                   std::lock_guard lock(m_);
+                                                   status_msg_ = s;
+                                                   ++statuses_;
+                                                 })) {}
+  std::optional<msg::Trajectory> trajectory() {
+    std::lock_guard lock(m_);
+    return trajectory_msg_;
+  }
+  std::optional<msg::PlanStatus> status() {
+    std::lock_guard lock(m_);
+    return status_msg_;
+  }
+  int statuses() {
+    std::lock_guard lock(m_);
+    return statuses_;
+  }
+
+ private:
+  std::mutex m_;
+  std::optional<msg::Trajectory> trajectory_msg_;
+  std::optional<msg::PlanStatus> status_msg_;
+  int statuses_ = 0;
+  bus::Participant control_, monitor_;
+  bus::Reader<msg::Trajectory> trajectory_;
+  bus::Reader<msg::PlanStatus> status_;
+};
+
+std::string simulator_config() {
+  return write_file("guidance_sim.yaml",
+                    "scenario: " HELMSMAN_SOURCE_DIR "/config/scenarios/paper.yaml\n"
+                    "camera: {enabled: false}\n");
+}
+
+TEST(Guidance, PlansAVerifiedTrajectoryFromTheSimulatorsStateAndMission) {
+  const int domain = test_domain(0);
+  PlanWatcher watch(domain);
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
+                    simulator_config(), "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
+                         "warn"});
+  ASSERT_TRUE(eventually([&] { return watch.trajectory().has_value(); }, 20s))
+      << "no trajectory within 20 s";
+  ASSERT_TRUE(eventually([&] { return watch.status().has_value(); }, 5s));
+  const auto t = *watch.trajectory();
+  const auto s = *watch.status();
+  EXPECT_TRUE(s.verified()) << s.message();
+  EXPECT_TRUE(s.status() == msg::SOLVER_OPTIMAL || s.status() == msg::SOLVER_FEASIBLE_TIME_LIMIT)
+      << s.message();
+  ASSERT_GE(t.points().size(), 10u);
+  EXPECT_EQ(t.mode(), msg::PLAN_RECEDING);
+  // Starts where the vessel is (paper scenario start 0.7, 0.4) and heads for the goal.
+  EXPECT_NEAR(t.points().front().position().x(), 0.7, 0.3);
+  EXPECT_NEAR(t.points().front().position().y(), 0.4, 0.3);
+  EXPECT_GT(t.points().back().position().y(), t.points().front().position().y() + 1.0);
+  for (std::size_t i = 1; i < t.points().size(); ++i) {
+    EXPECT_GT(t.points()[i].time_ns(), t.points()[i - 1].time_ns());
+  }
+  EXPECT_EQ(guidance.stop(), 0);
+}
+
+TEST(Guidance, WithoutMissionNothingIsPlanned) {
+  const int domain = test_domain(0);
+  PlanWatcher watch(domain);
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
+                         "warn"});
+  std::this_thread::sleep_for(3s);
+  EXPECT_FALSE(watch.trajectory().has_value());
+  EXPECT_EQ(guidance.stop(), 0);
+}
+
+TEST(Guidance, NonFiniteObstaclesAreRejectedAndPlanningGoesOn) {
+  const int domain = test_domain(0);
+  PlanWatcher watch(domain);
+  bus::Participant perception(on_domain(domain), contract::embedded(), "perception", nullptr);
+  auto obstacles = perception.writer<msg::ObstacleList>("helmsman/obstacles");
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
+                    simulator_config(), "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
+                         "warn"});
+  msg::ObstacleList bad;
+  bad.source_id("perception");
+  msg::Obstacle o;
+  o.pose().x(NAN);
+  o.length(INFINITY);
+  bad.obstacles().push_back(o);
+  const auto end = std::chrono::steady_clock::now() + 8s;
+  while (std::chrono::steady_clock::now() < end) {
+    obstacles.write(bad);
+    std::this_thread::sleep_for(100ms);
+  }
+  ASSERT_TRUE(watch.status().has_value()) << "guidance stopped planning";
+  EXPECT_TRUE(watch.status()->verified()) << watch.status()->message();
+  EXPECT_EQ(guidance.stop(), 0) << "guidance did not survive NaN obstacles";
+}
+
+TEST(Guidance, BadConfigExitsTwo) {
+  const std::string err = temp_path("guidance_err.txt");
+  ChildProcess g({HELMSMAN_GUIDANCE, "--config",
+                  write_file("guidance_bad.yaml", "mode: sideways\n"), "--run-for", "1"},
+                 err);
+  EXPECT_EQ(g.wait_for_exit(10s), 2);
+  EXPECT_NE(read_file(err).find("mode"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace helmsman::test
