@@ -1,36 +1,7 @@
 #include "settings.hpp"
 
-#include <filesystem>
-
 namespace helmsman::simulator {
 namespace {
-
-namespace fs = std::filesystem;
-
-// A relative scenario path works from the working directory, from next to the config file
-// (or any parent: config/simulator.yaml names config/scenarios/... from the repo root) and
-// from the source tree, so the binary runs the same from the repo root or a build folder.
-std::string resolve_scenario(config::Reader& r, const std::string& value,
-                             const std::string& repo_root) {
-  const fs::path p(value);
-  if (p.is_absolute()) {
-    if (!fs::exists(p)) r.fail("scenario", "file '" + value + "' does not exist");
-    return value;
-  }
-  if (fs::exists(p)) return fs::absolute(p).lexically_normal().string();
-  if (fs::exists(fs::path(r.file()))) {
-    for (fs::path d = fs::absolute(fs::path(r.file())).parent_path();; d = d.parent_path()) {
-      if (fs::exists(d / p)) return (d / p).lexically_normal().string();
-      if (d.parent_path() == d) break;
-    }
-  }
-  if (!repo_root.empty() && fs::exists(fs::path(repo_root) / p)) {
-    return (fs::path(repo_root) / p).lexically_normal().string();
-  }
-  r.fail("scenario", "file '" + value +
-                         "' not found in the working directory, next to the config file or in " +
-                         "the repository root");
-}
 
 CameraSettings read_camera(std::optional<config::Reader> r) {
   CameraSettings c;
@@ -48,8 +19,8 @@ CameraSettings read_camera(std::optional<config::Reader> r) {
 SimulatorSettings read_settings(config::Reader& config, const std::string& repo_root,
                                 double contract_command_deadline_s) {
   SimulatorSettings s;
-  s.scenario_path = resolve_scenario(
-      config, config.text_or("scenario", "config/scenarios/paper.yaml"), repo_root);
+  // Works from the repo root, next to the config file or from a build folder alike.
+  s.scenario_path = config.existing_file("scenario", "config/scenarios/paper.yaml", repo_root);
   s.step_rate_hz = config.number_or("step_rate_hz", s.step_rate_hz, {10.0, 1000.0});
   s.truth_rate_hz = config.number_or("truth_rate_hz", s.truth_rate_hz, {0.1, 100.0});
   s.command_timeout_s =
