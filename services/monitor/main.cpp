@@ -13,11 +13,16 @@ using helmsman::msg::ServiceStatus;
 
 const char* state_name(helmsman::msg::LifecycleState s) {
   switch (s) {
-    case helmsman::msg::LIFECYCLE_UNCONFIGURED: return "unconfigured";
-    case helmsman::msg::LIFECYCLE_INACTIVE: return "inactive";
-    case helmsman::msg::LIFECYCLE_ACTIVE: return "active";
-    case helmsman::msg::LIFECYCLE_FINALIZED: return "finalized";
-    case helmsman::msg::LIFECYCLE_ERROR: return "error";
+    case helmsman::msg::LIFECYCLE_UNCONFIGURED:
+      return "unconfigured";
+    case helmsman::msg::LIFECYCLE_INACTIVE:
+      return "inactive";
+    case helmsman::msg::LIFECYCLE_ACTIVE:
+      return "active";
+    case helmsman::msg::LIFECYCLE_FINALIZED:
+      return "finalized";
+    case helmsman::msg::LIFECYCLE_ERROR:
+      return "error";
   }
   return "?";
 }

@@ -99,8 +99,8 @@ TEST_F(Bus, IncompatibleReliabilityRaisesEventsOnBothSides) {
   bus::Participant w(cfg_, contract_, "writer_svc", writer_events_.handler());
   bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
   auto writer = w.writer<msg::VesselState>("test/incompatible_reliability");
-  auto reader = r.reader<msg::VesselState>("test/incompatible_reliability",
-                                           [](const auto&, const auto&) {});
+  auto reader =
+      r.reader<msg::VesselState>("test/incompatible_reliability", [](const auto&, const auto&) {});
   std::string policy;
   EXPECT_TRUE(writer_events_.wait_for(bus::Event::Kind::kIncompatibleQos,
                                       "test/incompatible_reliability", true, 10s, &policy));
@@ -129,12 +129,14 @@ TEST_F(Bus, SilentWriterTriggersDeadlineMissedOnBothSides) {
   bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
   auto writer = w.writer<msg::VesselState>("test/deadline");
   std::atomic<int> received{0};
-  auto reader = r.reader<msg::VesselState>("test/deadline",
-                                           [&](const auto&, const auto&) { ++received; });
+  auto reader =
+      r.reader<msg::VesselState>("test/deadline", [&](const auto&, const auto&) { ++received; });
   ASSERT_TRUE(wait_matched(writer, reader));
   ASSERT_TRUE(writer.write(full_vessel_state()));  // then nothing: the deadline must fire
-  EXPECT_TRUE(reader_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", false, 5s));
-  EXPECT_TRUE(writer_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", true, 5s));
+  EXPECT_TRUE(
+      reader_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", false, 5s));
+  EXPECT_TRUE(
+      writer_events_.wait_for(bus::Event::Kind::kDeadlineMissed, "test/deadline", true, 5s));
   EXPECT_EQ(received.load(), 1);
 }
 
@@ -156,9 +158,8 @@ TEST_F(Bus, ThrowingHandlerIsReportedNotFatal) {
   bus::Participant w(cfg_, contract_, "writer_svc", nullptr);
   bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
   auto writer = w.writer<msg::VesselState>("test/deadline");
-  auto reader = r.reader<msg::VesselState>("test/deadline", [](const auto&, const auto&) {
-    throw std::runtime_error("bad sample");
-  });
+  auto reader = r.reader<msg::VesselState>(
+      "test/deadline", [](const auto&, const auto&) { throw std::runtime_error("bad sample"); });
   ASSERT_TRUE(wait_matched(writer, reader));
   writer.write(full_vessel_state());
   std::string detail;

@@ -9,9 +9,9 @@ namespace helmsman::test {
 namespace {
 
 int check_endpoints(int domain, const std::string& service, const std::string& contract_file) {
-  std::vector<std::string> args{HELMSMAN_DDSCHECK, "endpoints", "--domain",
-                                std::to_string(domain), "--service", service, "--duration", "3",
-                                "--min-endpoints", "2"};
+  std::vector<std::string> args{
+      HELMSMAN_DDSCHECK, "endpoints",  "--domain", std::to_string(domain), "--service",
+      service,           "--duration", "3",        "--min-endpoints",      "2"};
   if (!contract_file.empty()) {
     args.push_back("--file");
     args.push_back(contract_file);
@@ -31,8 +31,8 @@ class Endpoints : public ::testing::TestWithParam<ServiceBinary> {};
 TEST_P(Endpoints, RunningServiceMatchesContract) {
   const int domain = test_domain(0);
   const auto& [name, path] = GetParam();
-  ChildProcess service({path, "--domain", std::to_string(domain), "--run-for", "30",
-                        "--log-level", "warn"});
+  ChildProcess service(
+      {path, "--domain", std::to_string(domain), "--run-for", "30", "--log-level", "warn"});
   ASSERT_TRUE(service.started());
   EXPECT_EQ(check_endpoints(domain, name, ""), 0);
   EXPECT_EQ(check_endpoints(domain, name == "guidance" ? "simulator" : "guidance", ""), 1)
@@ -46,7 +46,8 @@ TEST(EndpointsNegative, DurabilityMismatchIsFound) {
   ChildProcess service({HELMSMAN_MONITOR, "--domain", std::to_string(domain), "--run-for", "30",
                         "--log-level", "warn"});
   ASSERT_TRUE(service.started());
-  EXPECT_EQ(check_endpoints(domain, "monitor", HELMSMAN_TEST_DATA "/monitor_reader_volatile.yaml"), 1)
+  EXPECT_EQ(check_endpoints(domain, "monitor", HELMSMAN_TEST_DATA "/monitor_reader_volatile.yaml"),
+            1)
       << "a durability mismatch with the contract went unnoticed";
   EXPECT_EQ(service.stop(), 0);
 }
@@ -54,7 +55,8 @@ TEST(EndpointsNegative, DurabilityMismatchIsFound) {
 INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                          ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR},
                                            ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
-                                          ServiceBinary{"guidance", HELMSMAN_GUIDANCE}),
+                                           ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
+                                           ServiceBinary{"perception", HELMSMAN_PERCEPTION}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

@@ -63,8 +63,7 @@ class Interop : public ::testing::TestWithParam<std::string> {
         10s);
     ASSERT_TRUE(arrived) << "nothing came back through Cyclone DDS on " << topic.name;
     std::lock_guard lock(m);
-    EXPECT_TRUE(*got == sent) << "values changed on the way through Cyclone DDS on "
-                              << topic.name;
+    EXPECT_TRUE(*got == sent) << "values changed on the way through Cyclone DDS on " << topic.name;
   }
 
   const int from_ = test_domain(0);

@@ -70,8 +70,6 @@ class ChildProcess {
 };
 
 // A DDS domain id for this test process, so concurrent tests do not hear each other.
-inline int test_domain(int offset) {
-  return 20 + static_cast<int>(getpid() % 90) * 2 + offset;
-}
+inline int test_domain(int offset) { return 20 + static_cast<int>(getpid() % 90) * 2 + offset; }
 
 }  // namespace helmsman::test

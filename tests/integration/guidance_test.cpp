@@ -23,12 +23,11 @@ class PlanWatcher {
   explicit PlanWatcher(int domain)
       : control_(on_domain(domain), contract::embedded(), "control", nullptr),
         monitor_(on_domain(domain), contract::embedded(), "evaluation", nullptr),
-        trajectory_(control_.reader<msg::Trajectory>(
-            "helmsman/trajectory",
-            [this](const msg::Trajectory& t, const auto&) {
-              std::lock_guard lock(m_);
-              trajectory_msg_ = t;
-            })),
+        trajectory_(control_.reader<msg::Trajectory>("helmsman/trajectory",
+                                                     [this](const msg::Trajectory& t, const auto&) {
+                                                       std::lock_guard lock(m_);
+                                                       trajectory_msg_ = t;
+                                                     })),
         status_(monitor_.reader<msg::PlanStatus>("helmsman/plan_status",
                                                  [this](const msg::PlanStatus& s, const auto&) {
                                                    std::lock_guard lock(m_);
@@ -59,9 +58,9 @@ class PlanWatcher {
 };
 
 std::string simulator_config() {
-  return write_file("guidance_sim.yaml",
-                    "scenario: " HELMSMAN_SOURCE_DIR "/config/scenarios/paper.yaml\n"
-                    "camera: {enabled: false}\n");
+  return write_file("guidance_sim.yaml", "scenario: " HELMSMAN_SOURCE_DIR
+                                         "/config/scenarios/paper.yaml\n"
+                                         "camera: {enabled: false}\n");
 }
 
 TEST(Guidance, PlansAVerifiedTrajectoryFromTheSimulatorsStateAndMission) {
@@ -69,8 +68,8 @@ TEST(Guidance, PlansAVerifiedTrajectoryFromTheSimulatorsStateAndMission) {
   PlanWatcher watch(domain);
   ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
                     simulator_config(), "--log-level", "warn"});
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
-                         "warn"});
+  ChildProcess guidance(
+      {HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level", "warn"});
   ASSERT_TRUE(eventually([&] { return watch.trajectory().has_value(); }, 20s))
       << "no trajectory within 20 s";
   ASSERT_TRUE(eventually([&] { return watch.status().has_value(); }, 5s));
@@ -94,8 +93,8 @@ TEST(Guidance, PlansAVerifiedTrajectoryFromTheSimulatorsStateAndMission) {
 TEST(Guidance, WithoutMissionNothingIsPlanned) {
   const int domain = test_domain(0);
   PlanWatcher watch(domain);
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
-                         "warn"});
+  ChildProcess guidance(
+      {HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level", "warn"});
   std::this_thread::sleep_for(3s);
   EXPECT_FALSE(watch.trajectory().has_value());
   EXPECT_EQ(guidance.stop(), 0);
@@ -108,8 +107,8 @@ TEST(Guidance, NonFiniteObstaclesAreRejectedAndPlanningGoesOn) {
   auto obstacles = perception.writer<msg::ObstacleList>("helmsman/obstacles");
   ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
                     simulator_config(), "--log-level", "warn"});
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
-                         "warn"});
+  ChildProcess guidance(
+      {HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level", "warn"});
   msg::ObstacleList bad;
   bad.source_id("perception");
   msg::Obstacle o;

@@ -17,7 +17,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-
 // Runs the monitor to completion; returns exit code and stderr.
 std::pair<int, std::string> run_monitor(std::vector<std::string> args) {
   args.insert(args.begin(), HELMSMAN_MONITOR);
@@ -46,8 +45,8 @@ TEST(ServiceConfig, UnknownKeyExitsTwoNamingFileAndKey) {
 }
 
 TEST(ServiceConfig, OutOfRangeWrongTypeAndMissingFile) {
-  auto [code, err] = run_monitor(
-      {"--config", write_file("range.yaml", "dds: {domain: 400}\n"), "--run-for", "1"});
+  auto [code, err] =
+      run_monitor({"--config", write_file("range.yaml", "dds: {domain: 400}\n"), "--run-for", "1"});
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("dds.domain"), std::string::npos) << err;
   EXPECT_NE(err.find("out of range"), std::string::npos) << err;
@@ -101,8 +100,8 @@ class Shutdown : public ::testing::TestWithParam<int> {};
 TEST_P(Shutdown, SignalGivesCleanExitAndFinalStatus) {
   const int domain = test_domain(0);
   StatusWatcher watcher(domain);
-  ChildProcess monitor({HELMSMAN_MONITOR, "--domain", std::to_string(domain), "--log-level",
-                        "warn"});
+  ChildProcess monitor(
+      {HELMSMAN_MONITOR, "--domain", std::to_string(domain), "--log-level", "warn"});
   ASSERT_TRUE(watcher.saw(msg::LIFECYCLE_ACTIVE, 10s)) << "service never reported active";
   monitor.signal(GetParam());
   EXPECT_EQ(monitor.wait_for_exit(10s), 0);

@@ -26,7 +26,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-
 // Samples of one topic and their transport latency (reception - source timestamp),
 // thread-safe, as seen by one contract service.
 template <class T>

@@ -31,10 +31,11 @@ std::string bench_contract() {
   std::string qos = "{reliability: " + rel + ", durability: " + dur +
                     ", history_depth: " + std::to_string(q.history_depth) + "}";
   return "version: 1\nservices: [ping, pong]\ntopics:\n"
-         "  - {name: bench/ping, type: helmsman::msg::VesselState, qos: " + qos +
+         "  - {name: bench/ping, type: helmsman::msg::VesselState, qos: " +
+         qos +
          ", publishers: [ping], subscribers: [pong]}\n"
-         "  - {name: bench/pong, type: helmsman::msg::VesselState, qos: " + qos +
-         ", publishers: [pong], subscribers: [ping]}\n";
+         "  - {name: bench/pong, type: helmsman::msg::VesselState, qos: " +
+         qos + ", publishers: [pong], subscribers: [ping]}\n";
 }
 
 helmsman::bus::ParticipantConfig config(int domain) {
@@ -117,13 +118,16 @@ int run_ping(const char* self, int domain, int samples, bool json) {
   const double p50 = percentile(one_way_us, 0.5), p99 = percentile(one_way_us, 0.99);
   std::cerr << "state-topic latency, loopback, Fast DDS 2.9 (one way = RTT/2) over "
             << one_way_us.size() << " samples: p50 " << p50 << " us, p99 " << p99 << " us, lost "
-            << lost << "\nmachine: " << cpu_model() << ", "
-            << std::thread::hardware_concurrency() << " cores\n";
+            << lost << "\nmachine: " << cpu_model() << ", " << std::thread::hardware_concurrency()
+            << " cores\n";
   if (json) {
-    std::cout << nlohmann::json{{"samples", one_way_us.size()}, {"lost", lost},
-                                {"state_latency_p50_us", p50}, {"state_latency_p99_us", p99},
+    std::cout << nlohmann::json{{"samples", one_way_us.size()},
+                                {"lost", lost},
+                                {"state_latency_p50_us", p50},
+                                {"state_latency_p99_us", p99},
                                 {"cpu", cpu_model()},
-                                {"cores", std::thread::hardware_concurrency()}}.dump()
+                                {"cores", std::thread::hardware_concurrency()}}
+                     .dump()
               << "\n";
   }
   return 0;
@@ -137,10 +141,14 @@ int main(int argc, char** argv) {
   bool json = false;
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--json") json = true;
-    else if (a == "--domain" && i + 1 < argc) domain = std::atoi(argv[++i]);
-    else if (a == "--samples" && i + 1 < argc) samples = std::atoi(argv[++i]);
-    else mode = "bad";
+    if (a == "--json")
+      json = true;
+    else if (a == "--domain" && i + 1 < argc)
+      domain = std::atoi(argv[++i]);
+    else if (a == "--samples" && i + 1 < argc)
+      samples = std::atoi(argv[++i]);
+    else
+      mode = "bad";
   }
   if (mode == "--help" || mode == "-h") {
     std::cout << "usage: helmsman-busbench run [--samples N] [--domain D] [--json]\n"

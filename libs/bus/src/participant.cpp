@@ -1,5 +1,9 @@
 #include "helmsman/bus/participant.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -11,10 +15,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -35,8 +35,8 @@ std::uint32_t metatraffic_unicast_port(int domain, int participant_id) {
 void add_transports(const ParticipantConfig& c, dds::DomainParticipantQos& pq) {
   pq.transport().use_builtin_transports = false;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList = c.interfaces.empty() ? std::vector<std::string>{"127.0.0.1"}
-                                                 : c.interfaces;
+  udp->interfaceWhiteList =
+      c.interfaces.empty() ? std::vector<std::string>{"127.0.0.1"} : c.interfaces;
   pq.transport().user_transports.push_back(udp);
   if (c.shared_memory) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
@@ -82,9 +82,8 @@ class WriterImpl final : public WriterCore, public dds::DataWriterListener {
   bool write(const void* sample) override { return writer_->write(const_cast<void*>(sample)); }
   int matched() const override { return matched_; }
   bool flush(double timeout_s) override {
-    return writer_->wait_for_acknowledgments(
-               eprosima::fastrtps::Duration_t(static_cast<long double>(timeout_s))) ==
-           ReturnCode_t::RETCODE_OK;
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<long double>(timeout_s))) == ReturnCode_t::RETCODE_OK;
   }
 
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
@@ -289,21 +288,29 @@ std::unique_ptr<ReaderCore> Participant::make_reader(
   }
   auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
   return std::make_unique<ReaderImpl>(entities_->subscriber, dt, to_reader_qos(*qos),
-                                      entities_->types.at(t.type), std::move(handler),
-                                      on_event_);
+                                      entities_->types.at(t.type), std::move(handler), on_event_);
 }
 
 const char* to_string(Event::Kind k) {
   switch (k) {
-    case Event::Kind::kMatched: return "matched";
-    case Event::Kind::kUnmatched: return "unmatched";
-    case Event::Kind::kDeadlineMissed: return "deadline_missed";
-    case Event::Kind::kLivelinessLost: return "liveliness_lost";
-    case Event::Kind::kLivelinessChanged: return "liveliness_changed";
-    case Event::Kind::kIncompatibleQos: return "incompatible_qos";
-    case Event::Kind::kSampleLost: return "sample_lost";
-    case Event::Kind::kSampleRejected: return "sample_rejected";
-    case Event::Kind::kHandlerError: return "handler_error";
+    case Event::Kind::kMatched:
+      return "matched";
+    case Event::Kind::kUnmatched:
+      return "unmatched";
+    case Event::Kind::kDeadlineMissed:
+      return "deadline_missed";
+    case Event::Kind::kLivelinessLost:
+      return "liveliness_lost";
+    case Event::Kind::kLivelinessChanged:
+      return "liveliness_changed";
+    case Event::Kind::kIncompatibleQos:
+      return "incompatible_qos";
+    case Event::Kind::kSampleLost:
+      return "sample_lost";
+    case Event::Kind::kSampleRejected:
+      return "sample_rejected";
+    case Event::Kind::kHandlerError:
+      return "handler_error";
   }
   return "unknown";
 }

@@ -16,10 +16,12 @@ Duration_t duration(double seconds) {
 
 dds::LivelinessQosPolicyKind liveliness_kind(contract::Liveliness l) {
   switch (l) {
-    case contract::Liveliness::kAutomatic: return dds::AUTOMATIC_LIVELINESS_QOS;
+    case contract::Liveliness::kAutomatic:
+      return dds::AUTOMATIC_LIVELINESS_QOS;
     case contract::Liveliness::kManualByParticipant:
       return dds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS;
-    case contract::Liveliness::kManualByTopic: return dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    case contract::Liveliness::kManualByTopic:
+      return dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   }
   return dds::AUTOMATIC_LIVELINESS_QOS;
 }
@@ -50,7 +52,8 @@ dds::DataWriterQos to_writer_qos(const contract::Qos& q) {
   apply(q, w);
   w.lifespan().duration = duration(q.lifespan_s);
   // Large samples (camera frames) must not be bounded by the generated size estimate.
-  w.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  w.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return w;
 }
 
@@ -58,20 +61,29 @@ dds::DataReaderQos to_reader_qos(const contract::Qos& q) {
   dds::DataReaderQos r = dds::DATAREADER_QOS_DEFAULT;
   apply(q, r);
   r.lifespan().duration = duration(q.lifespan_s);
-  r.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  r.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return r;
 }
 
 const char* policy_name(std::uint32_t id) {
   switch (id) {
-    case dds::RELIABILITY_QOS_POLICY_ID: return "reliability";
-    case dds::DURABILITY_QOS_POLICY_ID: return "durability";
-    case dds::DEADLINE_QOS_POLICY_ID: return "deadline";
-    case dds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
-    case dds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
-    case dds::HISTORY_QOS_POLICY_ID: return "history";
-    case dds::DATAREPRESENTATION_QOS_POLICY_ID: return "data_representation";
-    default: return "other";
+    case dds::RELIABILITY_QOS_POLICY_ID:
+      return "reliability";
+    case dds::DURABILITY_QOS_POLICY_ID:
+      return "durability";
+    case dds::DEADLINE_QOS_POLICY_ID:
+      return "deadline";
+    case dds::LIVELINESS_QOS_POLICY_ID:
+      return "liveliness";
+    case dds::OWNERSHIP_QOS_POLICY_ID:
+      return "ownership";
+    case dds::HISTORY_QOS_POLICY_ID:
+      return "history";
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    default:
+      return "other";
   }
 }
 

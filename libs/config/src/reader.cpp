@@ -18,8 +18,7 @@ std::string describe(const Range& r) {
 }  // namespace
 
 ConfigError::ConfigError(std::string file, std::string key, std::string reason)
-    : std::runtime_error(file + ": " + (key.empty() ? std::string("<root>") : key) + ": " +
-                         reason),
+    : std::runtime_error(file + ": " + (key.empty() ? std::string("<root>") : key) + ": " + reason),
       file_(std::move(file)),
       key_(std::move(key)),
       reason_(std::move(reason)) {}
@@ -186,8 +185,8 @@ std::vector<double> Reader::numbers(std::string_view key, std::size_t exact_size
   YAML::Node n = required(key);
   if (!n.IsSequence()) fail(key, "expected a list of numbers");
   if (exact_size != 0 && n.size() != exact_size) {
-    fail(key, "expected " + std::to_string(exact_size) + " numbers, got " +
-                  std::to_string(n.size()));
+    fail(key,
+         "expected " + std::to_string(exact_size) + " numbers, got " + std::to_string(n.size()));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -201,7 +200,8 @@ std::vector<std::string> Reader::texts(std::string_view key) {
   if (!n.IsSequence()) fail(key, "expected a list of strings");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) fail(std::string(key) + "[" + std::to_string(i) + "]", "expected a string");
+    if (!n[i].IsScalar())
+      fail(std::string(key) + "[" + std::to_string(i) + "]", "expected a string");
     out.push_back(n[i].Scalar());
   }
   return out;

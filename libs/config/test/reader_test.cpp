@@ -45,20 +45,27 @@ TEST(ConfigReader, UnknownKeyNamesFileAndKey) {
 
 TEST(ConfigReader, OutOfRangeWrongTypeMissingAndNonFinite) {
   auto r = Reader::from_string("a: 500\nb: fast\nc: .nan\nd: .inf\n", "x.yaml");
-  EXPECT_NE(error_of([&] { r.number("a", Range{0, 100}); }).reason().find("out of range"),
+  EXPECT_NE(error_of([&] {
+              r.number("a", Range{0, 100});
+            })
+                .reason()
+                .find("out of range"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { r.number("b"); }).reason().find("expected a number"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { r.number("b"); }).reason().find("expected a number"), std::string::npos);
   EXPECT_NE(error_of([&] { r.number("c"); }).reason().find("finite"), std::string::npos);
   EXPECT_NE(error_of([&] { r.number("d"); }).reason().find("finite"), std::string::npos);
   EXPECT_EQ(error_of([&] { r.number("zz"); }).reason(), "missing required value");
-  EXPECT_NE(error_of([&] { r.choice("b", {"pid", "mpc"}); }).reason().find("not one of"),
+  EXPECT_NE(error_of([&] {
+              r.choice("b", {"pid", "mpc"});
+            })
+                .reason()
+                .find("not one of"),
             std::string::npos);
 }
 
 TEST(ConfigReader, NestedPathsAndLists) {
-  auto r = Reader::from_string("vessel:\n  mass_kg: 16.9\n  extra: 1\nobs:\n  - {x: 1}\n  - {x: q}\n",
-                               "s.yaml");
+  auto r = Reader::from_string(
+      "vessel:\n  mass_kg: 16.9\n  extra: 1\nobs:\n  - {x: 1}\n  - {x: q}\n", "s.yaml");
   auto v = r.child("vessel");
   v.number("mass_kg");
   EXPECT_EQ(error_of([&] { v.finish(); }).key(), "vessel.extra");
@@ -70,8 +77,9 @@ TEST(ConfigReader, NestedPathsAndLists) {
 TEST(ConfigReader, MissingFileAndBadYaml) {
   EXPECT_EQ(error_of([] { Reader::load_file("/nonexistent/helmsman.yaml"); }).reason(),
             "cannot open file");
-  EXPECT_NE(error_of([] { Reader::from_string("a: [1, 2", "bad.yaml"); }).reason().find("invalid YAML"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([] { Reader::from_string("a: [1, 2", "bad.yaml"); }).reason().find("invalid YAML"),
+      std::string::npos);
   EXPECT_NE(error_of([] { Reader::from_string("- 1\n- 2\n", "list.yaml"); }).reason().find("map"),
             std::string::npos);
 }

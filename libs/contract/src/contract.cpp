@@ -1,8 +1,9 @@
+#include "helmsman/contract/contract.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
 #include "helmsman/config/reader.hpp"
-#include "helmsman/contract/contract.hpp"
 
 namespace helmsman::contract {
 namespace {

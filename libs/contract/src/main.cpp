@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -75,9 +75,10 @@ int check(const Contract& c, bool json) {
     nlohmann::json j{{"topics", c.topics.size()}, {"compatible", bad.empty()}};
     j["incompatible_pairs"] = nlohmann::json::array();
     for (const auto& b : bad) {
-      j["incompatible_pairs"].push_back(
-          {{"topic", b.topic}, {"publisher", b.publisher}, {"subscriber", b.subscriber},
-           {"reasons", b.reasons}});
+      j["incompatible_pairs"].push_back({{"topic", b.topic},
+                                         {"publisher", b.publisher},
+                                         {"subscriber", b.subscriber},
+                                         {"reasons", b.reasons}});
     }
     std::cout << j.dump() << "\n";
   }
@@ -129,7 +130,8 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    Contract c = file.empty() ? helmsman::contract::embedded() : helmsman::contract::load_file(file);
+    Contract c =
+        file.empty() ? helmsman::contract::embedded() : helmsman::contract::load_file(file);
     if (command == "table" && !update.empty()) return update_readme(c, update);
     if (command == "table") {
       std::cout << helmsman::contract::markdown_table(c);

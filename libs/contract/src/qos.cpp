@@ -28,8 +28,8 @@ std::vector<std::string> incompatibilities(const Qos& offered, const Qos& reques
     why.push_back("durability: reader requests transient_local, writer offers volatile");
   }
   if (finite_or_inf(offered.deadline_s) > finite_or_inf(requested.deadline_s)) {
-    why.push_back("deadline: writer offers " + seconds(offered.deadline_s) +
-                  ", reader requests " + seconds(requested.deadline_s));
+    why.push_back("deadline: writer offers " + seconds(offered.deadline_s) + ", reader requests " +
+                  seconds(requested.deadline_s));
   }
   if (static_cast<int>(offered.liveliness) < static_cast<int>(requested.liveliness)) {
     why.push_back("liveliness kind: writer offers " + to_string(offered.liveliness) +
@@ -50,9 +50,12 @@ std::string to_string(Durability d) {
 }
 std::string to_string(Liveliness l) {
   switch (l) {
-    case Liveliness::kAutomatic: return "automatic";
-    case Liveliness::kManualByParticipant: return "manual_by_participant";
-    case Liveliness::kManualByTopic: return "manual_by_topic";
+    case Liveliness::kAutomatic:
+      return "automatic";
+    case Liveliness::kManualByParticipant:
+      return "manual_by_participant";
+    case Liveliness::kManualByTopic:
+      return "manual_by_topic";
   }
   return "?";
 }

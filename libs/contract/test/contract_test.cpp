@@ -1,3 +1,5 @@
+#include "helmsman/contract/contract.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -5,7 +7,6 @@
 #include <sstream>
 
 #include "helmsman/config/reader.hpp"
-#include "helmsman/contract/contract.hpp"
 
 namespace hc = helmsman::contract;
 
@@ -45,15 +46,26 @@ TEST(Contract, RejectsUnknownServiceKeyAndDuplicates) {
   } catch (const helmsman::config::ConfigError& e) {
     EXPECT_EQ(e.key(), "topics[0].qos.histroy_depth");
   }
-  std::string dup = std::string(kMinimal) + std::string(kMinimal).substr(std::string(kMinimal).find("  - name"));
+  std::string dup =
+      std::string(kMinimal) + std::string(kMinimal).substr(std::string(kMinimal).find("  - name"));
   EXPECT_THROW(hc::parse(dup, "d.yaml"), helmsman::config::ConfigError);
 }
 
 TEST(Qos, DdsRequestOfferedRules) {
-  hc::Qos strong{hc::Reliability::kReliable, hc::Durability::kTransientLocal, 1, 0.1, 0,
-                 hc::Liveliness::kManualByTopic, 1.0};
-  hc::Qos weak{hc::Reliability::kBestEffort, hc::Durability::kVolatile, 1, 0.0, 0,
-               hc::Liveliness::kAutomatic, 0.0};
+  hc::Qos strong{hc::Reliability::kReliable,
+                 hc::Durability::kTransientLocal,
+                 1,
+                 0.1,
+                 0,
+                 hc::Liveliness::kManualByTopic,
+                 1.0};
+  hc::Qos weak{hc::Reliability::kBestEffort,
+               hc::Durability::kVolatile,
+               1,
+               0.0,
+               0,
+               hc::Liveliness::kAutomatic,
+               0.0};
   EXPECT_TRUE(hc::incompatibilities(strong, weak).empty());
   EXPECT_EQ(hc::incompatibilities(weak, strong).size(), 5u);
   hc::Qos slow = strong;
@@ -103,8 +115,7 @@ TEST(Readme, TopicTableIsGeneratedFromTheContract) {
   auto b = text.find(begin), e = text.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()),
-            hc::markdown_table(hc::embedded()))
+  EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()), hc::markdown_table(hc::embedded()))
       << "README topic table is stale: run ./helmsman contract table --update";
 }
 

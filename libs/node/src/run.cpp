@@ -107,9 +107,9 @@ bus::EventHandler event_logger(Diagnostics& diagnostics) {
       spdlog::warn("dds {} on {} ({} side{}{}), total {}", bus::to_string(e.kind), e.topic,
                    e.writer_side ? "writer" : "reader", e.detail.empty() ? "" : ", ", e.detail,
                    e.total_count);
-      diagnostics.report(name, e.kind == bus::Event::Kind::kIncompatibleQos ? Level::kError
-                                                                            : Level::kWarn,
-                         e.detail);
+      diagnostics.report(
+          name, e.kind == bus::Event::Kind::kIncompatibleQos ? Level::kError : Level::kWarn,
+          e.detail);
     } else {
       spdlog::debug("dds {} on {} ({}), now {}", bus::to_string(e.kind), e.topic, e.detail,
                     e.current_count);
@@ -142,8 +142,8 @@ void step_safely(Service& service, Diagnostics& diagnostics) {
 }
 
 // The main loop: periodic step and heartbeat until a signal or --run-for elapses.
-void loop(Service& service, Heartbeat& heartbeat, Diagnostics& diagnostics,
-          const sigset_t& signals, double heartbeat_s, double run_for_s) {
+void loop(Service& service, Heartbeat& heartbeat, Diagnostics& diagnostics, const sigset_t& signals,
+          double heartbeat_s, double run_for_s) {
   const auto start = Clock::now();
   const double step_s = service.step_period_s();
   auto next_step = start;
@@ -154,7 +154,8 @@ void loop(Service& service, Heartbeat& heartbeat, Diagnostics& diagnostics,
     if (run_for_s > 0.0 && seconds(now - start) >= run_for_s) return;
     if (step_s > 0.0 && now >= next_step) {
       step_safely(service, diagnostics);
-      next_step += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(step_s));
+      next_step +=
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(step_s));
       if (next_step < now) next_step = now;  // overran: do not burst to catch up
     }
     if (now >= next_beat) {
@@ -164,7 +165,8 @@ void loop(Service& service, Heartbeat& heartbeat, Diagnostics& diagnostics,
     }
     auto next = step_s > 0.0 ? std::min(next_step, next_beat) : next_beat;
     double wait = std::max(0.0, seconds(next - Clock::now()));
-    if (run_for_s > 0.0) wait = std::min(wait, std::max(0.0, run_for_s - seconds(Clock::now() - start)));
+    if (run_for_s > 0.0)
+      wait = std::min(wait, std::max(0.0, run_for_s - seconds(Clock::now() - start)));
     if (wait_for_signal(signals, wait)) {
       spdlog::info("signal received, shutting down");
       return;

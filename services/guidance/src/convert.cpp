@@ -68,14 +68,21 @@ ObstacleConversion obstacles_now(const msg::ObstacleList& list, double age_s,
 
 msg::SolverStatus to_solver_status(planner::PlanStatus s) {
   switch (s) {
-    case planner::PlanStatus::optimal: return msg::SOLVER_OPTIMAL;
-    case planner::PlanStatus::feasible_time_limit: return msg::SOLVER_FEASIBLE_TIME_LIMIT;
-    case planner::PlanStatus::infeasible: return msg::SOLVER_INFEASIBLE;
-    case planner::PlanStatus::invalid_input: return msg::SOLVER_INVALID_INPUT;
-    case planner::PlanStatus::fallback_previous: return msg::SOLVER_FALLBACK_SHIFTED;
-    case planner::PlanStatus::hold: return msg::SOLVER_FALLBACK_HOLD;
+    case planner::PlanStatus::optimal:
+      return msg::SOLVER_OPTIMAL;
+    case planner::PlanStatus::feasible_time_limit:
+      return msg::SOLVER_FEASIBLE_TIME_LIMIT;
+    case planner::PlanStatus::infeasible:
+      return msg::SOLVER_INFEASIBLE;
+    case planner::PlanStatus::invalid_input:
+      return msg::SOLVER_INVALID_INPUT;
+    case planner::PlanStatus::fallback_previous:
+      return msg::SOLVER_FALLBACK_SHIFTED;
+    case planner::PlanStatus::hold:
+      return msg::SOLVER_FALLBACK_HOLD;
     case planner::PlanStatus::check_failed:
-    case planner::PlanStatus::solver_error: return msg::SOLVER_ERROR;
+    case planner::PlanStatus::solver_error:
+      return msg::SOLVER_ERROR;
   }
   return msg::SOLVER_ERROR;
 }
@@ -99,9 +106,8 @@ msg::Trajectory to_trajectory(const planner::Plan& plan, const std::string& vess
     q.velocity().vx(p.velocity_mps.x);
     q.velocity().vy(p.velocity_mps.y);
     // A heading only where the vessel moves; the controller keeps its own otherwise.
-    q.heading(planner::norm(p.velocity_mps) > 1e-3
-                  ? std::atan2(p.velocity_mps.y, p.velocity_mps.x)
-                  : std::numeric_limits<double>::quiet_NaN());
+    q.heading(planner::norm(p.velocity_mps) > 1e-3 ? std::atan2(p.velocity_mps.y, p.velocity_mps.x)
+                                                   : std::numeric_limits<double>::quiet_NaN());
     t.points().push_back(q);
   }
   return t;

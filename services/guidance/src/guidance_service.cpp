@@ -24,8 +24,7 @@ void GuidanceService::configure(config::Reader& c) {
   settings_.state_timeout_s = c.number_or("state_timeout_s", 1.0, {0.05, 60.0});
   settings_.obstacle_timeout_s = c.number_or("obstacle_timeout_s", 3.0, {0.05, 600.0});
   settings_.margin_growth_mps = c.number_or("margin_growth_mps", 0.05, {0.0, 5.0});
-  settings_.global_max_steps =
-      static_cast<int>(c.integer_or("global_max_steps", 240, 10, 2000));
+  settings_.global_max_steps = static_cast<int>(c.integer_or("global_max_steps", 240, 10, 2000));
 }
 
 void GuidanceService::activate(node::Context& ctx) {
@@ -81,8 +80,7 @@ void GuidanceService::ensure_planner(const msg::Mission& m) {
                limits.safety_margin_m);
 }
 
-std::optional<planner::ReplanInput> GuidanceService::replan_input(const Inputs& in,
-                                                                  double now_s) {
+std::optional<planner::ReplanInput> GuidanceService::replan_input(const Inputs& in, double now_s) {
   const auto now = Clock::now();
   if (!in.state || seconds_between(in.state_received, now) > settings_.state_timeout_s) {
     diagnostics_->report("vessel_state_stale", node::Level::kWarn,
@@ -130,8 +128,8 @@ planner::PlanningProblem GuidanceService::global_problem(const planner::ReplanIn
   length += planner::norm(in.goal_m - last);
   // Room for detours: 40 % more than the reference needs, then the cap.
   const double needed = length / p.nominal_speed_mps / p.dt_s;
-  p.steps = std::clamp(static_cast<int>(std::ceil(needed * 1.4)) + 10, 10,
-                       settings_.global_max_steps);
+  p.steps =
+      std::clamp(static_cast<int>(std::ceil(needed * 1.4)) + 10, 10, settings_.global_max_steps);
   return p;
 }
 
@@ -160,8 +158,8 @@ void GuidanceService::publish(const planner::Plan& plan, std::int64_t now_ns) {
       to_trajectory(plan, settings_.vessel_id, now_ns, plan_id_, settings_.receding));
   status_writer_->write(to_status(plan, settings_.vessel_id, now_ns, plan_id_));
   if (!planner::is_usable(plan.status)) {
-    diagnostics_->report("plan_" + std::string(planner::to_string(plan.status)),
-                         node::Level::kWarn, plan.reason);
+    diagnostics_->report("plan_" + std::string(planner::to_string(plan.status)), node::Level::kWarn,
+                         plan.reason);
     spdlog::warn("plan {}: {} ({})", plan_id_, planner::to_string(plan.status), plan.reason);
   } else {
     spdlog::debug("plan {}: {} objective {:.3f} in {:.1f} ms", plan_id_,

@@ -14,12 +14,12 @@ namespace helmsman::guidance {
 
 struct GuidanceSettings {
   planner::PlannerConfig planner;
-  bool receding = true;              // mode: receding (replan at replan_period_s) | global
+  bool receding = true;  // mode: receding (replan at replan_period_s) | global
   std::string vessel_id = "own";
-  double state_timeout_s = 1.0;      // older vessel state is not planned from [s]
-  double obstacle_timeout_s = 3.0;   // older obstacle lists are reported stale [s]
-  double margin_growth_mps = 0.05;   // prediction uncertainty growth of moving obstacles [m/s]
-  int global_max_steps = 240;        // cap on N for a global plan [-]
+  double state_timeout_s = 1.0;     // older vessel state is not planned from [s]
+  double obstacle_timeout_s = 3.0;  // older obstacle lists are reported stale [s]
+  double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
+  int global_max_steps = 240;       // cap on N for a global plan [-]
 };
 
 class GuidanceService final : public node::Service {

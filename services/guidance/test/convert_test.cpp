@@ -18,8 +18,8 @@ msg::VesselState state(double x, double y, double psi, double u, std::uint32_t m
   return s;
 }
 
-constexpr std::uint32_t kAllValid = msg::STATE_POSITION_VALID | msg::STATE_HEADING_VALID |
-                                    msg::STATE_VELOCITY_VALID;
+constexpr std::uint32_t kAllValid =
+    msg::STATE_POSITION_VALID | msg::STATE_HEADING_VALID | msg::STATE_VELOCITY_VALID;
 
 msg::Obstacle box(double x, double y, double vx) {
   msg::Obstacle o;

@@ -14,9 +14,7 @@ namespace {
 dds_duration_t duration(double s) {
   return s == 0.0 ? DDS_INFINITY : static_cast<dds_duration_t>(s * 1e9);
 }
-double seconds(dds_duration_t d) {
-  return d == DDS_INFINITY ? 0.0 : static_cast<double>(d) / 1e9;
-}
+double seconds(dds_duration_t d) { return d == DDS_INFINITY ? 0.0 : static_cast<double>(d) / 1e9; }
 
 }  // namespace
 
@@ -40,8 +38,9 @@ const dds_topic_descriptor_t* descriptor(std::string_view type_name) {
 QosPtr to_cyclone(const contract::Qos& q) {
   QosPtr out(dds_create_qos());
   dds_qset_reliability(out.get(),
-                       q.reliability == contract::Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
-                                                                         : DDS_RELIABILITY_BEST_EFFORT,
+                       q.reliability == contract::Reliability::kReliable
+                           ? DDS_RELIABILITY_RELIABLE
+                           : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_MSECS(100));
   dds_qset_durability(out.get(), q.durability == contract::Durability::kTransientLocal
                                      ? DDS_DURABILITY_TRANSIENT_LOCAL
@@ -49,11 +48,11 @@ QosPtr to_cyclone(const contract::Qos& q) {
   dds_qset_history(out.get(), DDS_HISTORY_KEEP_LAST, q.history_depth);
   dds_qset_deadline(out.get(), duration(q.deadline_s));
   dds_qset_lifespan(out.get(), duration(q.lifespan_s));
-  const dds_liveliness_kind_t kind =
-      q.liveliness == contract::Liveliness::kAutomatic ? DDS_LIVELINESS_AUTOMATIC
-      : q.liveliness == contract::Liveliness::kManualByParticipant
-          ? DDS_LIVELINESS_MANUAL_BY_PARTICIPANT
-          : DDS_LIVELINESS_MANUAL_BY_TOPIC;
+  const dds_liveliness_kind_t kind = q.liveliness == contract::Liveliness::kAutomatic
+                                         ? DDS_LIVELINESS_AUTOMATIC
+                                     : q.liveliness == contract::Liveliness::kManualByParticipant
+                                         ? DDS_LIVELINESS_MANUAL_BY_PARTICIPANT
+                                         : DDS_LIVELINESS_MANUAL_BY_TOPIC;
   dds_qset_liveliness(out.get(), kind, duration(q.liveliness_lease_s));
   return out;
 }
@@ -69,7 +68,7 @@ contract::Qos from_cyclone(const dds_qos_t* q) {
   dds_durability_kind_t dur = DDS_DURABILITY_VOLATILE;
   if (dds_qget_durability(q, &dur)) {
     out.durability = dur == DDS_DURABILITY_TRANSIENT_LOCAL ? contract::Durability::kTransientLocal
-                                                          : contract::Durability::kVolatile;
+                                                           : contract::Durability::kVolatile;
   }
   dds_duration_t d = DDS_INFINITY;
   if (dds_qget_deadline(q, &d)) out.deadline_s = seconds(d);

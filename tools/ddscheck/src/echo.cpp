@@ -70,8 +70,10 @@ int run_echo(const contract::Contract& c, int from_domain, int to_domain, double
     std::cerr << "ddscheck: " << error << "\n";
     return 1;
   }
-  dds_entity_t from = dds_create_participant(static_cast<dds_domainid_t>(from_domain), nullptr, nullptr);
-  dds_entity_t to = dds_create_participant(static_cast<dds_domainid_t>(to_domain), nullptr, nullptr);
+  dds_entity_t from =
+      dds_create_participant(static_cast<dds_domainid_t>(from_domain), nullptr, nullptr);
+  dds_entity_t to =
+      dds_create_participant(static_cast<dds_domainid_t>(to_domain), nullptr, nullptr);
   if (from < 0 || to < 0) {
     std::cerr << "ddscheck: cannot create Cyclone participants\n";
     return 1;

@@ -25,10 +25,10 @@ void compare_qos(const contract::Qos& want, const contract::Qos& got, bool write
   auto check = [&](bool same, const std::string& what) {
     if (!same) problems.push_back(what);
   };
-  check(want.reliability == got.reliability, "reliability " + to_string(got.reliability) +
-                                                 ", contract " + to_string(want.reliability));
-  check(want.durability == got.durability, "durability " + to_string(got.durability) +
-                                               ", contract " + to_string(want.durability));
+  check(want.reliability == got.reliability,
+        "reliability " + to_string(got.reliability) + ", contract " + to_string(want.reliability));
+  check(want.durability == got.durability,
+        "durability " + to_string(got.durability) + ", contract " + to_string(want.durability));
   check(std::abs(want.deadline_s - got.deadline_s) < 1e-6,
         "deadline " + std::to_string(got.deadline_s) + " s, contract " +
             std::to_string(want.deadline_s));
@@ -118,17 +118,20 @@ int run_endpoints(const contract::Contract& c, int domain, const std::string& se
               << f.topic << " [" << f.type << "]";
     for (const auto& p2 : f.problems) std::cerr << "; " << p2;
     std::cerr << "\n";
-    list.push_back({{"topic", f.topic}, {"type", f.type}, {"writer", f.writer},
-                    {"problems", f.problems}});
+    list.push_back(
+        {{"topic", f.topic}, {"type", f.type}, {"writer", f.writer}, {"problems", f.problems}});
   }
   const int total = static_cast<int>(found.size());
   const bool ok = bad == 0 && total >= min_endpoints;
   std::cerr << "ddscheck: " << total << " endpoints of '" << service << "', " << bad
-            << " not matching the contract" << (total < min_endpoints ? ", fewer than expected" : "")
-            << "\n";
+            << " not matching the contract"
+            << (total < min_endpoints ? ", fewer than expected" : "") << "\n";
   if (json) {
-    std::cout << nlohmann::json{{"service", service}, {"endpoints", list}, {"mismatches", bad},
-                                {"ok", ok}}.dump()
+    std::cout << nlohmann::json{{"service", service},
+                                {"endpoints", list},
+                                {"mismatches", bad},
+                                {"ok", ok}}
+                     .dump()
               << "\n";
   }
   return ok ? 0 : 1;

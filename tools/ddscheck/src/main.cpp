@@ -62,14 +62,22 @@ bool parse(int argc, char** argv, Args& a) {
     }
     if (v == nullptr) return false;
     ++i;
-    if (k == "--from") ok = parse_int(v, a.from);
-    else if (k == "--to") ok = parse_int(v, a.to);
-    else if (k == "--domain") ok = parse_int(v, a.domain);
-    else if (k == "--min-endpoints") ok = parse_int(v, a.min_endpoints);
-    else if (k == "--service") a.service = v;
-    else if (k == "--file") a.file = v;
-    else if (k == "--duration") a.duration = std::atof(v), ok = a.duration >= 0;
-    else ok = false;
+    if (k == "--from")
+      ok = parse_int(v, a.from);
+    else if (k == "--to")
+      ok = parse_int(v, a.to);
+    else if (k == "--domain")
+      ok = parse_int(v, a.domain);
+    else if (k == "--min-endpoints")
+      ok = parse_int(v, a.min_endpoints);
+    else if (k == "--service")
+      a.service = v;
+    else if (k == "--file")
+      a.file = v;
+    else if (k == "--duration")
+      a.duration = std::atof(v), ok = a.duration >= 0;
+    else
+      ok = false;
     if (!ok) return false;
   }
   return true;
@@ -90,8 +98,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, helmsman::ddscheck::on_signal);
   std::signal(SIGTERM, helmsman::ddscheck::on_signal);
   try {
-    const auto contract = a.file.empty() ? helmsman::contract::embedded()
-                                         : helmsman::contract::load_file(a.file);
+    const auto contract =
+        a.file.empty() ? helmsman::contract::embedded() : helmsman::contract::load_file(a.file);
     if (a.command == "echo" && a.from >= 0 && a.to >= 0 && a.from != a.to) {
       return helmsman::ddscheck::run_echo(contract, a.from, a.to, a.duration, a.json);
     }

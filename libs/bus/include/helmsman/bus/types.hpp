@@ -15,12 +15,12 @@ namespace helmsman::bus {
 template <class T>
 struct MessageTraits;
 
-#define HELMSMAN_BUS_MESSAGE(T)                                                  \
-  template <>                                                                    \
-  struct MessageTraits<helmsman::msg::T> {                                       \
-    static eprosima::fastdds::dds::TopicDataType* make_type() {                  \
-      return new helmsman::msg::T##PubSubType();                                 \
-    }                                                                            \
+#define HELMSMAN_BUS_MESSAGE(T)                                 \
+  template <>                                                   \
+  struct MessageTraits<helmsman::msg::T> {                      \
+    static eprosima::fastdds::dds::TopicDataType* make_type() { \
+      return new helmsman::msg::T##PubSubType();                \
+    }                                                           \
   };
 
 HELMSMAN_BUS_MESSAGE(VesselState)

@@ -69,8 +69,7 @@ class Reader {
   std::string choice_or(std::string_view key, std::string fallback,
                         std::initializer_list<std::string_view> allowed);
   // A list of numbers; exact_size 0 means any length.
-  std::vector<double> numbers(std::string_view key, std::size_t exact_size = 0,
-                              Range range = kAny);
+  std::vector<double> numbers(std::string_view key, std::size_t exact_size = 0, Range range = kAny);
   std::vector<std::string> texts(std::string_view key);
 
   // A file named by the config, existing. A relative path is looked up in the working

@@ -16,11 +16,11 @@ enum class Liveliness { kAutomatic, kManualByParticipant, kManualByTopic };
 struct Qos {
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
-  int history_depth = 1;             // keep-last depth [samples]
-  double deadline_s = 0.0;           // maximum period between samples [s]
-  double lifespan_s = 0.0;           // sample expiry after writing [s]
+  int history_depth = 1;    // keep-last depth [samples]
+  double deadline_s = 0.0;  // maximum period between samples [s]
+  double lifespan_s = 0.0;  // sample expiry after writing [s]
   Liveliness liveliness = Liveliness::kAutomatic;
-  double liveliness_lease_s = 0.0;   // lease duration [s]
+  double liveliness_lease_s = 0.0;  // lease duration [s]
 
   bool operator==(const Qos&) const = default;
 };

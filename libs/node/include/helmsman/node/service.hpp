@@ -59,10 +59,10 @@ class Service {
 };
 
 struct Options {
-  std::string config_path;   // --config FILE (optional: all keys have defaults)
-  int domain = -1;           // --domain N overrides dds.domain
+  std::string config_path;  // --config FILE (optional: all keys have defaults)
+  int domain = -1;          // --domain N overrides dds.domain
   std::string log_level = "info";
-  double run_for_s = 0.0;    // --run-for S: stop by itself after S seconds (0 = until signal)
+  double run_for_s = 0.0;  // --run-for S: stop by itself after S seconds (0 = until signal)
 };
 
 // Parses flags; on --help prints usage and returns exit code 0 through `exit_code`.
