@@ -1,0 +1,10 @@
+// helmsman-perception: RGB-D vessel detection and tracking over DDS.
+#include "perception_service.hpp"
+
+int main(int argc, char** argv) {
+  helmsman::perception_node::PerceptionService service;
+  return helmsman::node::run(
+      argc, argv, service,
+      "Detects, classifies and tracks vessels in helmsman/camera_frame (RGB-D);\n"
+      "publishes helmsman/obstacles (NED pose, size, velocity, covariance) per frame.");
+}
