@@ -44,6 +44,15 @@ TEST(ServiceConfig, UnknownKeyExitsTwoNamingFileAndKey) {
   EXPECT_NE(err.find("unknown key"), std::string::npos) << err;
 }
 
+TEST(ServiceConfig, SetOverridesAreValidatedLikeTheFile) {
+  EXPECT_EQ(run_monitor({"--set", "report_period_s=0.5", "--run-for", "1"}).first, 0);
+  auto [code, err] = run_monitor({"--set", "report_perod_s=0.5", "--run-for", "1"});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("report_perod_s"), std::string::npos) << err;
+  EXPECT_EQ(run_monitor({"--set", "dds.domain=999", "--run-for", "1"}).first, 2);
+  EXPECT_EQ(run_monitor({"--set", "=1", "--run-for", "1"}).first, 2);
+}
+
 TEST(ServiceConfig, OutOfRangeWrongTypeAndMissingFile) {
   auto [code, err] =
       run_monitor({"--config", write_file("range.yaml", "dds: {domain: 400}\n"), "--run-for", "1"});

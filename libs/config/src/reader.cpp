@@ -80,6 +80,38 @@ void Reader::fail(std::string_view key, const std::string& reason) const {
   throw ConfigError(file_, key_path(key), reason);
 }
 
+void Reader::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  const std::string where = "--set " + std::string(assignment);
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ConfigError(file_, where, "expected KEY=VALUE, e.g. camera.rate_hz=5");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(std::string(assignment.substr(eq + 1)));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file_, where, std::string("invalid YAML value: ") + e.what());
+  }
+  // Walk (and create) the maps of the dotted key; yaml-cpp nodes are handles, so
+  // assigning through them edits this reader's tree.
+  YAML::Node node = *node_;
+  std::string_view key = assignment.substr(0, eq);
+  std::vector<YAML::Node> chain{node};
+  while (true) {
+    const auto dot = key.find('.');
+    const std::string part(key.substr(0, dot));
+    if (part.empty()) throw ConfigError(file_, where, "empty key component");
+    YAML::Node parent = chain.back();
+    if (dot == std::string_view::npos) {
+      parent[part] = value;
+      return;
+    }
+    if (!parent[part] || !parent[part].IsMap()) parent[part] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(parent[part]);
+    key = key.substr(dot + 1);
+  }
+}
+
 bool Reader::has(std::string_view key) const {
   return (*node_)[std::string(key)].IsDefined() && !(*node_)[std::string(key)].IsNull();
 }

@@ -109,4 +109,19 @@ TEST(ConfigReader, ExistingFileSearchesWorkingDirParentsAndRoot) {
             std::string::npos);
 }
 
+TEST(ConfigReader, CommandLineOverridesSetNestedKeys) {
+  auto r = Reader::from_string("camera: {rate_hz: 10}\nmode: receding\n", "o.yaml");
+  r.set("camera.rate_hz=5");
+  r.set("mode=global");
+  r.set("dds.domain=7");
+  EXPECT_DOUBLE_EQ(r.child("camera").number("rate_hz"), 5.0);
+  EXPECT_EQ(r.text("mode"), "global");
+  EXPECT_EQ(r.child("dds").integer("domain", 0, 232), 7);
+  EXPECT_NE(error_of([&] { r.set("novalue"); }).reason().find("KEY=VALUE"), std::string::npos);
+  auto typo = Reader::from_string("a: 1\n", "t.yaml");
+  typo.set("b=2");
+  typo.number("a");
+  EXPECT_EQ(error_of([&] { typo.finish(); }).key(), "b");  // overrides are checked too
+}
+
 }  // namespace

@@ -9,13 +9,14 @@ namespace {
 
 void usage(std::ostream& o, std::string_view service, std::string_view summary) {
   o << "usage: helmsman-" << service << " [--config FILE] [--domain N] [--log-level LEVEL]"
-    << " [--run-for SECONDS]\n"
+    << " [--run-for SECONDS] [--set KEY=VALUE ...]\n"
     << summary << "\n\n"
     << "options:\n"
     << "  --config FILE      YAML configuration (strict: unknown keys are errors)\n"
     << "  --domain N         DDS domain id, overrides dds.domain (0..232)\n"
     << "  --log-level LEVEL  trace, debug, info, warn, error (default info)\n"
     << "  --run-for SECONDS  stop by itself after this long (default: until SIGINT/SIGTERM)\n"
+    << "  --set KEY=VALUE    override one config key (dotted path, YAML value), repeatable\n"
     << "exit codes: 0 clean shutdown, 1 runtime failure, 2 bad usage or configuration\n";
 }
 
@@ -44,6 +45,8 @@ bool parse_options(int argc, char** argv, std::string_view service, std::string_
       return false;
     } else if (a == "--config" && value(o.config_path)) {
     } else if (a == "--log-level" && value(o.log_level)) {
+    } else if (a == "--set" && value(v)) {
+      o.overrides.push_back(v);
     } else if (a == "--domain" && value(v) && parse_number(v, n) && n >= 0 && n <= 232 &&
                n == static_cast<int>(n)) {
       o.domain = static_cast<int>(n);

@@ -197,6 +197,7 @@ int run(int argc, char** argv, Service& service, std::string_view summary) {
   try {
     auto cfg = options.config_path.empty() ? config::Reader::from_string("{}", "<defaults>")
                                            : config::Reader::load_file(options.config_path);
+    for (const auto& o : options.overrides) cfg.set(o);
     common = read_common(cfg, options);
     service.configure(cfg);
     cfg.finish();

@@ -51,6 +51,11 @@ class Reader {
   Reader& operator=(Reader&&) noexcept;
   ~Reader();
 
+  // Command-line override "a.b.c=value": sets that key (creating maps on the way) to the
+  // value parsed as YAML (so 5, true, [1, 2] and text all work) before anything reads it.
+  // Throws ConfigError naming the override when it is malformed.
+  void set(std::string_view assignment);
+
   bool has(std::string_view key) const;
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }

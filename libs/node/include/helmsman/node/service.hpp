@@ -63,6 +63,7 @@ struct Options {
   int domain = -1;          // --domain N overrides dds.domain
   std::string log_level = "info";
   double run_for_s = 0.0;  // --run-for S: stop by itself after S seconds (0 = until signal)
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied on top of the file
 };
 
 // Parses flags; on --help prints usage and returns exit code 0 through `exit_code`.
