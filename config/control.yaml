@@ -1,0 +1,53 @@
+# helmsman-control configuration; the lockstep runner (helmsman-scenario) reads the same
+# file. Every key is optional (the values below are the defaults); an unknown key, wrong
+# type or out-of-range value exits with code 2 naming file, key and reason.
+
+controller: pid             # pid (LOS + analytical Nomoto autopilot + surge loop) | mpc
+rate_hz: 20.0               # control and command rate [Hz], 1..200
+vessel_id: own              # whose state and trajectory are tracked
+# Vessel model (allocation, MPC model, PID defaults). Relative: working directory, next to
+# this file and its parents, then the source tree. helmsman-scenario uses the scenario's.
+vessel_file: config/vessels/tito_neri.yaml
+arrive_radius_m: 0.15       # plan remaining shorter than this and stopped: keep station [m]
+
+failsafe:
+  state_deadline_s: 0.25      # vessel state older than this -> HOLD with zero thrust [s]
+  trajectory_deadline_s: 2.0  # receding plan older than this -> HOLD, hold_action [s]
+                              # (a global plan stays valid until it ends)
+  hold_action: station_keeping  # on a stale trajectory: station_keeping | zero_thrust
+  recovery_delay_s: 0.0       # data fresh this long before tracking resumes [s]
+
+pid:
+  nomoto_k_per_s: 0.674       # Nomoto K [1/s], identified by helmsman-simtool identify
+  nomoto_t_s: 6.01            # Nomoto T [s]
+  settling_time_s: 5.0        # autopilot design requirement, 1 % settling [s]
+  max_steering_rad: 0.8       # azimuth steering saturation [rad]
+  heading_integral_gain_per_s2: 0.0  # integral on heading error [rad/(rad s)]
+  lookahead_m: 0.5            # LOS look-ahead distance [m]
+  los_integral_gain_per_s: 0.0  # ILOS cross-track integral rate [1/s], 0 = plain LOS
+  speed_preview_s: 2.0        # reference speed taken this far ahead [s]
+  feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]
+
+mpc:
+  step_s: 0.1                 # prediction step [s]
+  prediction_horizon: 30      # Np [steps]
+  control_horizon: 10         # Nc [moves]
+  state_weight: [400.0, 400.0, 40.0, 20.0, 20.0, 5.0]  # on x [1/m^2], y [1/m^2], psi
+                              # [1/rad^2], u, v [s^2/m^2], r [s^2/rad^2] errors
+  terminal_weight_scale: 5.0  # Q_N = scale * Q [-]
+  increment_weight: [20.0, 20.0, 80.0]  # on dtau: X, Y [1/N^2], N [1/(N m)^2]
+  tau_weight: [0.01, 0.01, 0.01]        # on tau: X, Y [1/N^2], N [1/(N m)^2]
+  tau_min: [-3.0, -2.0, -1.0]           # X, Y [N], N [N m]
+  tau_max: [3.0, 2.0, 1.0]              # X, Y [N], N [N m]
+  tau_rate_max: [3.0, 3.0, 1.5]         # X, Y [N/s], N [N m/s]
+  qp_max_iterations: 400      # ADMM iteration cap per solve [-]
+
+station_keeping:
+  kp: [2.0, 2.0, 1.0]         # X, Y [N/m], N [N m/rad]
+  kd: [6.0, 6.0, 1.5]         # X, Y [N s/m], N [N m s/rad]
+  tau_max: [2.0, 2.0, 0.8]    # X, Y [N], N [N m], symmetric
+
+# Read by the service skeleton (every service has them):
+heartbeat_period_s: 0.5     # helmsman/service_status period [s], 0.05..10
+dds:
+  domain: 0                 # DDS domain id, 0..232 (--domain overrides)

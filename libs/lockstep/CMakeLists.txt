@@ -1,0 +1,14 @@
+# Lockstep scenario runs and the control loop shared with helmsman-control (pure: no DDS,
+# no clock).
+add_library(helmsman_lockstep src/control_loop.cpp src/control_config.cpp src/runner.cpp
+  src/world.cpp)
+add_library(helmsman::lockstep ALIAS helmsman_lockstep)
+target_include_directories(helmsman_lockstep PUBLIC include)
+target_link_libraries(helmsman_lockstep PUBLIC helmsman::control helmsman::planner
+  helmsman::scenario helmsman::vessel helmsman::config)
+helmsman_warnings(helmsman_lockstep)
+
+if(HELMSMAN_TESTS)
+  helmsman_test(lockstep_test SOURCES test/lockstep_test.cpp LIBS helmsman::lockstep)
+  target_compile_definitions(lockstep_test PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

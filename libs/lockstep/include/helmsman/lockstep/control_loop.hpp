@@ -1,0 +1,82 @@
+#pragma once
+// One controller period as the control service runs it, shared with the lockstep runner
+// so fast scenario runs exercise the same logic: the stale-data failsafe, the configured
+// tracker (PID or MPC), station keeping for a held or finished plan, and a guard that
+// turns any non-finite command into zero thrust. Pure: time and inputs are passed in.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "helmsman/control/failsafe.hpp"
+#include "helmsman/control/station_keeping.hpp"
+#include "helmsman/control/tracking_controller.hpp"
+#include "helmsman/vessel/params.hpp"
+
+namespace helmsman::lockstep {
+
+struct ControlLoopParams {
+  std::string controller = "pid";  // pid | mpc
+  control::FailsafeParams failsafe;
+  control::StationKeepingParams station_keeping;
+  control::PidTrackerParams pid;
+  control::MpcTrackerParams mpc;
+  vessel::VesselParams vessel;  // hull for the MPC model, azimuth count and allocator
+  // The plan counts as finished (station keeping at its end) once the remaining path is
+  // shorter than this and the reference has stopped.
+  double arrive_radius_m = 0.15;
+  double rest_speed_mps = 0.02;  // reference speed counted as stopped [m/s]
+  double capture_radius_m = 0.5;  // farthest plan end station keeping goes to [m]
+};
+
+// Defaults for a vessel: PID designed from the identified Nomoto model (K = 0.674 1/s,
+// T = 6.01 s, 5 s settling), MPC and allocator from the vessel file.
+ControlLoopParams default_loop_params(const vessel::VesselParams& vessel);
+
+struct ControlInputs {
+  // Validated (finite) state and its receipt time; nullopt: none, or the last one was bad.
+  std::optional<vessel::VesselState> state;
+  std::optional<std::int64_t> state_received_ns;
+  const control::Trajectory* trajectory = nullptr;  // null: none (or rejected)
+  // Time the trajectory counts as fresh from: receipt of a receding plan; for a global
+  // plan, any instant until it ends (it is not refreshed).
+  std::optional<std::int64_t> trajectory_fresh_ns;
+  bool plan_hold = false;  // the planner asked to hold position (PLAN_HOLD)
+};
+
+struct ControlStep {
+  control::ControlOutput output;  // command and tracking errors
+  control::ControlMode mode = control::ControlMode::hold_zero_thrust;
+  bool hold = true;           // zero-thrust hold (ThrusterCommand.hold)
+  bool station_keeping = false;
+  double speed_error_mps = 0.0;  // reference speed - speed over ground
+  std::string diagnostic;        // non-empty: why the output was made safe
+};
+
+class ControlLoop {
+ public:
+  explicit ControlLoop(const ControlLoopParams& p);
+  ControlStep step(std::int64_t now_ns, const ControlInputs& in, double dt_s);
+  // The zero-thrust output, also for the caller's exception path.
+  ControlStep safe_output(double dt_s, std::string diagnostic);
+  const std::string& controller_name() const { return p_.controller; }
+
+ private:
+  bool plan_finished(std::int64_t now_ns, const control::Trajectory& t) const;
+  ControlStep track(std::int64_t now_ns, const ControlInputs& in, double dt_s);
+  ControlStep keep_station(std::int64_t now_ns, const ControlInputs& in, double dt_s);
+
+  ControlLoopParams p_;
+  control::Failsafe failsafe_;
+  std::unique_ptr<control::TrackingController> tracker_;
+  control::StationKeeper keeper_;
+  control::ControlMode previous_ = control::ControlMode::hold_zero_thrust;
+  bool was_station_keeping_ = false;
+  control::HoldPose hold_pose_;
+};
+
+std::unique_ptr<control::TrackingController> make_tracker(const ControlLoopParams& p);
+bool is_finite(const vessel::ThrusterCommand& c);
+
+}  // namespace helmsman::lockstep

@@ -1,0 +1,34 @@
+#pragma once
+// The scenario's ground truth as the planner and the scorer need it: obstacle footprints
+// (static ones and traffic at a time), clearance and hull overlap of the own ship.
+#include <vector>
+
+#include "helmsman/control/kpi.hpp"
+#include "helmsman/planner/problem.hpp"
+#include "helmsman/scenario/scenario.hpp"
+#include "helmsman/vessel/fossen_model.hpp"
+
+namespace helmsman::lockstep {
+
+class ScenarioWorld {
+ public:
+  ScenarioWorld(const scenario::Scenario& s, double traffic_margin_growth_mps);
+  // Static obstacles and traffic as seen at t_s (traffic with its velocity).
+  std::vector<planner::Obstacle> obstacles_at(double t_s) const;
+  std::vector<control::Polygon> footprints_at(double t_s) const;
+  const std::vector<control::Polygon>& static_footprints() const { return static_; }
+  bool has_traffic() const { return !scenario_.traffic.empty(); }
+
+ private:
+  const scenario::Scenario& scenario_;
+  double margin_growth_mps_;
+  std::vector<control::Polygon> static_;
+};
+
+// Distance from the vessel's reference point to the nearest footprint (inf: none).
+double clearance_m(const std::vector<control::Polygon>& footprints, double x_m, double y_m);
+// True when the hull rectangle (length x beam about the reference point) overlaps one.
+bool hull_overlaps(const std::vector<control::Polygon>& footprints, const vessel::VesselState& x,
+                   double length_m, double beam_m);
+
+}  // namespace helmsman::lockstep

@@ -1,0 +1,110 @@
+#include "convert.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace helmsman::control_service {
+namespace {
+
+bool has(std::uint32_t mask, std::uint32_t bit) { return (mask & bit) != 0; }
+
+msg::MessageHeader header(std::int64_t stamp_ns, std::uint64_t seq) {
+  msg::MessageHeader h;
+  h.stamp_ns(stamp_ns);
+  h.frame_id("body");
+  h.seq(seq);
+  return h;
+}
+
+msg::AzimuthCommand azimuth(const vessel::ThrusterCommand& c, std::size_t i) {
+  msg::AzimuthCommand a;
+  if (i < c.azimuths.size()) {
+    a.propeller_speed(c.azimuths[i].speed_rps);
+    a.angle(c.azimuths[i].angle_rad);
+  }
+  return a;
+}
+
+}  // namespace
+
+std::optional<AzimuthLayout> azimuth_layout(const vessel::VesselParams& p) {
+  if (p.azimuths.size() != 2) return std::nullopt;
+  if (p.azimuths[0].id == "starboard" && p.azimuths[1].id == "port") return AzimuthLayout{0, 1};
+  if (p.azimuths[0].id == "port" && p.azimuths[1].id == "starboard") return AzimuthLayout{1, 0};
+  return std::nullopt;
+}
+
+std::optional<vessel::VesselState> to_core_state(const msg::VesselState& s) {
+  const std::uint32_t needed =
+      msg::STATE_POSITION_VALID | msg::STATE_HEADING_VALID | msg::STATE_VELOCITY_VALID;
+  if ((s.valid_mask() & needed) != needed) return std::nullopt;
+  const double r = has(s.valid_mask(), msg::STATE_YAW_RATE_VALID) ? s.r() : 0.0;
+  vessel::VesselState x{s.pose().x(), s.pose().y(), s.pose().psi(), s.u(), s.v(), r};
+  for (double v : {x.x_m, x.y_m, x.psi_rad, x.u_mps, x.v_mps, x.r_radps}) {
+    if (!std::isfinite(v)) return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<control::Trajectory> to_core_trajectory(const msg::Trajectory& t,
+                                                      std::string& why) {
+  if (t.points().empty()) {
+    why = "trajectory without points";
+    return std::nullopt;
+  }
+  const std::int64_t start = t.points().front().time_ns();
+  std::vector<control::TrajectoryPoint> pts;
+  pts.reserve(t.points().size());
+  for (const auto& p : t.points()) {
+    pts.push_back({static_cast<double>(p.time_ns() - start) * 1e-9, p.position().x(),
+                   p.position().y()});
+  }
+  try {
+    return control::Trajectory(start, std::move(pts));
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
+msg::ThrusterCommand to_message(const vessel::ThrusterCommand& c, const AzimuthLayout& l,
+                                const std::string& vessel_id, std::int64_t stamp_ns,
+                                std::uint64_t seq, bool hold) {
+  msg::ThrusterCommand m;
+  m.vessel_id(vessel_id);
+  m.header(header(stamp_ns, seq));
+  m.starboard(azimuth(c, l.starboard));
+  m.port(azimuth(c, l.port));
+  m.bow_pwm(c.bow_pwm);
+  m.hold(hold);
+  return m;
+}
+
+msg::ControlMode to_message(control::ControlMode m) {
+  switch (m) {
+    case control::ControlMode::tracking: return msg::CONTROL_TRACKING;
+    case control::ControlMode::hold_zero_thrust: return msg::CONTROL_HOLD_ZERO_THRUST;
+    case control::ControlMode::hold_station_keeping: return msg::CONTROL_HOLD_STATION;
+  }
+  return msg::CONTROL_HOLD_ZERO_THRUST;
+}
+
+msg::ControlStatus to_status(const lockstep::ControlStep& step, const StatusFields& f) {
+  msg::ControlStatus s;
+  s.vessel_id(f.vessel_id);
+  s.header(header(f.stamp_ns, f.seq));
+  s.header().frame_id("ned");
+  s.mode(f.idle ? msg::CONTROL_IDLE : to_message(step.mode));
+  s.controller(f.controller);
+  const auto& o = step.output;
+  s.cross_track_error(o.cross_track_m);
+  s.heading_error(o.heading_error_rad);
+  s.speed_error(step.speed_error_mps);
+  s.saturated(o.saturated);
+  s.unallocated_force({o.tau_residual[0], o.tau_residual[1], o.tau_residual[2]});
+  s.solve_time(f.solve_time_s);
+  s.plan_id(f.plan_id);
+  return s;
+}
+
+}  // namespace helmsman::control_service

@@ -1,0 +1,17 @@
+# helmsman-scenario: scenario runs and the scenario suite, lockstep (no DDS).
+add_executable(helmsman-scenario src/main.cpp src/report.cpp)
+helmsman_warnings(helmsman-scenario)
+target_link_libraries(helmsman-scenario PRIVATE helmsman::lockstep nlohmann_json::nlohmann_json)
+target_compile_definitions(helmsman-scenario PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(HELMSMAN_TESTS)
+  add_test(NAME scenario_tool.help COMMAND helmsman-scenario --help)
+  add_test(NAME scenario_tool.bad_usage COMMAND helmsman-scenario run --controller lqr)
+  set_tests_properties(scenario_tool.bad_usage PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME scenario_tool.run_paper_json COMMAND helmsman-scenario run
+    ${PROJECT_SOURCE_DIR}/config/scenarios/paper.yaml --controller pid --fast --json)
+  set_tests_properties(scenario_tool.run_paper_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"max_path_deviation_m\"")
+  set_tests_properties(scenario_tool.help scenario_tool.bad_usage scenario_tool.run_paper_json
+    PROPERTIES LABELS unit TIMEOUT 60)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+// KPI table (text, stderr) and JSON for lockstep results.
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "helmsman/lockstep/runner.hpp"
+
+namespace helmsman::scenariotool {
+
+nlohmann::json to_json(const lockstep::ScenarioResult& r, const std::string& controller);
+void print_kpi_table(const lockstep::ScenarioResult& r, const std::string& controller);
+void print_suite_line(const lockstep::ScenarioResult& r);
+void print_suite_header();
+void write_trace_csv(const std::string& path, const lockstep::ScenarioResult& r);
+
+}  // namespace helmsman::scenariotool
