@@ -25,3 +25,7 @@ target_compile_definitions(guidance_integration_test PRIVATE
   HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
   HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(guidance_integration_test helmsman-simulator helmsman-guidance)
+
+add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
+  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(launcher_up_down PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,0 +1,171 @@
+// helmsman-status: the supervisor's view of helmsman/service_status. `wait` blocks until the
+// named services report active (the launcher's readiness check); `show` prints what runs.
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "helmsman/bus/participant.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kUsage = R"(usage: helmsman-status COMMAND [options]
+The supervisor's view of every service's heartbeat (helmsman/service_status).
+
+commands:
+  wait --services a,b,c [--timeout S]   exit 0 once every named service reports active,
+                                        1 on timeout (default 30 s) or when one reports error
+  show [--duration S]                   list the services heard within S seconds (default 2)
+options:
+  --domain N   DDS domain (default 0)
+  --json       one JSON object on stdout
+)";
+
+const char* state_name(helmsman::msg::LifecycleState s) {
+  switch (s) {
+    case helmsman::msg::LIFECYCLE_UNCONFIGURED: return "unconfigured";
+    case helmsman::msg::LIFECYCLE_INACTIVE: return "inactive";
+    case helmsman::msg::LIFECYCLE_ACTIVE: return "active";
+    case helmsman::msg::LIFECYCLE_FINALIZED: return "finalized";
+    case helmsman::msg::LIFECYCLE_ERROR: return "error";
+  }
+  return "?";
+}
+
+struct Seen {
+  std::string state, host;
+  int pid = 0;
+  std::size_t warnings = 0;
+};
+
+class StatusBoard {
+ public:
+  explicit StatusBoard(int domain)
+      : participant_(config(domain), helmsman::contract::embedded(), "supervisor", nullptr),
+        reader_(participant_.reader<helmsman::msg::ServiceStatus>(
+            "helmsman/service_status",
+            [this](const helmsman::msg::ServiceStatus& s, const auto&) { on_status(s); })) {}
+  std::map<std::string, Seen> snapshot() {
+    std::lock_guard lock(m_);
+    return seen_;
+  }
+
+ private:
+  static helmsman::bus::ParticipantConfig config(int domain) {
+    helmsman::bus::ParticipantConfig c;
+    c.domain = domain;
+    return c;
+  }
+  void on_status(const helmsman::msg::ServiceStatus& s) {
+    std::size_t warnings = 0;
+    for (const auto& d : s.diagnostics()) warnings += d.level() != helmsman::msg::DIAG_OK;
+    std::lock_guard lock(m_);
+    seen_[s.service_name()] = Seen{state_name(s.state()), s.host(), s.pid(), warnings};
+  }
+  std::mutex m_;
+  std::map<std::string, Seen> seen_;
+  helmsman::bus::Participant participant_;
+  helmsman::bus::Reader<helmsman::msg::ServiceStatus> reader_;
+};
+
+nlohmann::json to_json(const std::map<std::string, Seen>& seen) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, s] : seen) {
+    j[name] = {{"state", s.state}, {"host", s.host}, {"pid", s.pid}, {"warnings", s.warnings}};
+  }
+  return j;
+}
+
+int wait_active(StatusBoard& board, const std::set<std::string>& wanted, double timeout_s,
+                bool json) {
+  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+  std::map<std::string, Seen> seen;
+  std::string failed;
+  while (Clock::now() < end && failed.empty()) {
+    seen = board.snapshot();
+    std::size_t active = 0;
+    for (const auto& w : wanted) {
+      auto it = seen.find(w);
+      if (it == seen.end()) continue;
+      if (it->second.state == "error") failed = w;
+      active += it->second.state == "active";
+    }
+    if (active == wanted.size()) break;
+    std::this_thread::sleep_for(50ms);
+  }
+  std::vector<std::string> missing;
+  for (const auto& w : wanted) {
+    if (!seen.contains(w) || seen[w].state != "active") missing.push_back(w);
+  }
+  for (const auto& [name, s] : seen) {
+    std::cerr << "  " << name << ": " << s.state << " (pid " << s.pid << " on " << s.host << ")\n";
+  }
+  if (!missing.empty()) {
+    std::cerr << "helmsman-status: not active: ";
+    for (const auto& m : missing) std::cerr << m << " ";
+    std::cerr << "\n";
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"services", to_json(seen)}, {"not_active", missing},
+                                {"ok", missing.empty()}}
+                     .dump()
+              << "\n";
+  }
+  return missing.empty() ? 0 : 1;
+}
+
+std::set<std::string> split(const std::string& list) {
+  std::set<std::string> out;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');) {
+    if (!item.empty()) out.insert(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string command = argc > 1 ? argv[1] : "";
+  if (command == "--help" || command == "-h") {
+    std::cout << kUsage;
+    return 0;
+  }
+  int domain = 0;
+  double timeout = 30.0, duration = 2.0;
+  std::string services;
+  bool json = false, bad = false;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--json") json = true;
+    else if (a == "--domain" && has_value) domain = std::atoi(argv[++i]);
+    else if (a == "--timeout" && has_value) timeout = std::atof(argv[++i]);
+    else if (a == "--duration" && has_value) duration = std::atof(argv[++i]);
+    else if (a == "--services" && has_value) services = argv[++i];
+    else bad = true;
+  }
+  if (bad || domain < 0 || domain > 232 || timeout <= 0 || duration <= 0 ||
+      (command == "wait" && split(services).empty()) || (command != "wait" && command != "show")) {
+    std::cerr << "helmsman-status: bad usage\n" << kUsage;
+    return 2;
+  }
+  StatusBoard board(domain);
+  if (command == "wait") return wait_active(board, split(services), timeout, json);
+  std::this_thread::sleep_for(std::chrono::duration<double>(duration));
+  const auto seen = board.snapshot();
+  for (const auto& [name, s] : seen) {
+    std::cerr << name << ": " << s.state << " (pid " << s.pid << " on " << s.host << ", "
+              << s.warnings << " warnings)\n";
+  }
+  if (json) std::cout << nlohmann::json{{"services", to_json(seen)}}.dump() << "\n";
+  return 0;
+}
