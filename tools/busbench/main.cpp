@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -60,6 +61,42 @@ std::string cpu_model() {
     if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
   }
   return "unknown";
+}
+
+// Cyclone DDS's own ddsperf ping/pong on the same machine in the same run, as the reference:
+// returns its one-way p50/p99 (RTT/2) from the last report line, or nothing.
+struct Reference {
+  double p50_us = 0, p99_us = 0;
+  bool ok = false;
+};
+
+Reference ddsperf_reference(double seconds) {
+  const char* uri =
+      "<CycloneDDS><Domain><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/>"
+      "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
+      "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>31"
+      "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+      "</Domain></CycloneDDS>";
+  setenv("CYCLONEDDS_URI", uri, 1);
+  const std::string d = std::to_string(seconds);
+  const std::string cmd = "(ddsperf -D " + std::to_string(seconds + 1) +
+                          " -i 77 pong >/dev/null 2>&1 &) ; ddsperf -D " + d +
+                          " -i 77 ping 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return {};
+  Reference r;
+  char line[512];
+  while (fgets(line, sizeof line, p) != nullptr) {
+    const char* p50 = std::strstr(line, " 50% ");
+    const char* p99 = std::strstr(line, " 99% ");
+    if (p50 && p99) {
+      r.p50_us = std::atof(p50 + 5) / 2.0;
+      r.p99_us = std::atof(p99 + 5) / 2.0;
+      r.ok = true;
+    }
+  }
+  pclose(p);
+  return r;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -116,6 +153,13 @@ int run_ping(const char* self, int domain, int samples, bool json) {
     return 1;
   }
   const double p50 = percentile(one_way_us, 0.5), p99 = percentile(one_way_us, 0.99);
+  const Reference ref = ddsperf_reference(5.0);
+  if (ref.ok) {
+    std::cerr << "reference, Cyclone ddsperf ping/pong (one way = RTT/2): p50 " << ref.p50_us
+              << " us, p99 " << ref.p99_us << " us\n";
+  } else {
+    std::cerr << "reference: ddsperf did not run (cyclonedds-tools missing?)\n";
+  }
   std::cerr << "state-topic latency, loopback, Fast DDS 2.9 (one way = RTT/2) over "
             << one_way_us.size() << " samples: p50 " << p50 << " us, p99 " << p99 << " us, lost "
             << lost << "\nmachine: " << cpu_model() << ", " << std::thread::hardware_concurrency()

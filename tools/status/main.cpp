@@ -31,11 +31,16 @@ options:
 
 const char* state_name(helmsman::msg::LifecycleState s) {
   switch (s) {
-    case helmsman::msg::LIFECYCLE_UNCONFIGURED: return "unconfigured";
-    case helmsman::msg::LIFECYCLE_INACTIVE: return "inactive";
-    case helmsman::msg::LIFECYCLE_ACTIVE: return "active";
-    case helmsman::msg::LIFECYCLE_FINALIZED: return "finalized";
-    case helmsman::msg::LIFECYCLE_ERROR: return "error";
+    case helmsman::msg::LIFECYCLE_UNCONFIGURED:
+      return "unconfigured";
+    case helmsman::msg::LIFECYCLE_INACTIVE:
+      return "inactive";
+    case helmsman::msg::LIFECYCLE_ACTIVE:
+      return "active";
+    case helmsman::msg::LIFECYCLE_FINALIZED:
+      return "finalized";
+    case helmsman::msg::LIFECYCLE_ERROR:
+      return "error";
   }
   return "?";
 }
@@ -114,7 +119,8 @@ int wait_active(StatusBoard& board, const std::set<std::string>& wanted, double 
     std::cerr << "\n";
   }
   if (json) {
-    std::cout << nlohmann::json{{"services", to_json(seen)}, {"not_active", missing},
+    std::cout << nlohmann::json{{"services", to_json(seen)},
+                                {"not_active", missing},
                                 {"ok", missing.empty()}}
                      .dump()
               << "\n";
@@ -146,12 +152,18 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
     const bool has_value = i + 1 < argc;
-    if (a == "--json") json = true;
-    else if (a == "--domain" && has_value) domain = std::atoi(argv[++i]);
-    else if (a == "--timeout" && has_value) timeout = std::atof(argv[++i]);
-    else if (a == "--duration" && has_value) duration = std::atof(argv[++i]);
-    else if (a == "--services" && has_value) services = argv[++i];
-    else bad = true;
+    if (a == "--json")
+      json = true;
+    else if (a == "--domain" && has_value)
+      domain = std::atoi(argv[++i]);
+    else if (a == "--timeout" && has_value)
+      timeout = std::atof(argv[++i]);
+    else if (a == "--duration" && has_value)
+      duration = std::atof(argv[++i]);
+    else if (a == "--services" && has_value)
+      services = argv[++i];
+    else
+      bad = true;
   }
   if (bad || domain < 0 || domain > 232 || timeout <= 0 || duration <= 0 ||
       (command == "wait" && split(services).empty()) || (command != "wait" && command != "show")) {
