@@ -169,6 +169,8 @@ int run_ping(const char* self, int domain, int samples, bool json) {
                                 {"lost", lost},
                                 {"state_latency_p50_us", p50},
                                 {"state_latency_p99_us", p99},
+                                {"ddsperf_p50_us", ref.ok ? nlohmann::json(ref.p50_us) : nullptr},
+                                {"ddsperf_p99_us", ref.ok ? nlohmann::json(ref.p99_us) : nullptr},
                                 {"cpu", cpu_model()},
                                 {"cores", std::thread::hardware_concurrency()}}
                      .dump()
