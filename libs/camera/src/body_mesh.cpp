@@ -27,23 +27,24 @@ struct ClassShape {
   int part_count;
 };
 
-// Tito Neri (tug, 1:30): 0.98 x 0.32 m; wheelhouse amidships, a dark mast on top.
-// Offshore supply vessel (about 1:50): long hull, accommodation and bridge forward,
-// open aft deck, a funnel behind the bridge.
+// Dimensions and hull paint are config/vessels/classes.yaml's (the one source of truth; a
+// test in services/perception checks they agree). Tito Neri (tug, 1:30): 0.97 x 0.30 m;
+// wheelhouse amidships, a dark mast on top. Offshore supply vessel (1:30): long hull,
+// accommodation and bridge forward, open aft deck, a funnel behind the bridge.
 const ClassShape& class_shape(BodyClass body_class) {
-  static constexpr ClassShape kTug{{0.98, 0.32, 0.12},
+  static constexpr ClassShape kTug{{0.97, 0.30, 0.10},
                                    0.28,
                                    true,
-                                   {150, 32, 28},
+                                   {200, 40, 35},
                                    {96, 92, 84},
                                    {{{0.06, 0.24, 0.72, 1.0, 1.10, {232, 224, 200}},
                                      {0.04, 0.06, 0.18, 2.1, 0.70, {48, 48, 50}},
                                      {}}},
                                    2};
-  static constexpr ClassShape kOffshore{{1.35, 0.30, 0.10},
+  static constexpr ClassShape kOffshore{{1.50, 0.33, 0.12},
                                         0.18,
                                         false,
-                                        {32, 52, 118},
+                                        {30, 60, 140},
                                         {118, 110, 96},
                                         {{{0.24, 0.26, 0.90, 1.0, 1.30, {238, 238, 232}},
                                           {0.28, 0.12, 1.00, 2.3, 0.60, {205, 210, 218}},

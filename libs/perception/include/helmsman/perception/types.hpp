@@ -30,12 +30,13 @@ struct VesselClassInfo {
   std::array<std::uint8_t, 3> hull_rgb{128, 128, 128};  // hull paint, for the colour classifier
 };
 
-// Look-up table by class. Defaults match the synthetic camera's bodies (libs/camera
-// README: tug 0.98 x 0.32 x 0.12 m, wheelhouse amidships; offshore 1.35 x 0.30 x 0.10 m,
-// accommodation forward).
+// Look-up table by class. Length, beam, freeboard and hull paint default to
+// config/vessels/classes.yaml (tug 0.97 x 0.30 x 0.10 m, offshore 1.50 x 0.33 x 0.12 m),
+// which the simulator renders; the layout fractions follow the synthetic camera's bodies
+// (wheelhouse amidships on the tug, accommodation forward on the offshore vessel).
 struct ClassTable {
-  VesselClassInfo tugboat{0.98, 0.32, 0.12, 0.28, true, 0.06, 0.24, 0.72, {150, 32, 28}};
-  VesselClassInfo offshore_vessel{1.35, 0.30, 0.10, 0.18, false, 0.24, 0.26, 0.90, {32, 52, 118}};
+  VesselClassInfo tugboat{0.97, 0.30, 0.10, 0.28, true, 0.06, 0.24, 0.72, {200, 40, 35}};
+  VesselClassInfo offshore_vessel{1.50, 0.33, 0.12, 0.18, false, 0.24, 0.26, 0.90, {30, 60, 140}};
   const VesselClassInfo& operator[](VesselClass c) const {
     return c == VesselClass::kOffshoreVessel ? offshore_vessel : tugboat;
   }
