@@ -1,0 +1,246 @@
+// helmsman-perception over DDS with the real simulator: a tug moored 4 m ahead of the
+// own ship appears on helmsman/obstacles where the simulator's truth says it is, with its
+// class, at the camera rate; garbage camera frames from another writer are dropped with a
+// diagnostic while the service keeps publishing; a bad config exits 2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "helmsman/bus/participant.hpp"
+#include "process.hpp"
+#include "support.hpp"
+
+namespace helmsman::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The last sample of a topic, how many came, and the latency of each from its header stamp.
+template <class T>
+class LastSample {
+ public:
+  LastSample(bus::Participant& p, const std::string& topic)
+      : reader_(p.reader<T>(topic, [this](const T& s, const bus::SampleMeta& meta) {
+          std::lock_guard lock(m_);
+          last_ = s;
+          ++count_;
+          stamp_to_reception_ns_.push_back(meta.reception_timestamp_ns - s.header().stamp_ns());
+        })) {}
+  std::optional<T> last() const {
+    std::lock_guard lock(m_);
+    return last_;
+  }
+  int count() const {
+    std::lock_guard lock(m_);
+    return count_;
+  }
+  std::vector<std::int64_t> latencies_ns() const {
+    std::lock_guard lock(m_);
+    return stamp_to_reception_ns_;
+  }
+
+ private:
+  mutable std::mutex m_;
+  std::optional<T> last_;
+  int count_ = 0;
+  std::vector<std::int64_t> stamp_to_reception_ns_;
+  bus::Reader<T> reader_;
+};
+
+// A broadside tug moored 4 m ahead of the camera (camera 0.3 m forward of the own ship's
+// origin); no wind, waves or current, so the own ship stays where it starts.
+std::string scenario_file() {
+  return write_file(
+      "perception_scenario.yaml",
+      "name: perception_moored_tug\n"
+      "vessel: " HELMSMAN_SOURCE_DIR
+      "/config/vessels/tito_neri.yaml\n"
+      "classes: " HELMSMAN_SOURCE_DIR
+      "/config/vessels/classes.yaml\n"
+      "start: {x_m: 0.0, y_m: 0.0, psi_rad: 0.0}\n"
+      "goal: {x_m: 0.0, y_m: 20.0}\n"
+      "nominal_speed_mps: 0.3\n"
+      "duration_s: 600\n"
+      "obstacles:\n"
+      "  - id: moored_tug\n"
+      "    box: {x_m: 4.3, y_m: 0.0, psi_rad: 1.5708, length_m: 0.97, width_m: 0.30}\n"
+      "    height_m: 0.28\n"
+      "    class: tugboat\n"
+      "camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1}\n");
+}
+
+std::string simulator_config() {
+  return write_file("perception_sim.yaml", "scenario: " + scenario_file() +
+                                               "\n"
+                                               "truth_rate_hz: 10\n"
+                                               "camera: {enabled: true, rate_hz: 10}\n");
+}
+
+struct Stack {
+  explicit Stack(int domain)
+      : sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config", simulator_config(),
+             "--log-level", "warn"}),
+        perception(
+            {HELMSMAN_PERCEPTION, "--domain", std::to_string(domain), "--log-level", "warn"}) {}
+  ChildProcess sim;
+  ChildProcess perception;
+};
+
+// Subscribes like the planner (obstacles) and the evaluation (truth).
+struct Watch {
+  explicit Watch(int domain)
+      : guidance(on_domain(domain), contract::embedded(), "guidance", nullptr),
+        evaluation(on_domain(domain), contract::embedded(), "evaluation", nullptr),
+        obstacles(guidance, "helmsman/obstacles"),
+        truth(evaluation, "helmsman/truth/obstacles") {}
+  bool sees_an_obstacle() const {
+    const auto l = obstacles.last();
+    return l && !l->obstacles().empty();
+  }
+  bus::Participant guidance, evaluation;
+  LastSample<msg::ObstacleList> obstacles;
+  LastSample<msg::ObstacleList> truth;
+};
+
+double axis_error(double a, double b) {  // heading difference modulo pi, [0, pi/2]
+  const double d = std::abs(std::remainder(a - b, std::numbers::pi));
+  return d;
+}
+
+void expect_matches_truth(const msg::Obstacle& seen, const msg::Obstacle& truth) {
+  const double error =
+      std::hypot(seen.pose().x() - truth.pose().x(), seen.pose().y() - truth.pose().y());
+  std::printf(
+      "[ figures  ] position error vs truth %.3f m, heading %.3f rad (truth %.3f), "
+      "length %.3f m, confidence %.2f\n",
+      error, seen.pose().psi(), truth.pose().psi(), seen.length(), seen.confidence());
+  EXPECT_LT(error, 0.3);
+  EXPECT_EQ(seen.obstacle_class(), msg::OBSTACLE_TUGBOAT);
+  EXPECT_EQ(seen.source(), msg::SOURCE_PERCEPTION);
+  EXPECT_LT(axis_error(seen.pose().psi(), truth.pose().psi()), std::numbers::pi / 8);
+  EXPECT_NEAR(seen.length(), 0.97, 0.1);
+  EXPECT_LT(std::hypot(seen.velocity().vx(), seen.velocity().vy()), 0.2);  // moored
+  for (double c : seen.covariance()) EXPECT_TRUE(std::isfinite(c));
+  EXPECT_GT(seen.covariance()[0], 0.0);
+  EXPECT_GT(seen.covariance()[5], 0.0);
+}
+
+double percentile_ms(std::vector<std::int64_t> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return double(v[std::size_t(q * double(v.size() - 1))]) * 1e-6;
+}
+
+TEST(Perception, DetectsTheMooredTugWhereTheTruthSaysAtTheCameraRate) {
+  const int domain = test_domain(0);
+  Watch watch(domain);
+  Stack stack(domain);
+  ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 20s))
+      << "no obstacle on helmsman/obstacles within 20 s (" << watch.obstacles.count() << " lists)";
+  const int lists_before = watch.obstacles.count();
+  std::this_thread::sleep_for(3s);
+  const int lists = watch.obstacles.count() - lists_before;
+  std::printf(
+      "[ figures  ] %d obstacle lists in 3 s; frame stamp -> list received p50 %.1f ms, "
+      "max %.1f ms\n",
+      lists, percentile_ms(watch.obstacles.latencies_ns(), 0.5),
+      percentile_ms(watch.obstacles.latencies_ns(), 1.0));
+  EXPECT_GE(lists, 15) << "fewer lists than the 10 Hz camera gives";
+  const auto seen = watch.obstacles.last();
+  const auto truth = watch.truth.last();
+  ASSERT_TRUE(truth.has_value()) << "no truth from the simulator";
+  ASSERT_EQ(seen->obstacles().size(), 1u) << "one vessel in view";
+  ASSERT_EQ(truth->obstacles().size(), 1u);
+  expect_matches_truth(seen->obstacles()[0], truth->obstacles()[0]);
+  EXPECT_EQ(seen->source_id(), "perception");
+  EXPECT_EQ(stack.perception.stop(), 0);
+}
+
+// A frame whose buffers disagree with its intrinsics, and one with a NaN pose.
+std::vector<msg::CameraFrame> bad_frames() {
+  msg::CameraFrame wrong_size;
+  wrong_size.camera_id("d435i");
+  wrong_size.intrinsics().width(848);
+  wrong_size.intrinsics().height(480);
+  wrong_size.intrinsics().fx(612);
+  wrong_size.intrinsics().fy(612);
+  wrong_size.color_rgb8().assign(1000, 7);
+  wrong_size.depth_mm().assign(77, 1234);
+  wrong_size.orientation({1, 0, 0, 0});
+  msg::CameraFrame nan_pose = wrong_size;
+  nan_pose.color_rgb8().assign(848 * 480 * 3, 90);
+  nan_pose.depth_mm().assign(848 * 480, 1500);
+  nan_pose.position({NAN, 0, -0.2});
+  return {wrong_size, nan_pose};
+}
+
+std::uint64_t diagnostic_count(const msg::ServiceStatus& s, const std::string& name) {
+  for (const auto& d : s.diagnostics()) {
+    if (d.name() == name) return d.count();
+  }
+  return 0;
+}
+
+TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
+  const int domain = test_domain(0);
+  Watch watch(domain);
+  bus::Participant supervisor(on_domain(domain), contract::embedded(), "supervisor", nullptr);
+  std::mutex m;
+  std::optional<msg::ServiceStatus> status;
+  auto status_reader = supervisor.reader<msg::ServiceStatus>(
+      "helmsman/service_status", [&](const msg::ServiceStatus& s, const auto&) {
+        if (s.service_name() != "perception") return;
+        std::lock_guard lock(m);
+        status = s;
+      });
+  bus::Participant fake_camera(on_domain(domain), contract::embedded(), "simulator", nullptr);
+  auto frames = fake_camera.writer<msg::CameraFrame>("helmsman/camera_frame");
+  Stack stack(domain);
+  ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 20s));
+  const int lists_before = watch.obstacles.count();
+  auto bad = bad_frames();
+  const auto end = std::chrono::steady_clock::now() + 3s;
+  for (std::int64_t i = 0; std::chrono::steady_clock::now() < end; ++i) {
+    auto& f = bad[std::size_t(i % 2)];
+    f.header().stamp_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::system_clock::now().time_since_epoch())
+                            .count());
+    frames.write(f);
+    std::this_thread::sleep_for(70ms);
+  }
+  EXPECT_GE(watch.obstacles.count() - lists_before, 10) << "publishing stopped";
+  EXPECT_TRUE(watch.sees_an_obstacle()) << "the tug was lost among bad frames";
+  std::this_thread::sleep_for(1s);  // a heartbeat with the counts
+  {
+    std::lock_guard lock(m);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_GT(diagnostic_count(*status, "camera_frame_invalid"), 0u);
+    EXPECT_GT(diagnostic_count(*status, "camera_frame_bad_pose"), 0u);
+    EXPECT_GT(diagnostic_count(*status, "frames_processed"), 0u);
+    EXPECT_EQ(diagnostic_count(*status, "pipeline_error"), 0u);
+  }
+  EXPECT_EQ(stack.perception.stop(), 0) << "the service did not survive bad frames";
+}
+
+TEST(Perception, BadConfigExitsTwoNamingTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"pipeline: {tracker: {confirm_hitz: 3}}\n", "confirm_hitz"},
+      {"camera_pose: gps\n", "camera_pose"},
+      {"pipeline: {depth: {decimation: {factor: 0}}}\n", "factor"}};
+  for (const auto& [yaml, key] : cases) {
+    const std::string err = temp_path("perception_err.txt");
+    ChildProcess p({HELMSMAN_PERCEPTION, "--config", write_file("perception_bad.yaml", yaml),
+                    "--run-for", "1"},
+                   err);
+    EXPECT_EQ(p.wait_for_exit(10s), 2) << yaml;
+    EXPECT_NE(read_file(err).find(key), std::string::npos) << read_file(err);
+  }
+}
+
+}  // namespace
+}  // namespace helmsman::test
