@@ -21,8 +21,8 @@ Eigen::Vector3d vector3(config::Reader& r, std::string_view key, const Eigen::Ve
 }
 
 void read_failsafe(config::Reader& r, control::FailsafeParams& f) {
-  f.state_deadline = seconds(r.number_or("state_deadline_s", as_seconds(f.state_deadline),
-                                         {0.01, 10.0}));
+  f.state_deadline =
+      seconds(r.number_or("state_deadline_s", as_seconds(f.state_deadline), {0.01, 10.0}));
   f.trajectory_deadline = seconds(
       r.number_or("trajectory_deadline_s", as_seconds(f.trajectory_deadline), {0.05, 600.0}));
   f.recovery_delay = seconds(r.number_or("recovery_delay_s", 0.0, {0.0, 60.0}));
@@ -56,8 +56,8 @@ void read_mpc(config::Reader& r, control::MpcParams& m) {
   m.step_s = r.number_or("step_s", m.step_s, {0.01, 2.0});
   m.prediction_horizon =
       static_cast<int>(r.integer_or("prediction_horizon", m.prediction_horizon, 2, 200));
-  m.control_horizon = static_cast<int>(
-      r.integer_or("control_horizon", m.control_horizon, 1, m.prediction_horizon));
+  m.control_horizon =
+      static_cast<int>(r.integer_or("control_horizon", m.control_horizon, 1, m.prediction_horizon));
   if (r.has("state_weight")) {
     const auto w = r.numbers("state_weight", 6, config::kNonNegative);
     for (int i = 0; i < 6; ++i) m.state_weight[i] = w[static_cast<std::size_t>(i)];

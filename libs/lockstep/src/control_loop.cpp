@@ -91,8 +91,7 @@ ControlStep ControlLoop::track(std::int64_t now_ns, const ControlInputs& in, dou
   return s;
 }
 
-ControlStep ControlLoop::keep_station(std::int64_t now_ns, const ControlInputs& in,
-                                      double dt_s) {
+ControlStep ControlLoop::keep_station(std::int64_t now_ns, const ControlInputs& in, double dt_s) {
   const vessel::VesselState& x = *in.state;
   if (!was_station_keeping_) hold_pose_ = {x.x_m, x.y_m, x.psi_rad};
   was_station_keeping_ = true;

@@ -36,14 +36,16 @@ class ScenarioPlanner {
  public:
   ScenarioPlanner(const scenario::Scenario& s, const RunSettings& rs, const ScenarioWorld& world,
                   const SecondsClock& clock)
-      : s_(s), rs_(rs), world_(world), clock_(clock), global_(is_global(rs, world)),
+      : s_(s),
+        rs_(rs),
+        world_(world),
+        clock_(clock),
+        global_(is_global(rs, world)),
         receding_(rs.planner.milp, rs.planner.receding, limits(s, rs), clock) {
     stats_.mode = global_ ? "global" : "receding";
   }
 
-  bool due(std::int64_t t_ns) const {
-    return global_ ? stats_.replans == 0 : t_ns >= next_ns_;
-  }
+  bool due(std::int64_t t_ns) const { return global_ ? stats_.replans == 0 : t_ns >= next_ns_; }
 
   void plan(std::int64_t t_ns, const vessel::VesselState& x, CurrentPlan& current) {
     planner::ReplanInput in;

@@ -17,8 +17,14 @@ control::Polygon hull_outline(const vessel::VesselState& x, double length_m, dou
   const double c = std::cos(x.psi_rad), s = std::sin(x.psi_rad);
   const double hl = 0.5 * length_m, hb = 0.5 * beam_m;
   control::Polygon out;
-  for (const auto& [bx, by] : {std::pair{hl, hb}, {hl, 0.0}, {hl, -hb}, {0.0, -hb}, {-hl, -hb},
-                               {-hl, 0.0}, {-hl, hb}, {0.0, hb}}) {
+  for (const auto& [bx, by] : {std::pair{hl, hb},
+                               {hl, 0.0},
+                               {hl, -hb},
+                               {0.0, -hb},
+                               {-hl, -hb},
+                               {-hl, 0.0},
+                               {-hl, hb},
+                               {0.0, hb}}) {
     out.push_back({x.x_m + c * bx - s * by, x.y_m + s * bx + c * by});
   }
   return out;
@@ -71,6 +77,7 @@ bool hull_overlaps(const std::vector<control::Polygon>& footprints, const vessel
                    double length_m, double beam_m) {
   const control::Polygon hull = hull_outline(x, length_m, beam_m);
   for (const auto& p : footprints) {
+    if (control::signed_distance(p, x.x_m, x.y_m) < 0.0) return true;
     for (const auto& q : hull) {
       if (control::signed_distance(p, q[0], q[1]) < 0.0) return true;
     }

@@ -100,7 +100,8 @@ void ControlService::step(std::int64_t now_ns) {
   } catch (const std::exception& e) {
     out = loop_->safe_output(1.0 / config_.rate_hz, std::string("controller failed: ") + e.what());
   }
-  const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double solve_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!out.diagnostic.empty()) {
     diagnostics_->report("control_safe_output", node::Level::kError, out.diagnostic);
   }

@@ -46,8 +46,7 @@ std::optional<vessel::VesselState> to_core_state(const msg::VesselState& s) {
   return x;
 }
 
-std::optional<control::Trajectory> to_core_trajectory(const msg::Trajectory& t,
-                                                      std::string& why) {
+std::optional<control::Trajectory> to_core_trajectory(const msg::Trajectory& t, std::string& why) {
   if (t.points().empty()) {
     why = "trajectory without points";
     return std::nullopt;
@@ -56,8 +55,8 @@ std::optional<control::Trajectory> to_core_trajectory(const msg::Trajectory& t,
   std::vector<control::TrajectoryPoint> pts;
   pts.reserve(t.points().size());
   for (const auto& p : t.points()) {
-    pts.push_back({static_cast<double>(p.time_ns() - start) * 1e-9, p.position().x(),
-                   p.position().y()});
+    pts.push_back(
+        {static_cast<double>(p.time_ns() - start) * 1e-9, p.position().x(), p.position().y()});
   }
   try {
     return control::Trajectory(start, std::move(pts));
@@ -82,9 +81,12 @@ msg::ThrusterCommand to_message(const vessel::ThrusterCommand& c, const AzimuthL
 
 msg::ControlMode to_message(control::ControlMode m) {
   switch (m) {
-    case control::ControlMode::tracking: return msg::CONTROL_TRACKING;
-    case control::ControlMode::hold_zero_thrust: return msg::CONTROL_HOLD_ZERO_THRUST;
-    case control::ControlMode::hold_station_keeping: return msg::CONTROL_HOLD_STATION;
+    case control::ControlMode::tracking:
+      return msg::CONTROL_TRACKING;
+    case control::ControlMode::hold_zero_thrust:
+      return msg::CONTROL_HOLD_ZERO_THRUST;
+    case control::ControlMode::hold_station_keeping:
+      return msg::CONTROL_HOLD_STATION;
   }
   return msg::CONTROL_HOLD_ZERO_THRUST;
 }

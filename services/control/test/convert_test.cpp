@@ -1,10 +1,10 @@
 // Control node conversions: state validity bits and NaN, trajectory validation, command
 // layout and hold flag.
+#include "convert.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "convert.hpp"
 
 namespace helmsman::control_service {
 namespace {

@@ -86,8 +86,10 @@ std::optional<Args> parse(int argc, char** argv, std::string& error) {
     }
   }
   if (a.help) return a;
-  if (a.command != "run" && a.command != "suite") return error = "command must be run or suite", std::nullopt;
-  if (a.command == "run" && a.file.empty()) return error = "run needs a scenario FILE", std::nullopt;
+  if (a.command != "run" && a.command != "suite")
+    return error = "command must be run or suite", std::nullopt;
+  if (a.command == "run" && a.file.empty())
+    return error = "run needs a scenario FILE", std::nullopt;
   if (!a.controller.empty() && a.controller != "pid" && a.controller != "mpc") {
     return error = "--controller must be pid or mpc, got '" + a.controller + "'", std::nullopt;
   }
@@ -108,8 +110,7 @@ std::string repo_file(const std::string& given, const std::string& rel) {
 }
 
 double wall_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // The control config for this scenario's vessel; keys only the service uses are accepted
@@ -120,7 +121,8 @@ lockstep::RunSettings settings_for(const scenario::Scenario& s, const Args& a) {
   (void)r.text_or("vessel_file", "");
   (void)r.number_or("heartbeat_period_s", 0.5);
   (void)r.child_if("dds");
-  const auto cfg = lockstep::read_control_config(r, vessel::load_vessel_params(s.vessel_config_path));
+  const auto cfg =
+      lockstep::read_control_config(r, vessel::load_vessel_params(s.vessel_config_path));
   r.finish();
   rs.control = cfg.loop;
   rs.control_rate_hz = cfg.rate_hz;

@@ -30,8 +30,8 @@ nlohmann::json to_json(const lockstep::ScenarioResult& r, const std::string& con
                    {"steady_state_error_m", k.steady_state_error_m},
                    {"final_goal_error_m", r.final_goal_error_m},
                    {"heading_overshoot_pct", k.heading_overshoot_pct},
-                   {"arrival_time_s", r.goal_reached ? nlohmann::json(r.arrival_time_s)
-                                                     : nlohmann::json(nullptr)},
+                   {"arrival_time_s",
+                    r.goal_reached ? nlohmann::json(r.arrival_time_s) : nlohmann::json(nullptr)},
                    {"hold_steps", r.hold_steps},
                    {"safe_outputs", r.safe_outputs},
                    {"planner",
@@ -78,8 +78,8 @@ void print_kpi_table(const lockstep::ScenarioResult& r, const std::string& contr
 }
 
 void print_suite_header() {
-  std::fprintf(stderr, "%-20s %-7s %9s %9s %9s %9s %6s  %s\n", "scenario", "success",
-               "clear_m", "dev_m", "arrive_s", "plan_p99", "holds", "why");
+  std::fprintf(stderr, "%-20s %-7s %9s %9s %9s %9s %6s  %s\n", "scenario", "success", "clear_m",
+               "dev_m", "arrive_s", "plan_p99", "holds", "why");
 }
 
 void print_suite_line(const lockstep::ScenarioResult& r) {
@@ -93,8 +93,8 @@ void write_trace_csv(const std::string& path, const lockstep::ScenarioResult& r)
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "t_s,x_m,y_m,psi_rad,ref_x_m,ref_y_m,mode\n";
   for (const auto& row : r.trace) {
-    out << row.t_s << ',' << row.x_m << ',' << row.y_m << ',' << row.psi_rad << ','
-        << row.ref_x_m << ',' << row.ref_y_m << ',' << control::to_string(row.mode) << '\n';
+    out << row.t_s << ',' << row.x_m << ',' << row.y_m << ',' << row.psi_rad << ',' << row.ref_x_m
+        << ',' << row.ref_y_m << ',' << control::to_string(row.mode) << '\n';
   }
 }
 

@@ -10,9 +10,9 @@
 namespace helmsman::lockstep {
 
 struct ControlConfig {
-  double rate_hz = 20.0;       // control period = 1 / rate
+  double rate_hz = 20.0;  // control period = 1 / rate
   std::string vessel_id = "own";
-  ControlLoopParams loop;      // for the vessel passed to read_control_config
+  ControlLoopParams loop;  // for the vessel passed to read_control_config
 };
 
 // Reads controller, rate_hz, vessel_id, failsafe, pid, mpc, station_keeping from `r`

@@ -26,7 +26,7 @@ struct ControlLoopParams {
   // The plan counts as finished (station keeping at its end) once the remaining path is
   // shorter than this and the reference has stopped.
   double arrive_radius_m = 0.15;
-  double rest_speed_mps = 0.02;  // reference speed counted as stopped [m/s]
+  double rest_speed_mps = 0.02;   // reference speed counted as stopped [m/s]
   double capture_radius_m = 0.5;  // farthest plan end station keeping goes to [m]
 };
 
@@ -48,7 +48,7 @@ struct ControlInputs {
 struct ControlStep {
   control::ControlOutput output;  // command and tracking errors
   control::ControlMode mode = control::ControlMode::hold_zero_thrust;
-  bool hold = true;           // zero-thrust hold (ThrusterCommand.hold)
+  bool hold = true;  // zero-thrust hold (ThrusterCommand.hold)
   bool station_keeping = false;
   double speed_error_mps = 0.0;  // reference speed - speed over ground
   std::string diagnostic;        // non-empty: why the output was made safe

@@ -29,9 +29,9 @@ struct RunSettings {
   // Global plan: N steps over twice the time the route needs at nominal speed (the
   // planner benchmark's sizing: room to go round and catch up).
   int global_steps = 60;
-  bool measured_state = true;    // planner and controller see the sensor model, not truth
+  bool measured_state = true;     // planner and controller see the sensor model, not truth
   double goal_tolerance_m = 0.5;  // arrival radius [m] (the simulator's mission default)
-  double settle_s = 10.0;        // run on after arrival, for the steady-state error [s]
+  double settle_s = 10.0;         // run on after arrival, for the steady-state error [s]
   // Tracking error allowed into the safety margin before a run fails [m] (the PID's
   // path-deviation target): the plan keeps the margin exactly, the vessel follows it.
   double clearance_tolerance_m = 0.23;
@@ -40,7 +40,7 @@ struct RunSettings {
 
 struct PlannerStats {
   int replans = 0;
-  int holds = 0;  // unusable plans (hold, infeasible, ...)
+  int holds = 0;      // unusable plans (hold, infeasible, ...)
   int fallbacks = 0;  // previous plan shifted
   double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0;
   std::string mode;  // global | receding
@@ -50,7 +50,7 @@ struct PlannerStats {
 struct TraceRow {
   double t_s = 0.0;
   double x_m = 0.0, y_m = 0.0, psi_rad = 0.0;  // true pose
-  double ref_x_m = 0.0, ref_y_m = 0.0;          // reference the controller was given
+  double ref_x_m = 0.0, ref_y_m = 0.0;         // reference the controller was given
   control::ControlMode mode = control::ControlMode::hold_zero_thrust;
 };
 
@@ -65,7 +65,7 @@ struct ScenarioResult {
   double safety_margin_m = 0.0;
   double max_path_deviation_m = 0.0;  // to the plan being tracked, at each step
   double final_goal_error_m = 0.0;
-  control::Kpis kpis;                 // over the stitched reference the controller saw
+  control::Kpis kpis;  // over the stitched reference the controller saw
   PlannerStats planner;
   int hold_steps = 0;  // control periods not tracking
   int safe_outputs = 0;

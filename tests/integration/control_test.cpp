@@ -1,0 +1,153 @@
+// helmsman-control over DDS with the real simulator and guidance: the vessel moves along
+// the plan (truth, as the evaluation sees it); when the simulator dies the vessel state
+// goes stale and control publishes a zero-thrust hold within 1 s (the trajectory stays:
+// it is transient local); bad config exits 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include "helmsman/bus/participant.hpp"
+#include "process.hpp"
+#include "support.hpp"
+
+namespace helmsman::test {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+// Reads truth as the evaluation does, commands and control status as the monitor does.
+class LoopWatcher {
+ public:
+  explicit LoopWatcher(int domain)
+      : evaluation_(on_domain(domain), contract::embedded(), "evaluation", nullptr),
+        monitor_(on_domain(domain), contract::embedded(), "monitor", nullptr),
+        truth_(evaluation_.reader<msg::VesselState>("helmsman/truth/vessels",
+                                                    [this](const msg::VesselState& s, const auto&) {
+                                                      if (s.vessel_id() != "own") return;
+                                                      std::lock_guard lock(m_);
+                                                      if (!first_truth_) first_truth_ = s;
+                                                      truth_msg_ = s;
+                                                    })),
+        plan_(evaluation_.reader<msg::Trajectory>("helmsman/trajectory",
+                                                  [this](const msg::Trajectory& t, const auto&) {
+                                                    std::lock_guard lock(m_);
+                                                    plan_msg_ = t;
+                                                  })),
+        command_(monitor_.reader<msg::ThrusterCommand>(
+            "helmsman/thruster_command",
+            [this](const msg::ThrusterCommand& c, const auto&) {
+              std::lock_guard lock(m_);
+              command_msg_ = c;
+              command_at_ = Clock::now();
+            })),
+        status_(monitor_.reader<msg::ControlStatus>(
+            "helmsman/control_status", [this](const msg::ControlStatus& s, const auto&) {
+              std::lock_guard lock(m_);
+              status_msg_ = s;
+              max_cross_track_ = std::max(max_cross_track_, s.mode() == msg::CONTROL_TRACKING
+                                                                ? std::abs(s.cross_track_error())
+                                                                : 0.0);
+            })) {}
+
+  template <class F>
+  auto with(F f) {
+    std::lock_guard lock(m_);
+    return f(*this);
+  }
+  std::optional<msg::VesselState> first_truth_, truth_msg_;
+  std::optional<msg::Trajectory> plan_msg_;
+  std::optional<msg::ThrusterCommand> command_msg_;
+  Clock::time_point command_at_;
+  std::optional<msg::ControlStatus> status_msg_;
+  double max_cross_track_ = 0.0;
+
+ private:
+  std::mutex m_;
+  bus::Participant evaluation_, monitor_;
+  bus::Reader<msg::VesselState> truth_;
+  bus::Reader<msg::Trajectory> plan_;
+  bus::Reader<msg::ThrusterCommand> command_;
+  bus::Reader<msg::ControlStatus> status_;
+};
+
+std::string simulator_config() {
+  return write_file("control_sim.yaml", "scenario: " HELMSMAN_SOURCE_DIR
+                                        "/config/scenarios/paper.yaml\n"
+                                        "camera: {enabled: false}\n");
+}
+
+bool zero_thrust_hold(const msg::ThrusterCommand& c) {
+  return c.hold() && c.starboard().propeller_speed() == 0.0 && c.port().propeller_speed() == 0.0 &&
+         c.bow_pwm() == 0.0;
+}
+
+double distance(const msg::VesselState& a, const msg::VesselState& b) {
+  return std::hypot(a.pose().x() - b.pose().x(), a.pose().y() - b.pose().y());
+}
+
+TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
+  const int domain = test_domain(0);
+  LoopWatcher watch(domain);
+  const std::string d = std::to_string(domain);
+  ChildProcess sim(
+      {HELMSMAN_SIMULATOR, "--domain", d, "--config", simulator_config(), "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn"});
+  ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
+  ASSERT_TRUE(eventually(
+      [&] {
+        return watch.with([](auto& w) {
+          return w.status_msg_ && w.status_msg_->mode() == msg::CONTROL_TRACKING;
+        });
+      },
+      15s))
+      << "control never tracked";
+  std::this_thread::sleep_for(8s);
+  const auto [first, now, status, cross] = watch.with([](auto& w) {
+    return std::tuple{*w.first_truth_, *w.truth_msg_, *w.status_msg_, w.max_cross_track_};
+  });
+  EXPECT_GT(distance(first, now), 0.5) << "the vessel did not move under control";
+  EXPECT_LT(cross, 0.5) << "cross-track error while tracking";
+  EXPECT_GT(status.plan_id(), 0u);
+  EXPECT_EQ(status.controller(), "pid");
+  {
+    const auto c = watch.with([](auto& w) { return *w.command_msg_; });
+    EXPECT_FALSE(c.hold());
+    EXPECT_GT(std::abs(c.starboard().propeller_speed()) + std::abs(c.port().propeller_speed()),
+              0.0);
+  }
+  // The trajectory stays (transient local); only the vessel state goes away.
+  sim.signal(SIGKILL);
+  const auto killed = Clock::now();
+  ASSERT_TRUE(eventually(
+      [&] { return watch.with([](auto& w) { return zero_thrust_hold(*w.command_msg_); }); }, 1s))
+      << "no zero-thrust hold within 1 s of the vessel state stopping";
+  const auto held_at = watch.with([](auto& w) { return w.command_at_; });
+  std::printf("hold %.0f ms after the simulator was killed\n",
+              std::chrono::duration<double, std::milli>(held_at - killed).count());
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(watch.with([](auto& w) { return w.status_msg_->mode(); }),
+            msg::CONTROL_HOLD_ZERO_THRUST);
+  EXPECT_EQ(control.stop(), 0);
+  EXPECT_EQ(guidance.stop(), 0);
+}
+
+TEST(Control, BadConfigExitsTwo) {
+  const std::string err = temp_path("control_err.txt");
+  ChildProcess c({HELMSMAN_CONTROL, "--config", write_file("control_bad.yaml", "controller: lqr\n"),
+                  "--run-for", "1"},
+                 err);
+  EXPECT_EQ(c.wait_for_exit(10s), 2);
+  EXPECT_NE(read_file(err).find("controller"), std::string::npos);
+  const std::string err2 = temp_path("control_err2.txt");
+  ChildProcess typo({HELMSMAN_CONTROL, "--config",
+                     write_file("control_typo.yaml", "pid: {lookahead: 0.5}\n"), "--run-for", "1"},
+                    err2);
+  EXPECT_EQ(typo.wait_for_exit(10s), 2);
+  EXPECT_NE(read_file(err2).find("lookahead"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace helmsman::test
