@@ -1,6 +1,7 @@
 // helmsman-perception over DDS with the real simulator: a tug moored 4 m ahead of the
 // own ship appears on helmsman/obstacles where the simulator's truth says it is, with its
-// class, at the camera rate; garbage camera frames from another writer are dropped with a
+// class, at the camera rate, with the frame's pose and with the pose from vessel_state +
+// mount; garbage camera frames from another writer are dropped with a
 // diagnostic while the service keeps publishing; a bad config exits 2.
 #include <gtest/gtest.h>
 
@@ -81,12 +82,18 @@ std::string simulator_config() {
                                                "camera: {enabled: true, rate_hz: 10}\n");
 }
 
+std::vector<std::string> perception_args(int domain, const std::string& config) {
+  std::vector<std::string> args{HELMSMAN_PERCEPTION, "--domain", std::to_string(domain),
+                                "--log-level", "warn"};
+  if (!config.empty()) args.insert(args.end(), {"--config", config});
+  return args;
+}
+
 struct Stack {
-  explicit Stack(int domain)
+  explicit Stack(int domain, const std::string& perception_config = "")
       : sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config", simulator_config(),
              "--log-level", "warn"}),
-        perception(
-            {HELMSMAN_PERCEPTION, "--domain", std::to_string(domain), "--log-level", "warn"}) {}
+        perception(perception_args(domain, perception_config)) {}
   ChildProcess sim;
   ChildProcess perception;
 };
@@ -158,6 +165,25 @@ TEST(Perception, DetectsTheMooredTugWhereTheTruthSaysAtTheCameraRate) {
   ASSERT_EQ(truth->obstacles().size(), 1u);
   expect_matches_truth(seen->obstacles()[0], truth->obstacles()[0]);
   EXPECT_EQ(seen->source_id(), "perception");
+  EXPECT_EQ(stack.perception.stop(), 0);
+}
+
+// The other pose source: the own ship's (measured, noisy) vessel_state composed with the
+// mount, as for a camera driver that sends no pose.
+TEST(Perception, CameraPoseFromVesselStateAndMountAlsoFindsTheTug) {
+  const int domain = test_domain(0);
+  Watch watch(domain);
+  Stack stack(domain, write_file("perception_state_pose.yaml",
+                                 "camera_pose: vessel_state\n"
+                                 "camera_mount: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, "
+                                 "pitch_rad: -0.1}\n"));
+  ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 20s));
+  std::this_thread::sleep_for(1s);
+  const auto seen = watch.obstacles.last();
+  const auto truth = watch.truth.last();
+  ASSERT_TRUE(truth.has_value());
+  ASSERT_EQ(seen->obstacles().size(), 1u);
+  expect_matches_truth(seen->obstacles()[0], truth->obstacles()[0]);
   EXPECT_EQ(stack.perception.stop(), 0);
 }
 
