@@ -19,6 +19,7 @@ target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
   HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
   HELMSMAN_PERCEPTION="$<TARGET_FILE:helmsman-perception>"
+  HELMSMAN_CONTROL="$<TARGET_FILE:helmsman-control>"
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator
-  helmsman-guidance helmsman-perception)
+  helmsman-guidance helmsman-perception helmsman-control)

@@ -56,7 +56,8 @@ INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                          ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR},
                                            ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
                                            ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
-                                           ServiceBinary{"perception", HELMSMAN_PERCEPTION}),
+                                           ServiceBinary{"perception", HELMSMAN_PERCEPTION},
+                                           ServiceBinary{"control", HELMSMAN_CONTROL}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

@@ -35,6 +35,16 @@ target_compile_definitions(perception_integration_test PRIVATE
   HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(perception_integration_test helmsman-simulator helmsman-perception)
 
+helmsman_test(control_integration_test SOURCES control_test.cpp LIBS helmsman::bus
+  LABEL integration TIMEOUT 60)
+target_include_directories(control_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
+target_compile_definitions(control_integration_test PRIVATE
+  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
+  HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
+  HELMSMAN_CONTROL="$<TARGET_FILE:helmsman-control>"
+  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(control_integration_test helmsman-simulator helmsman-guidance helmsman-control)
+
 add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_up_down PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
