@@ -53,33 +53,48 @@ class LastSample {
   bus::Reader<T> reader_;
 };
 
-// A broadside tug moored 4 m ahead of the camera (camera 0.3 m forward of the own ship's
-// origin); no wind, waves or current, so the own ship stays where it starts.
-std::string scenario_file() {
-  return write_file(
-      "perception_scenario.yaml",
-      "name: perception_moored_tug\n"
-      "vessel: " HELMSMAN_SOURCE_DIR
-      "/config/vessels/tito_neri.yaml\n"
-      "classes: " HELMSMAN_SOURCE_DIR
-      "/config/vessels/classes.yaml\n"
-      "start: {x_m: 0.0, y_m: 0.0, psi_rad: 0.0}\n"
-      "goal: {x_m: 0.0, y_m: 20.0}\n"
-      "nominal_speed_mps: 0.3\n"
-      "duration_s: 600\n"
-      "obstacles:\n"
-      "  - id: moored_tug\n"
-      "    box: {x_m: 4.3, y_m: 0.0, psi_rad: 1.5708, length_m: 0.97, width_m: 0.30}\n"
-      "    height_m: 0.28\n"
-      "    class: tugboat\n"
-      "camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1}\n");
+// Own ship at the origin heading north, camera 0.3 m forward of its origin; no wind, waves
+// or current, so the own ship stays where it starts. `bodies` adds obstacles or traffic.
+std::string scenario_file(const std::string& name, const std::string& bodies) {
+  return write_file(name + "_scenario.yaml",
+                    "name: " + name +
+                        "\n"
+                        "vessel: " HELMSMAN_SOURCE_DIR
+                        "/config/vessels/tito_neri.yaml\n"
+                        "classes: " HELMSMAN_SOURCE_DIR
+                        "/config/vessels/classes.yaml\n"
+                        "start: {x_m: 0.0, y_m: 0.0, psi_rad: 0.0}\n"
+                        "goal: {x_m: 0.0, y_m: 20.0}\n"
+                        "nominal_speed_mps: 0.3\n"
+                        "duration_s: 600\n" +
+                        bodies +
+                        "camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: "
+                        "-0.1}\n");
 }
 
-std::string simulator_config() {
-  return write_file("perception_sim.yaml", "scenario: " + scenario_file() +
-                                               "\n"
-                                               "truth_rate_hz: 10\n"
-                                               "camera: {enabled: true, rate_hz: 10}\n");
+// A broadside tug moored 4 m ahead of the camera.
+const char* kMooredTug =
+    "obstacles:\n"
+    "  - id: moored_tug\n"
+    "    box: {x_m: 4.3, y_m: 0.0, psi_rad: 1.5708, length_m: 0.97, width_m: 0.30}\n"
+    "    height_m: 0.28\n"
+    "    class: tugboat\n";
+
+// A tug crossing the view from port to starboard, 4 m ahead, at 0.15 m/s heading east.
+const char* kCrossingTug =
+    "traffic:\n"
+    "  - id: crossing_tug\n"
+    "    class: tugboat\n"
+    "    start: {x_m: 4.3, y_m: -1.6, psi_rad: 1.5708}\n"
+    "    speed_mps: 0.15\n"
+    "    waypoints: [{x_m: 4.3, y_m: 6.0}]\n";
+
+std::string simulator_config(const char* bodies = kMooredTug) {
+  const std::string name = bodies == kMooredTug ? "perception_moored" : "perception_moving";
+  return write_file(name + "_sim.yaml", "scenario: " + scenario_file(name, bodies) +
+                                            "\n"
+                                            "truth_rate_hz: 10\n"
+                                            "camera: {enabled: true, rate_hz: 10}\n");
 }
 
 std::vector<std::string> perception_args(int domain, const std::string& config) {
@@ -90,9 +105,10 @@ std::vector<std::string> perception_args(int domain, const std::string& config) 
 }
 
 struct Stack {
-  explicit Stack(int domain, const std::string& perception_config = "")
-      : sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config", simulator_config(),
-             "--log-level", "warn"}),
+  explicit Stack(int domain, const std::string& perception_config = "",
+                 const char* bodies = kMooredTug)
+      : sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
+             simulator_config(bodies), "--log-level", "warn"}),
         perception(perception_args(domain, perception_config)) {}
   ChildProcess sim;
   ChildProcess perception;
@@ -165,6 +181,38 @@ TEST(Perception, DetectsTheMooredTugWhereTheTruthSaysAtTheCameraRate) {
   ASSERT_EQ(truth->obstacles().size(), 1u);
   expect_matches_truth(seen->obstacles()[0], truth->obstacles()[0]);
   EXPECT_EQ(seen->source_id(), "perception");
+  EXPECT_EQ(stack.perception.stop(), 0);
+}
+
+// The end-to-end case: a moving vessel in view appears with the right position,
+// heading (bow, not only the axis) and velocity.
+TEST(Perception, TracksAMovingTugWithItsPositionHeadingAndVelocity) {
+  const int domain = test_domain(0);
+  Watch watch(domain);
+  Stack stack(domain, "", kCrossingTug);
+  ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 20s))
+      << "the crossing tug never appeared on helmsman/obstacles";
+  std::this_thread::sleep_for(4s);  // let the track's velocity settle
+  const auto seen = watch.obstacles.last();
+  const auto truth = watch.truth.last();
+  ASSERT_TRUE(seen && truth);
+  ASSERT_EQ(seen->obstacles().size(), 1u);
+  ASSERT_EQ(truth->obstacles().size(), 1u);
+  const auto& o = seen->obstacles()[0];
+  const auto& t = truth->obstacles()[0];
+  const double error = std::hypot(o.pose().x() - t.pose().x(), o.pose().y() - t.pose().y());
+  const double heading_error =
+      std::abs(std::remainder(o.pose().psi() - t.pose().psi(), 2 * std::numbers::pi));
+  std::printf(
+      "[ figures  ] moving tug: position error %.3f m, heading error %.3f rad, "
+      "velocity (%.3f, %.3f) m/s vs truth (%.3f, %.3f)\n",
+      error, heading_error, o.velocity().vx(), o.velocity().vy(), t.velocity().vx(),
+      t.velocity().vy());
+  EXPECT_LT(error, 0.3);
+  EXPECT_LT(heading_error, std::numbers::pi / 8) << "heading (with bow direction) is off";
+  EXPECT_NEAR(o.velocity().vy(), 0.15, 0.08);
+  EXPECT_NEAR(o.velocity().vx(), 0.0, 0.08);
+  EXPECT_EQ(o.obstacle_class(), msg::OBSTACLE_TUGBOAT);
   EXPECT_EQ(stack.perception.stop(), 0);
 }
 
