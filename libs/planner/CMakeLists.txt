@@ -3,6 +3,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 pkg_check_modules(OSICLP REQUIRED IMPORTED_TARGET osi-clp)
 pkg_check_modules(COINUTILS REQUIRED IMPORTED_TARGET coinutils)
+find_package(Threads REQUIRED)
+# GLPK (libglpk-dev) is the independent solver of the cross-check test only.
+find_path(GLPK_INCLUDE_DIR glpk.h)
+find_library(GLPK_LIBRARY glpk)
 
 add_library(helmsman_planner
   src/cbc_solve.cpp
@@ -12,6 +16,7 @@ add_library(helmsman_planner
   src/linear_model.cpp
   src/milp_planner.cpp
   src/params_yaml.cpp
+  src/pass_search.cpp
   src/path_checker.cpp
   src/problem.cpp
   src/reference_problems.cpp
@@ -21,7 +26,7 @@ add_library(helmsman::planner ALIAS helmsman_planner)
 target_include_directories(helmsman_planner PUBLIC include)
 target_link_libraries(helmsman_planner
   PUBLIC helmsman::config
-  PRIVATE PkgConfig::CBC PkgConfig::OSICLP PkgConfig::COINUTILS)
+  PRIVATE PkgConfig::CBC PkgConfig::OSICLP PkgConfig::COINUTILS Threads::Threads)
 helmsman_warnings(helmsman_planner)
 # COIN-OR headers are not warning-clean; treat them as system headers.
 get_target_property(_cbc_inc PkgConfig::CBC INTERFACE_INCLUDE_DIRECTORIES)
@@ -33,4 +38,14 @@ if(HELMSMAN_TESTS)
             test/receding_planner_test.cpp test/params_yaml_test.cpp
     LIBS helmsman::planner
     LABEL unit)
+  if(GLPK_INCLUDE_DIR AND GLPK_LIBRARY)
+    helmsman_test(planner_cross_check_test
+      SOURCES test/cross_check_test.cpp
+      LIBS helmsman::planner ${GLPK_LIBRARY}
+      LABEL unit)
+    # White-box: the test solves the planner's own internal model.
+    target_include_directories(planner_cross_check_test PRIVATE src ${GLPK_INCLUDE_DIR})
+  else()
+    message(WARNING "GLPK not found (apt-get install libglpk-dev): planner cross-check skipped")
+  endif()
 endif()

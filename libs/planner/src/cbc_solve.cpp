@@ -130,15 +130,13 @@ SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings
   return outcome_of(cbc, model.columns());
 }
 
-SolveOutcome solve_lp(const LinearModel& model) {
-  OsiClpSolverInterface solver;
-  load(model, solver);
-  for (int c = 0; c < model.columns(); ++c) solver.setContinuous(c);
-  solver.initialSolve();
+namespace {
+
+SolveOutcome lp_outcome(OsiClpSolverInterface& solver, int columns) {
   SolveOutcome out;
   if (solver.isProvenOptimal()) {
     const double* x = solver.getColSolution();
-    out.values.assign(x, x + model.columns());
+    out.values.assign(x, x + columns);
     out.objective = solver.getObjValue();
     out.best_bound = out.objective;
     out.result = SolveResult::optimal;
@@ -146,6 +144,41 @@ SolveOutcome solve_lp(const LinearModel& model) {
     out.result = solver.isProvenPrimalInfeasible() ? SolveResult::infeasible : SolveResult::error;
   }
   return out;
+}
+
+}  // namespace
+
+SolveOutcome solve_lp(const LinearModel& model) {
+  OsiClpSolverInterface solver;
+  load(model, solver);
+  for (int c = 0; c < model.columns(); ++c) solver.setContinuous(c);
+  solver.initialSolve();
+  return lp_outcome(solver, model.columns());
+}
+
+struct LpSession::Clp {
+  OsiClpSolverInterface solver;
+  int columns = 0;
+};
+
+LpSession::LpSession(const LinearModel& model) : clp_(std::make_unique<Clp>()) {
+  load(model, clp_->solver);
+  for (int c = 0; c < model.columns(); ++c) clp_->solver.setContinuous(c);
+  clp_->columns = model.columns();
+}
+
+LpSession::~LpSession() = default;
+
+void LpSession::set_row_lower(int row, double lo) { clp_->solver.setRowLower(row, coin_bound(lo)); }
+
+SolveOutcome LpSession::resolve() {
+  if (solved_once_) {
+    clp_->solver.resolve();
+  } else {
+    clp_->solver.initialSolve();
+    solved_once_ = true;
+  }
+  return lp_outcome(clp_->solver, clp_->columns);
 }
 
 }  // namespace helmsman::planner::detail

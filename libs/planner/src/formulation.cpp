@@ -65,6 +65,23 @@ std::vector<HalfPlane> faces_at(const PlanningProblem& p, const Obstacle& o, int
   return outward_faces(shape, o.margin_at(p.safety_margin_m, t) + opt.buffer);
 }
 
+// Face indices of a rectangle as front, left, right, back relative to the route.
+std::optional<std::array<int, 4>> route_groups(const PlanningProblem& p,
+                                               const std::vector<HalfPlane>& faces) {
+  if (faces.size() != 4) return std::nullopt;
+  const Vec2 along = p.goal_m - p.start_m;
+  const double length = norm(along);
+  const Vec2 d = length > 1e-9 ? (1.0 / length) * along : Vec2{1.0, 0.0};
+  const Vec2 left{-d.y, d.x};
+  int front = 0;
+  for (int f = 1; f < 4; ++f) {
+    if (dot(faces[f].normal, d) < dot(faces[front].normal, d)) front = f;
+  }
+  const int back = (front + 2) % 4, a = (front + 1) % 4, b = (front + 3) % 4;
+  const bool a_left = dot(faces[a].normal, left) > dot(faces[b].normal, left);
+  return std::array<int, 4>{front, a_left ? a : b, a_left ? b : a, back};
+}
+
 class Builder {
  public:
   Builder(const PlanningProblem& p, const PlannerParams& params, const ModelOptions& o,
@@ -220,30 +237,10 @@ class Builder {
     return o_.active.empty() || o_.active[obstacle][unit];
   }
 
-  // Face indices of a rectangle as front, left, right, back relative to the route.
-  std::optional<std::array<int, 4>> route_groups(const std::vector<HalfPlane>& faces) const {
-    if (faces.size() != 4) return std::nullopt;
-    const Vec2 d = route_direction();
-    const Vec2 left{-d.y, d.x};
-    int front = 0;
-    for (int f = 1; f < 4; ++f) {
-      if (dot(faces[f].normal, d) < dot(faces[front].normal, d)) front = f;
-    }
-    const int back = (front + 2) % 4, a = (front + 1) % 4, b = (front + 3) % 4;
-    const bool a_left = dot(faces[a].normal, left) > dot(faces[b].normal, left);
-    return std::array<int, 4>{front, a_left ? a : b, a_left ? b : a, back};
-  }
-
-  Vec2 route_direction() const {
-    const Vec2 d = p_.goal_m - p_.start_m;
-    const double n = norm(d);
-    return n > 1e-9 ? (1.0 / n) * d : Vec2{1.0, 0.0};
-  }
-
   bool add_pass_once(int index) {
     const Obstacle& obstacle = p_.obstacles[index];
     if (obstacle.is_moving()) return false;
-    const auto groups = route_groups(faces_at(p_, obstacle, 0, o_));
+    const auto groups = route_groups(p_, faces_at(p_, obstacle, 0, o_));
     if (!groups) return false;
     PassOnce pass{index, {}, {}, {}, {}, -1};
     const auto all = unit_endpoints(p_, o_);
@@ -359,6 +356,18 @@ std::vector<std::vector<char>> violated_units(const PlanningProblem& p, const Mo
       out[i][u] = cleared ? 0 : 1;
     }
   }
+  return out;
+}
+
+std::optional<std::array<HalfPlane, 4>> pass_once_faces(const PlanningProblem& p,
+                                                        const ModelOptions& o, int obstacle) {
+  const Obstacle& ob = p.obstacles[obstacle];
+  if (!(o.tight && o.pass_once) || ob.is_moving()) return std::nullopt;
+  const std::vector<HalfPlane> faces = faces_at(p, ob, 0, o);
+  const auto groups = route_groups(p, faces);
+  if (!groups) return std::nullopt;
+  std::array<HalfPlane, 4> out;
+  for (int g = 0; g < 4; ++g) out[g] = faces[(*groups)[g]];
   return out;
 }
 

@@ -73,6 +73,11 @@ std::vector<std::vector<char>> violated_units(const PlanningProblem& problem,
 
 ModelOptions options_for(const PlannerParams& params);
 
+// Faces front, left, right, back (relative to the route) of an obstacle the tight model
+// treats as passed once (a static rectangle), else nullopt.
+std::optional<std::array<HalfPlane, 4>> pass_once_faces(const PlanningProblem& problem,
+                                                        const ModelOptions& options, int obstacle);
+
 // cost_bound: an incumbent's objective; tightens the step boxes (ours only).
 Formulated formulate(const PlanningProblem& problem, const PlannerParams& params,
                      const ModelOptions& options, std::optional<double> cost_bound);

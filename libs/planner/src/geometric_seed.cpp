@@ -75,6 +75,27 @@ std::vector<Vec2> walk(const std::vector<Vec2>& polyline, double step_m, int ste
   return out;
 }
 
+// The block swept far away towards `away`: no path passes the obstacle on that side.
+// (A separate wall would leave a seam along the shared face for the graph to slip through.)
+ConvexPolygon swept(const ConvexPolygon& block, Vec2 away) {
+  constexpr double kFar = 1e4;  // [m], beyond any planning area
+  const auto& v = block.vertices;
+  const int n = static_cast<int>(v.size());
+  int a = 0;  // the edge a -> a+1 facing `away` most (its two vertices are extreme)
+  for (int i = 1; i < n; ++i) {
+    if (dot(v[i] + v[(i + 1) % n], away) > dot(v[a] + v[(a + 1) % n], away)) a = i;
+  }
+  ConvexPolygon out;
+  for (int i = 0; i < n; ++i) {
+    out.vertices.push_back(v[i]);
+    if (i == a) {
+      out.vertices.push_back(v[i] + kFar * away);
+      out.vertices.push_back(v[(i + 1) % n] + kFar * away);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m) {
@@ -88,15 +109,25 @@ ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m) {
 }
 
 std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
-                                                double extra_margin_m) {
+                                                double extra_margin_m,
+                                                const std::vector<PassSide>& sides) {
   std::vector<ConvexPolygon> blocks;
   std::vector<Vec2> nodes{problem.start_m, problem.goal_m};
   const double horizon = problem.dt_s * problem.steps;
-  for (const Obstacle& o : problem.obstacles) {
+  const Vec2 along = problem.goal_m - problem.start_m;
+  const double length = norm(along);
+  const Vec2 d = length > 1e-9 ? (1.0 / length) * along : Vec2{1.0, 0.0};
+  const Vec2 left{-d.y, d.x};
+  for (std::size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const Obstacle& o = problem.obstacles[i];
     if (o.velocity_mps.x != 0.0 || o.velocity_mps.y != 0.0) continue;
     blocks.push_back(
         offset_polygon(o.shape, o.margin_at(problem.safety_margin_m, horizon) + extra_margin_m));
     for (const Vec2& v : blocks.back().vertices) nodes.push_back(v);
+    const PassSide side = i < sides.size() ? sides[i] : PassSide::any;
+    if (side != PassSide::any) {
+      blocks.back() = swept(blocks.back(), side == PassSide::left ? -1.0 * left : left);
+    }
   }
   for (const ConvexPolygon& block : blocks) {
     if (contains(block, problem.start_m) || contains(block, problem.goal_m)) return std::nullopt;

@@ -13,8 +13,14 @@ namespace helmsman::planner::detail {
 // Corners of the polygon pushed outwards by margin_m (sharp offset).
 ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m);
 
-// Samples k = 0..N of the seed path, or nullopt if the graph has no path.
+// Which side of each obstacle the seed must take (relative to the route start -> goal).
+enum class PassSide { any, left, right };
+
+// Samples k = 0..N of the seed path, or nullopt if the graph has no path. sides (one per
+// obstacle, or empty) forces a homotopy: a wall from the obstacle to far away on the other
+// side blocks the graph there.
 std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
-                                                double extra_margin_m);
+                                                double extra_margin_m,
+                                                const std::vector<PassSide>& sides = {});
 
 }  // namespace helmsman::planner::detail

@@ -2,6 +2,7 @@
 // A MILP in row form, built column by column and handed to CBC in one piece.
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -70,5 +71,23 @@ SolveOutcome solve_milp(const LinearModel& model, const SolverSettings& settings
                         std::optional<double> cutoff);
 // The LP (integers as given by their bounds) with Clp.
 SolveOutcome solve_lp(const LinearModel& model);
+
+// One LP kept loaded in Clp: after row-bound changes, resolve() re-optimises from the last
+// basis by dual simplex, a few pivots instead of a fresh solve (branch and bound nodes).
+class LpSession {
+ public:
+  explicit LpSession(const LinearModel& model);
+  ~LpSession();
+  LpSession(const LpSession&) = delete;
+  LpSession& operator=(const LpSession&) = delete;
+
+  void set_row_lower(int row, double lo);
+  SolveOutcome resolve();
+
+ private:
+  struct Clp;
+  std::unique_ptr<Clp> clp_;
+  bool solved_once_ = false;
+};
 
 }  // namespace helmsman::planner::detail

@@ -1,6 +1,8 @@
 #include "helmsman/planner/milp_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include "formulation.hpp"
@@ -37,26 +39,81 @@ std::vector<Vec2> fit_to_horizon(std::vector<Vec2> path, const PlanningProblem& 
   return path;
 }
 
+// Local descent from one seed path: LP with its faces, then re-pick the faces the LP
+// optimum clears best and solve again, which moves each face switch to where it costs least.
+std::optional<Seeded> descend(const Formulated& base, const std::vector<Vec2>& seed) {
+  auto s = solve_seed(base, seed);
+  for (int i = 0; s && i < 8; ++i) {
+    auto next = solve_seed(base, s->positions);
+    if (!next || next->objective >= s->objective - 1e-9) break;
+    s = std::move(next);
+  }
+  return s;
+}
+
+// Every side assignment of the static obstacles (homotopy class), while there are few.
+std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p) {
+  constexpr int kMaxEnumerated = 4;  // 16 classes
+  std::vector<int> fixed;
+  for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
+    if (!p.obstacles[i].is_moving()) fixed.push_back(i);
+  }
+  std::vector<std::vector<detail::PassSide>> out;
+  if (fixed.empty() || static_cast<int>(fixed.size()) > kMaxEnumerated) return out;
+  for (int mask = 0; mask < (1 << fixed.size()); ++mask) {
+    std::vector<detail::PassSide> sides(p.obstacles.size(), detail::PassSide::any);
+    for (std::size_t j = 0; j < fixed.size(); ++j) {
+      sides[fixed[j]] = (mask >> j) & 1 ? detail::PassSide::right : detail::PassSide::left;
+    }
+    out.push_back(std::move(sides));
+  }
+  return out;
+}
+
+// Seed paths: the warm start, the free visibility-graph path and the cheapest few forced
+// homotopies (ranked by the walked path's own cost, no LP).
+std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const PlannerParams& params,
+                                          const std::optional<std::vector<Vec2>>& warm_start) {
+  constexpr std::size_t kDescended = 3;
+  std::vector<std::vector<Vec2>> seeds;
+  if (warm_start && !warm_start->empty()) seeds.push_back(fit_to_horizon(*warm_start, p));
+  if (!params.use_geometric_seed) return seeds;
+  // Chords between samples may cut the graph's corners by up to half a step.
+  const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
+  if (auto path = detail::geometric_seed(p, extra)) seeds.push_back(std::move(*path));
+  if (!params.homotopy_seeds) return seeds;
+  std::vector<std::pair<double, std::vector<Vec2>>> ranked;
+  for (const auto& sides : homotopies(p)) {
+    if (auto path = detail::geometric_seed(p, extra, sides)) {
+      ranked.emplace_back(deviation_cost(p, params, *path), std::move(*path));
+    }
+  }
+  std::sort(ranked.begin(), ranked.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < ranked.size() && i < kDescended; ++i) {
+    seeds.push_back(std::move(ranked[i].second));
+  }
+  return seeds;
+}
+
 std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p,
                                 const PlannerParams& params,
                                 const std::optional<std::vector<Vec2>>& warm_start) {
-  std::vector<std::vector<Vec2>> seeds;
-  if (warm_start && !warm_start->empty()) seeds.push_back(fit_to_horizon(*warm_start, p));
-  if (params.use_geometric_seed) {
-    // Chords between samples may cut the graph's corners by up to half a step.
-    const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
-    if (auto path = detail::geometric_seed(p, extra)) seeds.push_back(std::move(*path));
+  const std::vector<std::vector<Vec2>> seeds = seed_paths(p, params, warm_start);
+  std::vector<std::optional<Seeded>> results(seeds.size());
+  // Descents are independent LPs: share them out over the configured threads.
+  const int workers =
+      std::clamp(params.threads, 1, std::max<int>(1, static_cast<int>(seeds.size())));
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      for (std::size_t i = w; i < seeds.size(); i += workers) results[i] = descend(base, seeds[i]);
+    });
   }
+  for (std::size_t i = 0; i < seeds.size(); i += workers) results[i] = descend(base, seeds[i]);
+  for (std::thread& t : pool) t.join();
   std::optional<Seeded> best;
-  for (const auto& seed : seeds) {
-    auto s = solve_seed(base, seed);
-    // Re-pick the faces the LP optimum clears best and solve again: a cheap local descent
-    // that moves each face switch to where it costs least.
-    for (int i = 0; s && i < 8; ++i) {
-      auto next = solve_seed(base, s->positions);
-      if (!next || next->objective >= s->objective - 1e-9) break;
-      s = std::move(next);
-    }
+  for (auto& s : results) {
     if (s && (!best || s->objective < best->objective)) best = std::move(s);
   }
   return best;
@@ -159,11 +216,18 @@ class PlanRun {
       settings.time_limit_s = std::max(1e-3, left);
       const SolveOutcome out = detail::solve_milp(f.model, settings, bound);
       solver_s += out.seconds;
-      if (out.values.empty() || elapsed_s(solver_s) >= params_.time_limit_s) {
-        return finish(f, out, seed);
-      }
+      if (out.values.empty()) return finish(f, out, seed);
       const auto missing = detail::violated_units(p_, options, detail::positions_of(f, out.values));
       if (!activate(options.active, missing)) return finish(f, out, seed);
+      // The round's solution clears only its active units: with no time for another round
+      // it is no plan, and the incumbent stands, with this relaxation's bound.
+      if (elapsed_s(solver_s) >= params_.time_limit_s) {
+        SolveOutcome late;
+        late.result = SolveResult::no_solution_in_time;
+        late.best_bound = out.best_bound;
+        late.seconds = out.seconds;
+        return finish(f, late, seed);
+      }
     }
   }
 

@@ -24,6 +24,7 @@ void read_milp(config::Reader& r, PlannerParams& p) {
   p.paper_big_m_m = r.number_or("paper_big_m_m", p.paper_big_m_m, kPositive);
   p.clearance_buffer_m = r.number_or("clearance_buffer_m", p.clearance_buffer_m, kNonNegative);
   p.use_geometric_seed = r.boolean_or("use_geometric_seed", p.use_geometric_seed);
+  p.homotopy_seeds = r.boolean_or("homotopy_seeds", p.homotopy_seeds);
   p.cut_generators = r.boolean_or("cut_generators", p.cut_generators);
   p.min_round_share = r.number_or("min_round_share", p.min_round_share, Range{0.0, 1.0});
   r.finish();

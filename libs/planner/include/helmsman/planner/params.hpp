@@ -27,6 +27,10 @@ struct PlannerParams {
   // Extra clearance inside the MILP so solver round-off never fails the exact checker [m].
   double clearance_buffer_m = 1e-3;
   bool use_geometric_seed = true;
+  // ours: also seed from the visibility-graph path of every side assignment of the static
+  // obstacles (up to 4 of them), descending the cheapest few (on `threads` threads). Off by
+  // default: on the paper scenario no forced side beat the free seed's 117.5 after descent.
+  bool homotopy_seeds = false;
   bool cut_generators = true;  // CBC's default cut generators
   // Do not start another lazy round with less than this share of the time limit left when
   // an incumbent exists: CBC's preprocessing and root overrun tiny limits.

@@ -1,0 +1,129 @@
+// Independent checks of the optimum on small instances: the pass-once decomposition
+// (pass_search, no CBC) and GLPK on the very same MILP must agree with CBC.
+#include <glpk.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "formulation.hpp"
+#include "helmsman/planner/milp_planner.hpp"
+#include "linear_model.hpp"
+#include "pass_search.hpp"
+
+namespace helmsman::planner {
+namespace {
+
+using detail::kInf;
+using detail::LinearModel;
+
+int glpk_bound_type(double lo, double hi) {
+  if (lo == -kInf && hi == kInf) return GLP_FR;
+  if (hi == kInf) return GLP_LO;
+  if (lo == -kInf) return GLP_UP;
+  return lo == hi ? GLP_FX : GLP_DB;
+}
+
+// Optimum of the model by GLPK's branch and cut, or nullopt if it found none.
+std::optional<double> glpk_optimum(const LinearModel& m) {
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MIN);
+  glp_add_cols(lp, m.columns());
+  for (int c = 0; c < m.columns(); ++c) {
+    glp_set_col_bnds(lp, c + 1, glpk_bound_type(m.col_lo()[c], m.col_hi()[c]), m.col_lo()[c],
+                     m.col_hi()[c]);
+    glp_set_obj_coef(lp, c + 1, m.cost()[c]);
+    if (m.is_integer()[c]) glp_set_col_kind(lp, c + 1, GLP_IV);
+  }
+  glp_add_rows(lp, m.rows());
+  for (int r = 0; r < m.rows(); ++r) {
+    glp_set_row_bnds(lp, r + 1, glpk_bound_type(m.row_lo()[r], m.row_hi()[r]), m.row_lo()[r],
+                     m.row_hi()[r]);
+  }
+  // GLPK arrays are 1-based.
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (std::size_t e = 0; e < m.entry_value().size(); ++e) {
+    ia.push_back(m.entry_row()[e] + 1);
+    ja.push_back(m.entry_col()[e] + 1);
+    ar.push_back(m.entry_value()[e]);
+  }
+  glp_load_matrix(lp, static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_iocp params;
+  glp_init_iocp(&params);
+  params.presolve = GLP_ON;
+  params.msg_lev = GLP_MSG_OFF;
+  params.tm_lim = 20000;  // [ms], a safety net only
+  const int rc = glp_intopt(lp, &params);
+  const int status = glp_mip_status(lp);
+  std::optional<double> out;
+  if (rc == 0 && status == GLP_OPT) out = glp_mip_obj_val(lp);
+  glp_delete_prob(lp);
+  return out;
+}
+
+// Route north along y = 0 past `count` boxes off the line, alternating sides.
+PlanningProblem small_instance(int count, int steps) {
+  PlanningProblem p;
+  p.start_m = {0.0, 0.0};
+  p.goal_m = {16.0, 0.0};
+  p.nominal_speed_mps = 1.0;
+  p.max_speed_mps = 1.5;
+  p.max_accel_mps2 = 0.6;
+  p.start_velocity_mps = Vec2{0.0, 0.0};
+  p.dt_s = 1.0;
+  p.steps = steps;
+  p.safety_margin_m = 0.5;
+  for (int i = 0; i < count; ++i) {
+    const double east = i % 2 == 0 ? 0.3 : -0.4;
+    p.obstacles.push_back(Obstacle::rectangle(i + 1, {5.0 + 6.0 * i, east}, 0.0, 1.5, 1.0));
+  }
+  return p;
+}
+
+PlannerParams ours() {
+  PlannerParams p;
+  p.time_limit_s = 20.0;
+  return p;
+}
+
+TEST(PlannerCrossCheck, DecomposedSearchMatchesTheMonolithicOptimum) {
+  for (int count : {1, 2}) {
+    const PlanningProblem p = small_instance(count, 14);
+    const Plan mono = MilpPlanner(ours()).plan(p);
+    ASSERT_EQ(mono.status, PlanStatus::optimal) << mono.reason;
+    const detail::ModelOptions options = detail::options_for(ours());
+    ASSERT_TRUE(detail::pass_search_applies(p, options));
+    const detail::PassSearchResult split =
+        detail::pass_search(p, ours(), options, detail::PassSearchSettings{});
+    ASSERT_EQ(split.result, detail::SolveResult::optimal) << count << " obstacles";
+    EXPECT_NEAR(split.objective, mono.objective, 1e-5 * (1.0 + mono.objective))
+        << count << " obstacles, " << split.nodes << " LPs";
+    EXPECT_NEAR(deviation_cost(p, ours(), split.positions), split.objective, 1e-6);
+  }
+}
+
+TEST(PlannerCrossCheck, GlpkFindsTheSameOptimumAsCbc) {
+  for (Formulation f : {Formulation::ours, Formulation::paper}) {
+    PlannerParams params = ours();
+    params.formulation = f;
+    const PlanningProblem p = small_instance(1, 10);
+    // The whole model (every unit, no incumbent bound): what the lazy rounds converge to.
+    const detail::Formulated model =
+        detail::formulate(p, params, detail::options_for(params), std::nullopt);
+    const auto glpk = glpk_optimum(model.model);
+    ASSERT_TRUE(glpk.has_value()) << to_string(f);
+    const detail::SolveOutcome cbc =
+        detail::solve_milp(model.model, detail::SolverSettings{20.0, 1, 1e-9, true}, std::nullopt);
+    ASSERT_EQ(cbc.result, detail::SolveResult::optimal) << to_string(f);
+    EXPECT_NEAR(*glpk, cbc.objective, 1e-5 * (1.0 + cbc.objective)) << to_string(f);
+    if (f == Formulation::ours) {
+      // The planner's lazy, seeded, pruned solve reaches the same optimum.
+      const Plan plan = MilpPlanner(params).plan(p);
+      ASSERT_EQ(plan.status, PlanStatus::optimal) << plan.reason;
+      EXPECT_NEAR(plan.objective, *glpk, 1e-5 * (1.0 + *glpk));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace helmsman::planner
