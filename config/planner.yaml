@@ -11,6 +11,7 @@ milp:
   paper_big_m_m: 100.0        # the paper formulation's single big-M [m]
   clearance_buffer_m: 0.001   # extra clearance inside the MILP against round-off [m]
   use_geometric_seed: true    # initial incumbent from a visibility-graph path
+  homotopy_seeds: false       # also seed from every side assignment (<= 4 static obstacles)
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
 receding:

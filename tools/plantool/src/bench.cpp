@@ -76,6 +76,12 @@ json bench_global(int runs, int threads) {
   const Series same = run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
   const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
                                   std::max(1, runs / 2));
+  // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven.
+  const Series fast =
+      run_global(problem, params_with(Formulation::ours, threads, 0.25, false), runs);
+  std::fprintf(stderr, "  ours, 0.25 s limit: %s obj %9.4f (bound %.4f) median %.3f s\n",
+               to_string(fast.last.status), fast.last.objective, fast.last.best_bound,
+               quantile(fast.seconds, 0.5));
   const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
   const double sm = quantile(same.seconds, 0.5);
   std::fprintf(stderr,
@@ -98,11 +104,16 @@ json bench_global(int runs, int threads) {
           {"paper_status", to_string(paper.last.status)},
           {"paper_reason", paper.last.reason},
           {"paper_path_geometry", paper_geometry(problem, paper.last)},
+          {"ours_time_limited_median_s", quantile(fast.seconds, 0.5)},
+          {"ours_time_limited_objective", fast.last.objective},
+          {"ours_time_limited_status", to_string(fast.last.status)},
+          {"ours_time_limited_best_bound", fast.last.best_bound},
           {"ours_paper_semantics_objective", same.last.objective},
           {"ours_paper_semantics_median_s", sm},
           {"ours_paper_semantics_speedup", pm / sm},
           {"ours", series_json(ours)},
           {"ours_paper_semantics", series_json(same)},
+          {"ours_time_limited", series_json(fast)},
           {"paper", series_json(paper)}};
 }
 
