@@ -11,22 +11,6 @@ namespace {
 
 using helmsman::msg::ServiceStatus;
 
-const char* state_name(helmsman::msg::LifecycleState s) {
-  switch (s) {
-    case helmsman::msg::LIFECYCLE_UNCONFIGURED:
-      return "unconfigured";
-    case helmsman::msg::LIFECYCLE_INACTIVE:
-      return "inactive";
-    case helmsman::msg::LIFECYCLE_ACTIVE:
-      return "active";
-    case helmsman::msg::LIFECYCLE_FINALIZED:
-      return "finalized";
-    case helmsman::msg::LIFECYCLE_ERROR:
-      return "error";
-  }
-  return "?";
-}
-
 class Monitor final : public helmsman::node::Service {
  public:
   std::string_view name() const override { return "monitor"; }
@@ -51,7 +35,7 @@ class Monitor final : public helmsman::node::Service {
     // Keyed by process too: two instances of one service (a restart, or a second host)
     // share the DDS instance but are different processes.
     std::string& known = states_[s.service_name() + "@" + s.host() + ":" + std::to_string(s.pid())];
-    const std::string now = state_name(s.state());
+    const std::string now = helmsman::bus::lifecycle_name(s.state());
     if (known != now) {
       spdlog::info("{} on {} (pid {}): {} -> {}", s.service_name(), s.host(), s.pid(),
                    known.empty() ? "unknown" : known, now);

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "helmsman/bus/participant.hpp"
+#include "helmsman/machine/machine.hpp"
 
 namespace {
 
@@ -53,14 +53,6 @@ int run_pong(int domain, double seconds) {
       "bench/ping", [&](const auto& s, const auto&) { writer.write(s); });
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   return 0;
-}
-
-std::string cpu_model() {
-  std::ifstream f("/proc/cpuinfo");
-  for (std::string line; std::getline(f, line);) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
 }
 
 // Cyclone DDS's own ddsperf ping/pong on the same machine in the same run, as the reference:
@@ -162,8 +154,8 @@ int run_ping(const char* self, int domain, int samples, bool json) {
   }
   std::cerr << "state-topic latency, loopback, Fast DDS 2.9 (one way = RTT/2) over "
             << one_way_us.size() << " samples: p50 " << p50 << " us, p99 " << p99 << " us, lost "
-            << lost << "\nmachine: " << cpu_model() << ", " << std::thread::hardware_concurrency()
-            << " cores\n";
+            << lost << "\nmachine: " << helmsman::machine::describe_machine().cpu_model << ", "
+            << std::thread::hardware_concurrency() << " cores\n";
   if (json) {
     std::cout << nlohmann::json{{"samples", one_way_us.size()},
                                 {"lost", lost},
@@ -171,7 +163,7 @@ int run_ping(const char* self, int domain, int samples, bool json) {
                                 {"state_latency_p99_us", p99},
                                 {"ddsperf_p50_us", ref.ok ? nlohmann::json(ref.p50_us) : nullptr},
                                 {"ddsperf_p99_us", ref.ok ? nlohmann::json(ref.p99_us) : nullptr},
-                                {"cpu", cpu_model()},
+                                {"cpu", helmsman::machine::describe_machine().cpu_model},
                                 {"cores", std::thread::hardware_concurrency()}}
                      .dump()
               << "\n";

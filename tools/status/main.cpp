@@ -29,22 +29,6 @@ options:
   --json       one JSON object on stdout
 )";
 
-const char* state_name(helmsman::msg::LifecycleState s) {
-  switch (s) {
-    case helmsman::msg::LIFECYCLE_UNCONFIGURED:
-      return "unconfigured";
-    case helmsman::msg::LIFECYCLE_INACTIVE:
-      return "inactive";
-    case helmsman::msg::LIFECYCLE_ACTIVE:
-      return "active";
-    case helmsman::msg::LIFECYCLE_FINALIZED:
-      return "finalized";
-    case helmsman::msg::LIFECYCLE_ERROR:
-      return "error";
-  }
-  return "?";
-}
-
 struct Seen {
   std::string state, host;
   int pid = 0;
@@ -73,7 +57,8 @@ class StatusBoard {
     std::size_t warnings = 0;
     for (const auto& d : s.diagnostics()) warnings += d.level() != helmsman::msg::DIAG_OK;
     std::lock_guard lock(m_);
-    seen_[s.service_name()] = Seen{state_name(s.state()), s.host(), s.pid(), warnings};
+    seen_[s.service_name()] =
+        Seen{helmsman::bus::lifecycle_name(s.state()), s.host(), s.pid(), warnings};
   }
   std::mutex m_;
   std::map<std::string, Seen> seen_;

@@ -18,7 +18,7 @@
 
 #include "helmsman/camera/demo_scenes.hpp"
 #include "helmsman/camera/rgbd_renderer.hpp"
-#include "machine.hpp"
+#include "helmsman/machine/machine.hpp"
 #include "netpbm.hpp"
 
 namespace {
@@ -246,7 +246,7 @@ int run_bench(const Options& o) {
   }
   const double cpu_ms_per_frame = (thread_cpu_ms() - cpu_start) / o.frames;
   const double median = percentile(ms, 0.5), p90 = percentile(ms, 0.9);
-  const helmsman::camtool::Machine machine = helmsman::camtool::describe_machine();
+  const helmsman::machine::Machine machine = helmsman::machine::describe_machine();
   if (o.json) {
     std::cout << json{{"camera_fps", 1000.0 / median},
                       {"camera_fps_cpu_time", 1000.0 / cpu_ms_per_frame},

@@ -11,7 +11,7 @@
 #include "helmsman/camera/demo_scenes.hpp"
 #include "helmsman/camera/rgbd_renderer.hpp"
 #include "helmsman/perception/pipeline.hpp"
-#include "machine.hpp"
+#include "helmsman/machine/machine.hpp"
 
 namespace helmsman::perctool {
 namespace {
@@ -115,7 +115,7 @@ json run_bench(const BenchOptions& o) {
   const double cpu_ms = (thread_cpu_ms() - cpu_start) / o.frames;
   json stages = json::object();
   for (const auto& [name, v] : ms) stages[name] = {{"median_ms", median(v)}, {"p90_ms", p90(v)}};
-  const Machine machine = describe_machine();
+  const machine::Machine machine = machine::describe_machine();
   const double total_ms = median(total);
   return {{"fps", 1000.0 / total_ms},
           {"fps_cpu_time", 1000.0 / cpu_ms},

@@ -36,4 +36,21 @@ HELMSMAN_BUS_MESSAGE(ControlStatus)
 
 #undef HELMSMAN_BUS_MESSAGE
 
+// Lower-case name of a lifecycle state, as logs and tools print it.
+inline const char* lifecycle_name(msg::LifecycleState s) {
+  switch (s) {
+    case msg::LIFECYCLE_UNCONFIGURED:
+      return "unconfigured";
+    case msg::LIFECYCLE_INACTIVE:
+      return "inactive";
+    case msg::LIFECYCLE_ACTIVE:
+      return "active";
+    case msg::LIFECYCLE_FINALIZED:
+      return "finalized";
+    case msg::LIFECYCLE_ERROR:
+      return "error";
+  }
+  return "?";
+}
+
 }  // namespace helmsman::bus

@@ -1,9 +1,9 @@
-#include "machine.hpp"
+#include "helmsman/machine/machine.hpp"
 
 #include <fstream>
 #include <thread>
 
-namespace helmsman::perctool {
+namespace helmsman::machine {
 
 Machine describe_machine() {
   Machine m{"unknown", static_cast<int>(std::thread::hardware_concurrency())};
@@ -18,4 +18,4 @@ Machine describe_machine() {
   return m;
 }
 
-}  // namespace helmsman::perctool
+}  // namespace helmsman::machine

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace helmsman::camtool {
+namespace helmsman::machine {
 
 struct Machine {
   std::string cpu_model;  // "model name" from /proc/cpuinfo, or "unknown"
@@ -12,4 +12,4 @@ struct Machine {
 
 Machine describe_machine();
 
-}  // namespace helmsman::camtool
+}  // namespace helmsman::machine
