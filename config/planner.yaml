@@ -14,6 +14,7 @@ milp:
   homotopy_seeds: false       # also seed from every side assignment (<= 4 static obstacles)
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
+  step_bound_cuts: true       # ours: per-step cost >= L1 distance of the reference to free space
 receding:
   horizon_steps: 30           # N [-]
   dt_s: 0.5                   # plan step [s]

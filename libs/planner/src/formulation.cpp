@@ -65,6 +65,46 @@ std::vector<HalfPlane> faces_at(const PlanningProblem& p, const Obstacle& o, int
   return outward_faces(shape, o.margin_at(p.safety_margin_m, t) + opt.buffer);
 }
 
+// Least cost_x*|dx| + cost_y*|dy| that moves r into {q : dot(n, q) >= offset} within the
+// box: a fractional knapsack, the axis with more gain per cost first. An axis on which r
+// is outside the box is left unbounded (a relaxation, so still a lower bound).
+double face_distance(Vec2 r, const HalfPlane& h, const StepBox& b, double cx, double cy) {
+  double gap = h.offset - dot(h.normal, r);
+  if (gap <= 0.0) return 0.0;
+  struct Axis {
+    double gain, cost, room;
+  };
+  auto room = [](double n, double v, double lo, double hi) {
+    if (v < lo || v > hi) return kInf;
+    return n > 0.0 ? hi - v : v - lo;
+  };
+  std::array<Axis, 2> axes{Axis{std::abs(h.normal.x), cx, room(h.normal.x, r.x, b.x_lo, b.x_hi)},
+                           Axis{std::abs(h.normal.y), cy, room(h.normal.y, r.y, b.y_lo, b.y_hi)}};
+  if (axes[1].gain * axes[0].cost > axes[0].gain * axes[1].cost) std::swap(axes[0], axes[1]);
+  double cost = 0.0;
+  for (const Axis& a : axes) {
+    if (a.gain < 1e-12) continue;
+    const double move = std::min(gap / a.gain, a.room);
+    cost += a.cost * move;
+    gap -= a.gain * move;
+    if (gap <= 1e-12) return cost;
+  }
+  return kInf;  // the face cannot be reached inside the box
+}
+
+// Weighted L1 distance from r to the outside of one convex obstacle: the outside is the
+// union of its faces' half-planes, so the least over the faces.
+double obstacle_distance(Vec2 r, const std::vector<HalfPlane>& faces, const StepBox& b, double cx,
+                         double cy) {
+  double best = kInf, unboxed = kInf;
+  for (const HalfPlane& h : faces) {
+    best = std::min(best, face_distance(r, h, b, cx, cy));
+    unboxed = std::min(unboxed, face_distance(r, h, StepBox{}, cx, cy));
+  }
+  // No face within the box means no plan at all; the pruning reports that, so stay safe.
+  return std::isfinite(best) ? best : unboxed;
+}
+
 // Face indices of a rectangle as front, left, right, back relative to the route.
 std::optional<std::array<int, 4>> route_groups(const PlanningProblem& p,
                                                const std::vector<HalfPlane>& faces) {
@@ -95,7 +135,39 @@ class Builder {
     for (int i = 0; i < static_cast<int>(p_.obstacles.size()); ++i) {
       if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
     }
+    if (o_.tight && o_.step_cuts) add_step_cuts();
     return std::move(f_);
+  }
+
+  // Step k's sample must be outside every obstacle (all of them, lazy or not, so each
+  // round stays a relaxation of the full MILP): its cost is at least the distance from the
+  // reference to free space. Several obstacles: the largest single-obstacle distance.
+  std::vector<double> lower_bounds() const {
+    std::vector<double> d(p_.steps + 1, 0.0);
+    const int first = o_.segments ? 0 : 1;
+    for (int k = std::max(1, first); k <= p_.steps; ++k) {
+      const Vec2 r = p_.reference_at(k);
+      for (const Obstacle& ob : p_.obstacles) {
+        const double dist = obstacle_distance(r, faces_at(p_, ob, k, o_), boxes_[k], params_.cost_x,
+                                              params_.cost_y);
+        d[k] = std::max(d[k], dist);
+      }
+    }
+    return d;
+  }
+
+ public:
+  std::vector<double> step_bounds() const { return lower_bounds(); }
+
+ private:
+  void add_step_cuts() {
+    const std::vector<double> d = lower_bounds();
+    for (int k = 1; k <= p_.steps; ++k) {
+      // Slightly below d_k: the optimum sits exactly on a face, round-off must not cut it.
+      const double rhs = d[k] * (1.0 - 1e-9) - 1e-9;
+      if (rhs <= 0.0) continue;
+      f_.model.add_row({{f_.wx[k], params_.cost_x}, {f_.wy[k], params_.cost_y}}, rhs, kInf);
+    }
   }
 
  private:
@@ -111,6 +183,8 @@ class Builder {
       const Vec2 r = p_.reference_at(k);
       const int wx = m.add_column(0.0, kInf, params_.cost_x, false);
       const int wy = m.add_column(0.0, kInf, params_.cost_y, false);
+      f_.wx.push_back(wx);
+      f_.wy.push_back(wy);
       // w >= |position - reference| (the paper's L1 slacks).
       m.add_row({{f_.x[k], 1.0}, {wx, -1.0}}, -kInf, r.x);
       m.add_row({{f_.x[k], 1.0}, {wx, 1.0}}, r.x, kInf);
@@ -383,12 +457,19 @@ ModelOptions options_for(const PlannerParams& params) {
     o.buffer = 0.0;
   }
   o.tight = params.formulation == Formulation::ours;
+  o.step_cuts = o.tight && params.step_bound_cuts;
   return o;
 }
 
 Formulated formulate(const PlanningProblem& problem, const PlannerParams& params,
                      const ModelOptions& options, std::optional<double> cost_bound) {
   return Builder(problem, params, options, cost_bound).build();
+}
+
+std::vector<double> step_lower_bounds(const PlanningProblem& problem, const PlannerParams& params,
+                                      const ModelOptions& options,
+                                      std::optional<double> cost_bound) {
+  return Builder(problem, params, options, cost_bound).step_bounds();
 }
 
 namespace {

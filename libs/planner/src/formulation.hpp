@@ -41,7 +41,8 @@ struct PassOnce {
 
 struct Formulated {
   LinearModel model;
-  std::vector<int> x, y;  // position columns per step
+  std::vector<int> x, y;    // position columns per step
+  std::vector<int> wx, wy;  // L1 slack columns per step
   std::vector<ObstacleUnit> units;
   std::vector<PassOnce> passes;
   std::optional<std::string> infeasible;  // set when pruning proves no plan exists
@@ -54,6 +55,7 @@ struct ModelOptions {
   bool accel = true;          // apply max_accel_mps2 when the problem has one
   bool tight = true;          // step boxes, per-row M, pruned faces (else one uniform M)
   bool pass_once = true;      // static rectangles: monotone front/beside/back (tight only)
+  bool step_cuts = false;     // per-step lower bounds on the deviation cost (tight only)
   double big_m = 100.0;
   double buffer = 1e-3;
   int speed_sides = 16;
@@ -77,6 +79,12 @@ ModelOptions options_for(const PlannerParams& params);
 // treats as passed once (a static rectangle), else nullopt.
 std::optional<std::array<HalfPlane, 4>> pass_once_faces(const PlanningProblem& problem,
                                                         const ModelOptions& options, int obstacle);
+
+// Per step k: a lower bound on cost_x*|x_k - x_ref| + cost_y*|y_k - y_ref| of every plan
+// the model admits (with cost_bound: every plan that beats it), from the obstacles alone.
+std::vector<double> step_lower_bounds(const PlanningProblem& problem, const PlannerParams& params,
+                                      const ModelOptions& options,
+                                      std::optional<double> cost_bound);
 
 // cost_bound: an incumbent's objective; tightens the step boxes (ours only).
 Formulated formulate(const PlanningProblem& problem, const PlannerParams& params,

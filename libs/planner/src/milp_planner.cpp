@@ -154,6 +154,14 @@ double deviation_cost(const PlanningProblem& problem, const PlannerParams& param
   return cost;
 }
 
+double root_lp_bound(const PlanningProblem& problem, const PlannerParams& params) {
+  const Formulated f =
+      detail::formulate(problem, params, detail::options_for(params), std::nullopt);
+  if (f.infeasible) return std::nan("");
+  const SolveOutcome lp = detail::solve_lp(f.model);
+  return lp.result == SolveResult::optimal ? lp.objective : std::nan("");
+}
+
 Plan hold_plan(const PlanningProblem& problem, Vec2 position, PlanStatus status,
                std::string reason) {
   Plan plan;

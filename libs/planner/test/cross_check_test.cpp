@@ -125,5 +125,83 @@ TEST(PlannerCrossCheck, GlpkFindsTheSameOptimumAsCbc) {
   }
 }
 
+// Small instances for the step cuts: boxes on the route, plus one crossing vessel.
+std::vector<PlanningProblem> cut_instances() {
+  std::vector<PlanningProblem> out{small_instance(1, 12), small_instance(2, 16),
+                                   small_instance(2, 20)};
+  PlanningProblem crossing = small_instance(1, 16);
+  crossing.obstacles.push_back(Obstacle::rectangle(9, {10.0, -6.0}, 0.3, 2.0, 1.0, {0.0, 0.8}));
+  out.push_back(crossing);
+  return out;
+}
+
+// Paper semantics constrain the samples only, so the checker refuses the corner cuts; the
+// MILP optimum is then in the rejected points.
+bool solved(const Plan& plan, bool paper_semantics) {
+  if (plan.status == PlanStatus::optimal) return true;
+  return paper_semantics && plan.status == PlanStatus::check_failed &&
+         !plan.rejected_points.empty();
+}
+
+TEST(PlannerStepCuts, KeepTheOptimum) {
+  for (bool paper_semantics : {false, true}) {
+    int index = 0;
+    for (PlanningProblem p : cut_instances()) {
+      // The paper's constraint set has no acceleration limit, which the checker would apply.
+      if (paper_semantics) p.max_accel_mps2.reset();
+      PlannerParams with = ours(), without = ours();
+      with.paper_semantics = without.paper_semantics = paper_semantics;
+      without.step_bound_cuts = false;
+      const Plan a = MilpPlanner(with).plan(p), b = MilpPlanner(without).plan(p);
+      ASSERT_TRUE(solved(a, paper_semantics)) << index << ": " << a.reason;
+      ASSERT_TRUE(solved(b, paper_semantics)) << index << ": " << b.reason;
+      if (!paper_semantics) {
+        EXPECT_TRUE(a.verified && b.verified) << index;
+      }
+      EXPECT_NEAR(a.objective, b.objective, 1e-5 * (1.0 + b.objective))
+          << "instance " << index << ", paper semantics " << paper_semantics;
+      // The cuts can only raise the root LP bound, never above the optimum.
+      EXPECT_GE(root_lp_bound(p, with), root_lp_bound(p, without) - 1e-7) << index;
+      EXPECT_LE(root_lp_bound(p, with), b.objective + 1e-6) << index;
+      ++index;
+    }
+  }
+}
+
+TEST(PlannerStepCuts, EachBoundHoldsAtTheOptimum) {
+  for (bool paper_semantics : {false, true}) {
+    int index = 0;
+    for (PlanningProblem p : cut_instances()) {
+      // The paper's constraint set has no acceleration limit, which the checker would apply.
+      if (paper_semantics) p.max_accel_mps2.reset();
+      PlannerParams params = ours();
+      params.paper_semantics = paper_semantics;
+      params.step_bound_cuts = false;
+      params.cost_y = 1.7;  // unequal weights exercise the dual norm
+      const Plan plan = MilpPlanner(params).plan(p);
+      ASSERT_TRUE(solved(plan, paper_semantics)) << plan.reason;
+      const auto& points =
+          plan.status == PlanStatus::check_failed ? plan.rejected_points : plan.points;
+      const double incumbent = plan.objective * (1.0 + 1e-7) + 1e-6;
+      bool some_positive = false;
+      for (std::optional<double> bound : {std::optional<double>{}, std::optional(incumbent)}) {
+        const std::vector<double> d =
+            detail::step_lower_bounds(p, params, detail::options_for(params), bound);
+        ASSERT_EQ(d.size(), points.size());
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          const Vec2 r = p.reference_at(static_cast<int>(k));
+          const Vec2 q = points[k].position_m;
+          const double cost =
+              params.cost_x * std::abs(q.x - r.x) + params.cost_y * std::abs(q.y - r.y);
+          EXPECT_LE(d[k], cost + 1e-6) << "instance " << index << ", step " << k;
+          some_positive = some_positive || d[k] > 1e-3;
+        }
+      }
+      EXPECT_TRUE(some_positive) << "instance " << index << ": the cuts never bind";
+      ++index;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace helmsman::planner

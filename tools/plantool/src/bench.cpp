@@ -74,6 +74,9 @@ json bench_global(int runs, int threads) {
                problem.steps, problem.dt_s, runs, std::max(1, runs / 2));
   const Series ours = run_global(problem, params_with(Formulation::ours, threads, 60, false), runs);
   const Series same = run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
+  PlannerParams uncut = params_with(Formulation::ours, threads, 60, false);
+  uncut.step_bound_cuts = false;
+  const Series plain = run_global(problem, uncut, runs);
   const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
                                   std::max(1, runs / 2));
   // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven.
@@ -82,6 +85,16 @@ json bench_global(int runs, int threads) {
   std::fprintf(stderr, "  ours, 0.25 s limit: %s obj %9.4f (bound %.4f) median %.3f s\n",
                to_string(fast.last.status), fast.last.objective, fast.last.best_bound,
                quantile(fast.seconds, 0.5));
+  // Root LP bounds with and without the per-step cuts (ours), to judge the cuts.
+  const double root_cut =
+      root_lp_bound(problem, params_with(Formulation::ours, threads, 60, false));
+  const double root_uncut = root_lp_bound(problem, uncut);
+  const double root_paper =
+      root_lp_bound(problem, params_with(Formulation::paper, threads, 60, false));
+  std::fprintf(stderr, "  root LP bound: ours %.4f (without step cuts %.4f), paper %.4f\n",
+               root_cut, root_uncut, root_paper);
+  std::fprintf(stderr, "  ours without step cuts: %s obj %9.4f median %.3f s\n",
+               to_string(plain.last.status), plain.last.objective, quantile(plain.seconds, 0.5));
   const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
   const double sm = quantile(same.seconds, 0.5);
   std::fprintf(stderr,
@@ -99,6 +112,12 @@ json bench_global(int runs, int threads) {
           {"paper_p99_s", quantile(paper.seconds, 0.99)},
           {"speedup", pm / om},
           {"ours_objective", ours.last.objective},
+          {"ours_root_lp_bound", root_cut},
+          {"ours_without_step_cuts_median_s", quantile(plain.seconds, 0.5)},
+          {"ours_without_step_cuts_objective", plain.last.objective},
+          {"ours_without_step_cuts", series_json(plain)},
+          {"ours_root_lp_bound_without_step_cuts", root_uncut},
+          {"paper_root_lp_bound", root_paper},
           {"paper_objective", paper.last.objective},
           {"ours_status", to_string(ours.last.status)},
           {"paper_status", to_string(paper.last.status)},

@@ -38,5 +38,8 @@ std::vector<PlanPoint> timed_points(const std::vector<Vec2>& positions, double d
 // The planner's cost of a sampled path: sum_k cost_x*|x-x_ref| + cost_y*|y-y_ref|.
 double deviation_cost(const PlanningProblem& problem, const PlannerParams& params,
                       const std::vector<Vec2>& positions);
+// Diagnostics: objective of the LP relaxation of the full model (every obstacle unit, no
+// incumbent), i.e. the bound CBC starts from before its own cuts; NaN if the LP fails.
+double root_lp_bound(const PlanningProblem& problem, const PlannerParams& params);
 
 }  // namespace helmsman::planner

@@ -38,6 +38,10 @@ struct PlannerParams {
   // ours, diagnostics: keep the paper's semantics (per-axis speed, boxes, samples only,
   // no acceleration) but use all the speed-ups, to show both reach the same optimum.
   bool paper_semantics = false;
+  // ours: per-step lower-bound rows cost_x*w_x(k) + cost_y*w_y(k) >= d_k, d_k the weighted
+  // L1 distance from the reference at step k to the space outside the inflated obstacles
+  // (valid for every safe plan); they lift the LP bound that fractional binaries ruin.
+  bool step_bound_cuts = true;
 };
 
 }  // namespace helmsman::planner
