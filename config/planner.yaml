@@ -15,6 +15,7 @@ milp:
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
   step_bound_cuts: true       # ours: per-step cost >= L1 distance of the reference to free space
+  sloped_step_cuts: false     # ours: plus sloped rows (envelope per obstacle; bound +10 %, slower)
 receding:
   horizon_steps: 30           # N [-]
   dt_s: 0.5                   # plan step [s]

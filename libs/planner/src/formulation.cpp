@@ -161,13 +161,67 @@ class Builder {
 
  private:
   void add_step_cuts() {
+    for (const StepCut& c : cuts()) {
+      // Slightly below alpha: the optimum sits exactly on a face, round-off must not cut it.
+      const Vec2 r = p_.reference_at(c.step);
+      const double rhs = c.alpha * (1.0 - 1e-9) - 1e-9 - dot(c.beta, r);
+      std::vector<Term> row{{f_.wx[c.step], params_.cost_x}, {f_.wy[c.step], params_.cost_y}};
+      if (c.beta.x != 0.0) row.push_back({f_.x[c.step], -c.beta.x});
+      if (c.beta.y != 0.0) row.push_back({f_.y[c.step], -c.beta.y});
+      f_.model.add_row(row, rhs, kInf);
+    }
+  }
+
+ public:
+  // The flat bounds d_k (step boxes included), then sloped ones: for a step whose reference
+  // is inside an obstacle, cost >= alpha + beta.(p - ref) holds outside it iff alpha <=
+  // min_f g_f lambda_f(beta), g_f the reference's depth behind face f and lambda_f the
+  // largest lambda with beta + lambda n_f in the dual (weighted-max) ball. Such lines
+  // support the convex envelope of the cost over the obstacle, so the LP can no longer
+  // leave the sample on the reference and pay only d_k: it must move it towards a face,
+  // where the speed and acceleration rows couple the steps.
+  std::vector<StepCut> cuts() const {
+    std::vector<StepCut> out;
     const std::vector<double> d = lower_bounds();
     for (int k = 1; k <= p_.steps; ++k) {
-      // Slightly below d_k: the optimum sits exactly on a face, round-off must not cut it.
-      const double rhs = d[k] * (1.0 - 1e-9) - 1e-9;
-      if (rhs <= 0.0) continue;
-      f_.model.add_row({{f_.wx[k], params_.cost_x}, {f_.wy[k], params_.cost_y}}, rhs, kInf);
+      if (d[k] > 0.0) out.push_back({k, {0.0, 0.0}, d[k]});
     }
+    if (!o_.sloped_cuts) return out;
+    const double cx = params_.cost_x, cy = params_.cost_y;
+    const int first = o_.segments ? 0 : 1;
+    for (int k = std::max(1, first); k <= p_.steps; ++k) {
+      const Vec2 r = p_.reference_at(k);
+      for (const Obstacle& ob : p_.obstacles) {
+        const std::vector<HalfPlane> faces = faces_at(p_, ob, k, o_);
+        std::vector<double> depth;
+        for (const HalfPlane& h : faces) depth.push_back(h.offset - dot(h.normal, r));
+        if (*std::min_element(depth.begin(), depth.end()) <= 0.0) continue;  // outside
+        for (const HalfPlane& towards : faces) {
+          const double dual =
+              std::max(std::abs(towards.normal.x) / cx, std::abs(towards.normal.y) / cy);
+          for (double mu : {0.25, 0.5, 0.75}) {
+            const Vec2 beta = (-mu / dual) * towards.normal;
+            double alpha = kInf;
+            for (std::size_t f = 0; f < faces.size(); ++f) {
+              alpha = std::min(alpha, depth[f] * dual_step(beta, faces[f].normal, cx, cy));
+            }
+            if (alpha > 1e-6) out.push_back({k, beta, alpha});
+          }
+        }
+      }
+    }
+    return out;
+  }
+
+ private:
+  // Largest lambda >= 0 with |beta + lambda n| inside the box [-cx, cx] x [-cy, cy].
+  static double dual_step(Vec2 beta, Vec2 n, double cx, double cy) {
+    auto axis = [](double b, double v, double c) {
+      if (v > 1e-12) return (c - b) / v;
+      if (v < -1e-12) return (c + b) / -v;
+      return kInf;
+    };
+    return std::max(0.0, std::min(axis(beta.x, n.x, cx), axis(beta.y, n.y, cy)));
   }
 
  private:
@@ -458,6 +512,7 @@ ModelOptions options_for(const PlannerParams& params) {
   }
   o.tight = params.formulation == Formulation::ours;
   o.step_cuts = o.tight && params.step_bound_cuts;
+  o.sloped_cuts = o.step_cuts && params.sloped_step_cuts;
   return o;
 }
 
@@ -470,6 +525,11 @@ std::vector<double> step_lower_bounds(const PlanningProblem& problem, const Plan
                                       const ModelOptions& options,
                                       std::optional<double> cost_bound) {
   return Builder(problem, params, options, cost_bound).step_bounds();
+}
+
+std::vector<StepCut> step_cuts(const PlanningProblem& problem, const PlannerParams& params,
+                               const ModelOptions& options, std::optional<double> cost_bound) {
+  return Builder(problem, params, options, cost_bound).cuts();
 }
 
 namespace {

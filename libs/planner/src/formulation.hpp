@@ -56,6 +56,7 @@ struct ModelOptions {
   bool tight = true;          // step boxes, per-row M, pruned faces (else one uniform M)
   bool pass_once = true;      // static rectangles: monotone front/beside/back (tight only)
   bool step_cuts = false;     // per-step lower bounds on the deviation cost (tight only)
+  bool sloped_cuts = false;   // with them, supporting lines of the cost's convex envelope
   double big_m = 100.0;
   double buffer = 1e-3;
   int speed_sides = 16;
@@ -85,6 +86,16 @@ std::optional<std::array<HalfPlane, 4>> pass_once_faces(const PlanningProblem& p
 std::vector<double> step_lower_bounds(const PlanningProblem& problem, const PlannerParams& params,
                                       const ModelOptions& options,
                                       std::optional<double> cost_bound);
+
+// A valid row cost_x*w_x(k) + cost_y*w_y(k) >= alpha + dot(beta, p_k - ref_k).
+struct StepCut {
+  int step = 0;
+  Vec2 beta;
+  double alpha = 0.0;
+};
+// Every cut row the model adds (ModelOptions::step_cuts, sloped_cuts).
+std::vector<StepCut> step_cuts(const PlanningProblem& problem, const PlannerParams& params,
+                               const ModelOptions& options, std::optional<double> cost_bound);
 
 // cost_bound: an incumbent's objective; tightens the step boxes (ours only).
 Formulated formulate(const PlanningProblem& problem, const PlannerParams& params,

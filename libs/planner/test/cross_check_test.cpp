@@ -3,6 +3,7 @@
 #include <glpk.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "formulation.hpp"
@@ -198,6 +199,20 @@ TEST(PlannerStepCuts, EachBoundHoldsAtTheOptimum) {
         }
       }
       EXPECT_TRUE(some_positive) << "instance " << index << ": the cuts never bind";
+      PlannerParams sloped = params;
+      sloped.step_bound_cuts = sloped.sloped_step_cuts = true;
+      const auto cuts =
+          detail::step_cuts(p, sloped, detail::options_for(sloped), std::optional(incumbent));
+      EXPECT_GT(std::count_if(cuts.begin(), cuts.end(),
+                              [](const detail::StepCut& c) { return c.beta.x || c.beta.y; }),
+                0)
+          << "instance " << index << ": no sloped cut";
+      for (const detail::StepCut& c : cuts) {
+        const Vec2 u = points[c.step].position_m - p.reference_at(c.step);
+        const double cost = sloped.cost_x * std::abs(u.x) + sloped.cost_y * std::abs(u.y);
+        EXPECT_LE(c.alpha + dot(c.beta, u), cost + 1e-6)
+            << "instance " << index << ", step " << c.step;
+      }
       ++index;
     }
   }

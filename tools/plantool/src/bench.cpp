@@ -89,10 +89,15 @@ json bench_global(int runs, int threads) {
   const double root_cut =
       root_lp_bound(problem, params_with(Formulation::ours, threads, 60, false));
   const double root_uncut = root_lp_bound(problem, uncut);
+  PlannerParams sloped = params_with(Formulation::ours, threads, 60, false);
+  sloped.sloped_step_cuts = true;
+  const double root_sloped = root_lp_bound(problem, sloped);
   const double root_paper =
       root_lp_bound(problem, params_with(Formulation::paper, threads, 60, false));
-  std::fprintf(stderr, "  root LP bound: ours %.4f (without step cuts %.4f), paper %.4f\n",
-               root_cut, root_uncut, root_paper);
+  std::fprintf(stderr,
+               "  root LP bound: ours %.4f (with sloped step cuts %.4f, without step cuts %.4f), "
+               "paper %.4f\n",
+               root_cut, root_sloped, root_uncut, root_paper);
   std::fprintf(stderr, "  ours without step cuts: %s obj %9.4f median %.3f s\n",
                to_string(plain.last.status), plain.last.objective, quantile(plain.seconds, 0.5));
   const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
@@ -113,6 +118,7 @@ json bench_global(int runs, int threads) {
           {"speedup", pm / om},
           {"ours_objective", ours.last.objective},
           {"ours_root_lp_bound", root_cut},
+          {"ours_root_lp_bound_sloped_step_cuts", root_sloped},
           {"ours_without_step_cuts_median_s", quantile(plain.seconds, 0.5)},
           {"ours_without_step_cuts_objective", plain.last.objective},
           {"ours_without_step_cuts", series_json(plain)},

@@ -42,6 +42,10 @@ struct PlannerParams {
   // L1 distance from the reference at step k to the space outside the inflated obstacles
   // (valid for every safe plan); they lift the LP bound that fractional binaries ruin.
   bool step_bound_cuts = true;
+  // With them, sloped rows (supporting lines of the cost's convex envelope over each
+  // obstacle) that make the LP move the sample towards a face instead of paying d_k.
+  // Off: on the paper scenario they lift the root bound only 23.4 -> 25.7 and CBC got slower.
+  bool sloped_step_cuts = false;
 };
 
 }  // namespace helmsman::planner
