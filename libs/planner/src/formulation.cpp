@@ -92,6 +92,33 @@ double face_distance(Vec2 r, const HalfPlane& h, const StepBox& b, double cx, do
   return kInf;  // the face cannot be reached inside the box
 }
 
+// Least cost_x*|ux| + cost_y*|uy| with dot(a.normal, r + u) >= a.offset and the same for
+// b (no box): the objective is linear on each cell of the arrangement of both lines and
+// the axes through r, so the optimum is at one of its vertices; kInf if empty.
+double wedge_distance(Vec2 r, const HalfPlane& a, const HalfPlane& b, double cx, double cy) {
+  const double ga = a.offset - dot(a.normal, r), gb = b.offset - dot(b.normal, r);
+  constexpr double kTol = 1e-9;
+  auto feasible = [&](Vec2 u) {
+    return dot(a.normal, u) >= ga - kTol * (1.0 + std::abs(ga)) &&
+           dot(b.normal, u) >= gb - kTol * (1.0 + std::abs(gb));
+  };
+  std::vector<Vec2> candidates{{0.0, 0.0}};
+  for (const auto& [n, g] : {std::pair{a.normal, ga}, std::pair{b.normal, gb}}) {
+    if (std::abs(n.x) > 1e-12) candidates.push_back({g / n.x, 0.0});
+    if (std::abs(n.y) > 1e-12) candidates.push_back({0.0, g / n.y});
+  }
+  const double det = cross(a.normal, b.normal);
+  if (std::abs(det) > 1e-12) {
+    candidates.push_back(
+        {(ga * b.normal.y - gb * a.normal.y) / det, (a.normal.x * gb - b.normal.x * ga) / det});
+  }
+  double best = kInf;
+  for (Vec2 u : candidates) {
+    if (feasible(u)) best = std::min(best, cx * std::abs(u.x) + cy * std::abs(u.y));
+  }
+  return best;
+}
+
 // Weighted L1 distance from r to the outside of one convex obstacle: the outside is the
 // union of its faces' half-planes, so the least over the faces.
 double obstacle_distance(Vec2 r, const std::vector<HalfPlane>& faces, const StepBox& b, double cx,
@@ -136,7 +163,84 @@ class Builder {
       if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
     }
     if (o_.tight && o_.step_cuts) add_step_cuts();
+    if (o_.tight && o_.step_cuts && o_.segments) add_coupled_cut();
     return std::move(f_);
+  }
+
+  // Segment k -> k+1 is outside one face f_k of each obstacle, so sample k lies in the
+  // intersection of faces f_{k-1} and f_k: a DP over the face sequences (all obstacles at
+  // once, each step's cost at least the largest single-obstacle wedge distance) bounds the
+  // whole horizon's cost. Unlike the per-step rows it charges the corner a pass must
+  // turn; too many joint states (moving traffic) skip it.
+  std::optional<double> coupled_bound() const {
+    constexpr std::size_t kMaxStates = 64;  // 3 rectangles; the DP is O(N states^2)
+    const int n = static_cast<int>(p_.obstacles.size());
+    if (n == 0) return std::nullopt;
+    std::vector<std::vector<std::vector<HalfPlane>>> faces(n);  // [o][k]
+    std::size_t states = 1;
+    for (int o = 0; o < n; ++o) {
+      for (int k = 0; k <= p_.steps; ++k) faces[o].push_back(faces_at(p_, p_.obstacles[o], k, o_));
+      states *= faces[o][0].size();
+      if (states > kMaxStates) return std::nullopt;
+    }
+    // wedge[o][k][f * F + g]: least cost at step k inside faces f and g of obstacle o.
+    std::vector<std::vector<std::vector<double>>> wedge(n);
+    for (int o = 0; o < n; ++o) {
+      const std::size_t nf = faces[o][0].size();
+      for (int k = 0; k <= p_.steps; ++k) {
+        const Vec2 r = p_.reference_at(k);
+        std::vector<double> w(nf * nf);
+        for (std::size_t f = 0; f < nf; ++f) {
+          for (std::size_t g = 0; g < nf; ++g) {
+            w[f * nf + g] =
+                wedge_distance(r, faces[o][k][f], faces[o][k][g], params_.cost_x, params_.cost_y);
+          }
+        }
+        wedge[o].push_back(std::move(w));
+      }
+    }
+    // Joint state s: obstacle o's face is (s / stride_o) % F_o.
+    auto face_of = [&](std::size_t s, int o) {
+      for (int j = 0; j < o; ++j) s /= faces[j][0].size();
+      return s % faces[o][0].size();
+    };
+    auto step_cost = [&](int k, std::size_t prev, std::size_t cur) {
+      double c = 0.0;
+      for (int o = 0; o < n; ++o) {
+        const std::size_t nf = faces[o][0].size();
+        c = std::max(c, wedge[o][k][face_of(prev, o) * nf + face_of(cur, o)]);
+      }
+      return c;
+    };
+    // value[s]: least cost of samples 1..k with f_{k-1} = s; the fixed start must lie in f_0.
+    std::vector<double> value(states);
+    for (std::size_t s = 0; s < states; ++s) value[s] = step_cost(0, s, s) > 1e-9 ? kInf : 0.0;
+    for (int k = 1; k < p_.steps; ++k) {
+      std::vector<double> next(states, kInf);
+      for (std::size_t prev = 0; prev < states; ++prev) {
+        if (!std::isfinite(value[prev])) continue;
+        for (std::size_t cur = 0; cur < states; ++cur) {
+          next[cur] = std::min(next[cur], value[prev] + step_cost(k, prev, cur));
+        }
+      }
+      value = std::move(next);
+    }
+    double best = kInf;
+    for (std::size_t s = 0; s < states; ++s)
+      best = std::min(best, value[s] + step_cost(p_.steps, s, s));
+    if (!std::isfinite(best)) return std::nullopt;
+    return best;
+  }
+
+  void add_coupled_cut() {
+    const auto bound = coupled_bound();
+    if (!bound || *bound <= 0.0) return;
+    std::vector<Term> row;
+    for (int k = 1; k <= p_.steps; ++k) {
+      row.push_back({f_.wx[k], params_.cost_x});
+      row.push_back({f_.wy[k], params_.cost_y});
+    }
+    f_.model.add_row(row, *bound * (1.0 - 1e-9) - 1e-9, kInf);
   }
 
   // Step k's sample must be outside every obstacle (all of them, lazy or not, so each
@@ -525,6 +629,11 @@ std::vector<double> step_lower_bounds(const PlanningProblem& problem, const Plan
                                       const ModelOptions& options,
                                       std::optional<double> cost_bound) {
   return Builder(problem, params, options, cost_bound).step_bounds();
+}
+
+std::optional<double> coupled_step_bound(const PlanningProblem& problem,
+                                         const PlannerParams& params, const ModelOptions& options) {
+  return Builder(problem, params, options, std::nullopt).coupled_bound();
 }
 
 std::vector<StepCut> step_cuts(const PlanningProblem& problem, const PlannerParams& params,

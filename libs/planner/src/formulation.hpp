@@ -97,6 +97,11 @@ struct StepCut {
 std::vector<StepCut> step_cuts(const PlanningProblem& problem, const PlannerParams& params,
                                const ModelOptions& options, std::optional<double> cost_bound);
 
+// Lower bound on the whole horizon's cost from the face sequences the segments allow
+// (ours with segments; nullopt when skipped).
+std::optional<double> coupled_step_bound(const PlanningProblem& problem,
+                                         const PlannerParams& params, const ModelOptions& options);
+
 // cost_bound: an incumbent's objective; tightens the step boxes (ours only).
 Formulated formulate(const PlanningProblem& problem, const PlannerParams& params,
                      const ModelOptions& options, std::optional<double> cost_bound);

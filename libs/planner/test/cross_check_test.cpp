@@ -207,6 +207,11 @@ TEST(PlannerStepCuts, EachBoundHoldsAtTheOptimum) {
                               [](const detail::StepCut& c) { return c.beta.x || c.beta.y; }),
                 0)
           << "instance " << index << ": no sloped cut";
+      if (!paper_semantics) {
+        const auto whole = detail::coupled_step_bound(p, sloped, detail::options_for(sloped));
+        ASSERT_TRUE(whole.has_value()) << index;
+        EXPECT_LE(*whole, plan.objective + 1e-6) << "instance " << index;
+      }
       for (const detail::StepCut& c : cuts) {
         const Vec2 u = points[c.step].position_m - p.reference_at(c.step);
         const double cost = sloped.cost_x * std::abs(u.x) + sloped.cost_y * std::abs(u.y);
