@@ -14,7 +14,8 @@ milp:
   homotopy_seeds: false       # also seed from every side assignment (<= 4 static obstacles)
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
-  step_bound_cuts: true       # ours: per-step cost >= L1 distance of the reference to free space
+  step_bound_cuts: false      # ours: per-step cost >= L1 distance of the reference to free space
+  coupled_step_cut: true      # ours: sum of costs >= DP over the face sequences of the segments
   sloped_step_cuts: false     # ours: plus sloped rows (envelope per obstacle; bound +10 %, slower)
 receding:
   horizon_steps: 30           # N [-]

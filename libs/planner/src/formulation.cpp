@@ -163,7 +163,7 @@ class Builder {
       if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
     }
     if (o_.tight && o_.step_cuts) add_step_cuts();
-    if (o_.tight && o_.step_cuts && o_.segments) add_coupled_cut();
+    if (o_.tight && o_.coupled_cut && o_.segments) add_coupled_cut();
     return std::move(f_);
   }
 
@@ -617,6 +617,7 @@ ModelOptions options_for(const PlannerParams& params) {
   o.tight = params.formulation == Formulation::ours;
   o.step_cuts = o.tight && params.step_bound_cuts;
   o.sloped_cuts = o.step_cuts && params.sloped_step_cuts;
+  o.coupled_cut = o.tight && params.coupled_step_cut;
   return o;
 }
 

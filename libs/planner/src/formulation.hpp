@@ -57,6 +57,7 @@ struct ModelOptions {
   bool pass_once = true;      // static rectangles: monotone front/beside/back (tight only)
   bool step_cuts = false;     // per-step lower bounds on the deviation cost (tight only)
   bool sloped_cuts = false;   // with them, supporting lines of the cost's convex envelope
+  bool coupled_cut = false;   // one whole-horizon row from the face-sequence DP (tight only)
   double big_m = 100.0;
   double buffer = 1e-3;
   int speed_sides = 16;

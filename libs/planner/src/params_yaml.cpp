@@ -29,6 +29,7 @@ void read_milp(config::Reader& r, PlannerParams& p) {
   p.min_round_share = r.number_or("min_round_share", p.min_round_share, Range{0.0, 1.0});
   p.step_bound_cuts = r.boolean_or("step_bound_cuts", p.step_bound_cuts);
   p.sloped_step_cuts = r.boolean_or("sloped_step_cuts", p.sloped_step_cuts);
+  p.coupled_step_cut = r.boolean_or("coupled_step_cut", p.coupled_step_cut);
   r.finish();
 }
 

@@ -152,7 +152,8 @@ TEST(PlannerStepCuts, KeepTheOptimum) {
       if (paper_semantics) p.max_accel_mps2.reset();
       PlannerParams with = ours(), without = ours();
       with.paper_semantics = without.paper_semantics = paper_semantics;
-      without.step_bound_cuts = false;
+      with.step_bound_cuts = with.coupled_step_cut = true;
+      without.step_bound_cuts = without.coupled_step_cut = false;
       const Plan a = MilpPlanner(with).plan(p), b = MilpPlanner(without).plan(p);
       ASSERT_TRUE(solved(a, paper_semantics)) << index << ": " << a.reason;
       ASSERT_TRUE(solved(b, paper_semantics)) << index << ": " << b.reason;
@@ -177,7 +178,7 @@ TEST(PlannerStepCuts, EachBoundHoldsAtTheOptimum) {
       if (paper_semantics) p.max_accel_mps2.reset();
       PlannerParams params = ours();
       params.paper_semantics = paper_semantics;
-      params.step_bound_cuts = false;
+      params.step_bound_cuts = params.coupled_step_cut = false;
       params.cost_y = 1.7;  // unequal weights exercise the dual norm
       const Plan plan = MilpPlanner(params).plan(p);
       ASSERT_TRUE(solved(plan, paper_semantics)) << plan.reason;
@@ -200,7 +201,7 @@ TEST(PlannerStepCuts, EachBoundHoldsAtTheOptimum) {
       }
       EXPECT_TRUE(some_positive) << "instance " << index << ": the cuts never bind";
       PlannerParams sloped = params;
-      sloped.step_bound_cuts = sloped.sloped_step_cuts = true;
+      sloped.step_bound_cuts = sloped.sloped_step_cuts = sloped.coupled_step_cut = true;
       const auto cuts =
           detail::step_cuts(p, sloped, detail::options_for(sloped), std::optional(incumbent));
       EXPECT_GT(std::count_if(cuts.begin(), cuts.end(),

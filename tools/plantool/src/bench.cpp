@@ -75,8 +75,12 @@ json bench_global(int runs, int threads) {
   const Series ours = run_global(problem, params_with(Formulation::ours, threads, 60, false), runs);
   const Series same = run_global(problem, params_with(Formulation::ours, threads, 60, true), runs);
   PlannerParams uncut = params_with(Formulation::ours, threads, 60, false);
-  uncut.step_bound_cuts = false;
+  uncut.step_bound_cuts = uncut.coupled_step_cut = false;
   const Series plain = run_global(problem, uncut, runs);
+  // The per-step rows (off by default) on top of the coupled row.
+  PlannerParams all_cuts = params_with(Formulation::ours, threads, 60, false);
+  all_cuts.step_bound_cuts = true;
+  const Series with_all = run_global(problem, all_cuts, runs);
   const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
                                   std::max(1, runs / 2));
   // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven.
@@ -90,7 +94,7 @@ json bench_global(int runs, int threads) {
       root_lp_bound(problem, params_with(Formulation::ours, threads, 60, false));
   const double root_uncut = root_lp_bound(problem, uncut);
   PlannerParams sloped = params_with(Formulation::ours, threads, 60, false);
-  sloped.sloped_step_cuts = true;
+  sloped.step_bound_cuts = sloped.sloped_step_cuts = true;
   const double root_sloped = root_lp_bound(problem, sloped);
   const double root_paper =
       root_lp_bound(problem, params_with(Formulation::paper, threads, 60, false));
@@ -100,6 +104,9 @@ json bench_global(int runs, int threads) {
                root_cut, root_sloped, root_uncut, root_paper);
   std::fprintf(stderr, "  ours without step cuts: %s obj %9.4f median %.3f s\n",
                to_string(plain.last.status), plain.last.objective, quantile(plain.seconds, 0.5));
+  std::fprintf(stderr, "  ours with per-step rows too (root %.4f): %s obj %9.4f median %.3f s\n",
+               root_lp_bound(problem, all_cuts), to_string(with_all.last.status),
+               with_all.last.objective, quantile(with_all.seconds, 0.5));
   const double om = quantile(ours.seconds, 0.5), pm = quantile(paper.seconds, 0.5);
   const double sm = quantile(same.seconds, 0.5);
   std::fprintf(stderr,
@@ -122,6 +129,8 @@ json bench_global(int runs, int threads) {
           {"ours_without_step_cuts_median_s", quantile(plain.seconds, 0.5)},
           {"ours_without_step_cuts_objective", plain.last.objective},
           {"ours_without_step_cuts", series_json(plain)},
+          {"ours_all_step_cuts", series_json(with_all)},
+          {"ours_all_step_cuts_root_lp_bound", root_lp_bound(problem, all_cuts)},
           {"ours_root_lp_bound_without_step_cuts", root_uncut},
           {"paper_root_lp_bound", root_paper},
           {"paper_objective", paper.last.objective},

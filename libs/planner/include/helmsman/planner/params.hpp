@@ -41,11 +41,16 @@ struct PlannerParams {
   // ours: per-step lower-bound rows cost_x*w_x(k) + cost_y*w_y(k) >= d_k, d_k the weighted
   // L1 distance from the reference at step k to the space outside the inflated obstacles
   // (valid for every safe plan); they lift the LP bound that fractional binaries ruin.
-  bool step_bound_cuts = true;
+  // Off: the coupled row below gives a better bound alone, and the 60 extra rows made CBC
+  // slower on the paper scenario (18.7 s with both vs 14.4 s coupled only, one run).
+  bool step_bound_cuts = false;
   // With them, sloped rows (supporting lines of the cost's convex envelope over each
   // obstacle) that make the LP move the sample towards a face instead of paying d_k.
   // Off: on the paper scenario they lift the root bound only 23.4 -> 25.7 and CBC got slower.
   bool sloped_step_cuts = false;
+  // ours: one row sum_k cost_k >= the least cost of any face sequence the segment rows
+  // allow (a DP that charges the corners a pass turns; <= 3 rectangles' worth of states).
+  bool coupled_step_cut = true;
 };
 
 }  // namespace helmsman::planner
