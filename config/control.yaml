@@ -42,6 +42,18 @@ mpc:
   tau_rate_max: [3.0, 3.0, 1.5]         # X, Y [N/s], N [N m/s]
   qp_max_iterations: 400      # ADMM iteration cap per solve [-]
 
+# State estimator between the sensors and the controller (Kalman filters on heading/yaw
+# rate and NED position/velocity, predicted with the 3-DOF model driven by the commanded
+# thrust); sensor noise and latency come from the vessel file. Process noise: what the
+# model leaves unexplained.
+estimator:
+  enabled: true
+  model_acceleration_psd_m2ps3: 3.0e-5        # per NED axis [m^2/s^3]
+  model_yaw_acceleration_psd_rad2ps3: 2.0e-5  # [rad^2/s^3]
+  acceleration_psd_m2ps3: 3.0e-4              # without a force (kinematic) [m^2/s^3]
+  yaw_acceleration_psd_rad2ps3: 2.0e-4        # without a force [rad^2/s^3]
+  reset_after_s: 1.0          # no GNSS fix this long: restart from the next one [s]
+
 station_keeping:
   kp: [2.0, 2.0, 1.0]         # X, Y [N/m], N [N m/rad]
   kd: [6.0, 6.0, 1.5]         # X, Y [N s/m], N [N m s/rad]

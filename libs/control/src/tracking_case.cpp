@@ -1,5 +1,6 @@
 #include "helmsman/control/tracking_case.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -65,17 +66,34 @@ TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams&
   const double dt = static_cast<double>(period_ns) * 1e-9;
   const auto end_ns = static_cast<std::int64_t>(std::llround(traj.duration_s() * 1e9));
   ctl.reset();
+  // The estimator's model is driven by the force the commands produce (thrust model).
+  StateEstimator estimator(c.estimator.value_or(estimator_params(vp.sensors)), vp.hull);
+  const ThrustAllocator thrust_model(allocator_params(vp));
+  const bool filter = c.measured_state && c.estimate_state;
+  double sq_pos = 0.0, sq_psi = 0.0, sq_v = 0.0, sq_r = 0.0;
   for (std::int64_t t = 0; t <= end_ns; t += period_ns) {
     sim.advance_to(t);
-    const vessel::VesselState seen = c.measured_state ? from_measured(sim.measured()) : sim.truth();
+    vessel::VesselState seen = c.measured_state ? from_measured(sim.measured()) : sim.truth();
+    if (filter) seen = estimator.update(t, seen);
+    const auto& truth = sim.truth();
+    sq_pos += 0.5 * (std::pow(seen.x_m - truth.x_m, 2) + std::pow(seen.y_m - truth.y_m, 2));
+    sq_psi += std::pow(wrap_angle(seen.psi_rad - truth.psi_rad), 2);
+    sq_v += std::pow(seen.v_mps - truth.v_mps, 2);
+    sq_r += std::pow(seen.r_radps - truth.r_radps, 2);
     auto step = [&] { return ctl.update(t, seen, traj, dt); };
     const ControlOutput out = hook ? hook(step) : step();
     sim.command(out.command);
+    estimator.set_tau(thrust_model.tau_of(out.command));
     run.max_residual_norm = std::max(run.max_residual_norm, out.tau_residual.norm());
     run.solver_not_converged += out.solver_converged ? 0 : 1;
     ++run.steps;
     run.log.samples.push_back(sample_of(sim, static_cast<double>(t) * 1e-9));
   }
+  const double n = std::max(run.steps, 1);
+  run.seen_position_rms_m = std::sqrt(sq_pos / n);
+  run.seen_heading_rms_rad = std::sqrt(sq_psi / n);
+  run.seen_sway_rms_mps = std::sqrt(sq_v / n);
+  run.seen_yaw_rate_rms_radps = std::sqrt(sq_r / n);
   run.kpis = compute_kpis(run.log, traj, c.obstacles, {5.0, c.vessel_radius_m});
   return run;
 }

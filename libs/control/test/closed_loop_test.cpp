@@ -82,3 +82,34 @@ TEST(ClosedLoop, MpcTracksPaperLikeTrajectory) {
   EXPECT_LT(run.kpis.steady_state_error_m, 0.01);
   EXPECT_TRUE(run.kpis.obstacles_avoided);
 }
+
+// The controller sees the sensor model (GNSS 5 Hz, 2 cm, 2 cm/s, 0.1 s latency; heading
+// 16 Hz, 0.01 rad) through the state estimator. Raw, the PID deviated 0.71 m and the MPC
+// 0.027 m; the bounds are the targets, met on this seed (other seeds: see the README).
+TEST(ClosedLoop, PidTracksWithSensorNoiseThroughTheEstimator) {
+  const hv::VesselParams vp = vessel();
+  hc::PidTracker pid(hc::pid_tracker_params(vp, {0.674, 6.01}, 5.0), vp.azimuths.size());
+  auto c = hc::paper_like_case();
+  c.measured_state = true;
+  const auto run = hc::run_tracking_case(c, vp, pid);
+  print("pid measured", run);
+  EXPECT_LE(run.kpis.max_path_deviation_m, 0.23);
+  EXPECT_LT(run.kpis.steady_state_error_m, 0.05);
+  EXPECT_TRUE(run.kpis.obstacles_avoided);
+  // What the controller saw is much closer to the truth than the raw sensors.
+  EXPECT_LT(run.seen_position_rms_m, 0.5 * 0.02);
+  EXPECT_LT(run.seen_heading_rms_rad, 0.5 * 0.01);
+  EXPECT_LT(run.seen_sway_rms_mps, 0.5 * 0.02);
+}
+
+TEST(ClosedLoop, MpcTracksWithSensorNoiseThroughTheEstimator) {
+  const hv::VesselParams vp = vessel();
+  hc::MpcTracker mpc(hc::mpc_tracker_params(vp), vp.hull);
+  auto c = hc::paper_like_case();
+  c.measured_state = true;
+  const auto run = hc::run_tracking_case(c, vp, mpc);
+  print("mpc measured", run);
+  EXPECT_LE(run.kpis.max_path_deviation_m, 0.02);
+  EXPECT_LT(run.kpis.steady_state_error_m, 0.02);
+  EXPECT_TRUE(run.kpis.obstacles_avoided);
+}

@@ -81,6 +81,20 @@ void read_station_keeping(config::Reader& r, control::StationKeepingParams& s) {
   r.finish();
 }
 
+void read_estimator(config::Reader& r, control::StateEstimatorParams& e) {
+  e.enabled = r.boolean_or("enabled", e.enabled);
+  e.acceleration_psd_m2ps3 =
+      r.number_or("acceleration_psd_m2ps3", e.acceleration_psd_m2ps3, {1e-9, 100.0});
+  e.yaw_acceleration_psd_rad2ps3 =
+      r.number_or("yaw_acceleration_psd_rad2ps3", e.yaw_acceleration_psd_rad2ps3, {1e-9, 100.0});
+  e.model_acceleration_psd_m2ps3 =
+      r.number_or("model_acceleration_psd_m2ps3", e.model_acceleration_psd_m2ps3, {1e-9, 100.0});
+  e.model_yaw_acceleration_psd_rad2ps3 = r.number_or(
+      "model_yaw_acceleration_psd_rad2ps3", e.model_yaw_acceleration_psd_rad2ps3, {1e-9, 100.0});
+  e.reset_after_s = r.number_or("reset_after_s", e.reset_after_s, {0.05, 60.0});
+  r.finish();
+}
+
 }  // namespace
 
 ControlConfig read_control_config(config::Reader& r, const vessel::VesselParams& vessel) {
@@ -94,6 +108,7 @@ ControlConfig read_control_config(config::Reader& r, const vessel::VesselParams&
   if (auto p = r.child_if("pid")) read_pid(*p, vessel, c.loop.pid);
   if (auto m = r.child_if("mpc")) read_mpc(*m, c.loop.mpc.mpc);
   if (auto s = r.child_if("station_keeping")) read_station_keeping(*s, c.loop.station_keeping);
+  if (auto e = r.child_if("estimator")) read_estimator(*e, c.loop.estimator);
   return c;
 }
 

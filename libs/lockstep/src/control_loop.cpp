@@ -22,6 +22,7 @@ ControlLoopParams default_loop_params(const vessel::VesselParams& vessel) {
   // Identified by helmsman-simtool identify on the Tito Neri at 20 rev/s.
   p.pid = control::pid_tracker_params(vessel, {0.674, 6.01}, 5.0);
   p.mpc = control::mpc_tracker_params(vessel);
+  p.estimator = control::estimator_params(vessel.sensors);
   return p;
 }
 
@@ -42,7 +43,9 @@ ControlLoop::ControlLoop(const ControlLoopParams& p)
     : p_(p),
       failsafe_(p.failsafe),
       tracker_(make_tracker(p)),
-      keeper_(p.station_keeping, control::allocator_params(p.vessel)) {}
+      keeper_(p.station_keeping, control::allocator_params(p.vessel)),
+      estimator_(p.estimator, p.vessel.hull),
+      thrust_model_(control::allocator_params(p.vessel)) {}
 
 ControlStep ControlLoop::safe_output(double dt_s, std::string diagnostic) {
   ControlStep s;
@@ -56,6 +59,15 @@ ControlStep ControlLoop::safe_output(double dt_s, std::string diagnostic) {
 }
 
 ControlStep ControlLoop::step(std::int64_t now_ns, const ControlInputs& in, double dt_s) {
+  if (!in.state || in.state_is_truth || !p_.estimator.enabled) return run(now_ns, in, dt_s);
+  ControlInputs filtered = in;
+  filtered.state = estimator_.update(now_ns, *in.state);
+  ControlStep out = run(now_ns, filtered, dt_s);
+  estimator_.set_tau(thrust_model_.tau_of(out.output.command));
+  return out;
+}
+
+ControlStep ControlLoop::run(std::int64_t now_ns, const ControlInputs& in, double dt_s) {
   control::FailsafeInputs fi;
   fi.last_state = in.state ? as_nanos(in.state_received_ns) : std::nullopt;
   fi.last_trajectory = in.trajectory ? as_nanos(in.trajectory_fresh_ns) : std::nullopt;

@@ -230,6 +230,7 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
     in.trajectory = plan.trajectory ? &*plan.trajectory : nullptr;
     in.trajectory_fresh_ns = planner.global() ? t : plan.planned_ns;
     in.plan_hold = plan.hold;
+    in.state_is_truth = !rs.measured_state;
     const ControlStep step = loop.step(t, in, dt);
     sim.command(step.output.command);
     const double t_s = to_s(t);

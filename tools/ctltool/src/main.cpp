@@ -1,5 +1,5 @@
 // helmsman-ctltool: offline control evaluation on the simulated vessel.
-//   helmsman-ctltool track --controller pid|mpc [--json] [--vessel FILE] [--measured]
+//   helmsman-ctltool track --controller pid|mpc [--json] [--vessel FILE] [--measured [--raw]]
 //   helmsman-ctltool bench [--json] [--vessel FILE]
 // Human text on stderr; with --json exactly one JSON object on stdout.
 // Exit codes: 0 ok, 1 failed (bad config, KPI target missed), 2 bad usage.
@@ -36,7 +36,9 @@ commands:
 
 options:
   --controller pid|mpc   track: the controller (default pid)
-  --measured             track: the controller sees the sensor model, not the truth
+  --measured             track: the controller sees the sensor model through the state
+                         estimator (as in helmsman-control), not the truth
+  --raw                  track --measured: the raw sensor state, no estimator
   --vessel FILE          vessel config (default config/vessels/tito_neri.yaml)
   --json                 exactly one JSON object on stdout (text goes to stderr)
   -h, --help             this text
@@ -49,7 +51,7 @@ struct Args {
   std::string command;
   std::string controller = "pid";
   std::string vessel;
-  bool json = false, measured = false, help = false;
+  bool json = false, measured = false, raw = false, help = false;
 };
 
 std::optional<Args> parse(int argc, char** argv, std::string& error) {
@@ -64,6 +66,8 @@ std::optional<Args> parse(int argc, char** argv, std::string& error) {
       a.json = true;
     } else if (s == "--measured") {
       a.measured = true;
+    } else if (s == "--raw") {
+      a.raw = true;
     } else if (s == "-h" || s == "--help" || s == "help") {
       a.help = true;
     } else if (s == "--controller" || s == "--vessel") {
@@ -119,12 +123,18 @@ nlohmann::json track(const Args& a, const hv::VesselParams& vp, bool& ok) {
   auto ctl = make_controller(a.controller, vp);
   auto c = hc::paper_like_case();
   c.measured_state = a.measured;
+  c.estimate_state = !a.raw;
   const auto run = hc::run_tracking_case(c, vp, *ctl);
   const auto& k = run.kpis;
   const double target = a.controller == "mpc" ? kMpcTarget : kPidTarget;
   ok = k.max_path_deviation_m <= target;
   nlohmann::json j{{"controller", a.controller},
                    {"measured_state", a.measured},
+                   {"state_estimator", a.measured && !a.raw},
+                   {"seen_position_rms_m", run.seen_position_rms_m},
+                   {"seen_heading_rms_rad", run.seen_heading_rms_rad},
+                   {"seen_sway_rms_mps", run.seen_sway_rms_mps},
+                   {"seen_yaw_rate_rms_radps", run.seen_yaw_rate_rms_radps},
                    {"success", ok && k.obstacles_avoided},
                    {"collisions", k.obstacles_avoided ? 0 : 1},
                    {"max_path_deviation_m", k.max_path_deviation_m},
@@ -140,10 +150,12 @@ nlohmann::json track(const Args& a, const hv::VesselParams& vp, bool& ok) {
     j["actuator_total_variation"][act.name] = act.total_variation;
     j["actuator_dominant_frequency_hz"][act.name] = act.dominant_frequency_hz;
   }
-  std::cerr << "track " << a.controller << (a.measured ? " (sensor state)" : " (true state)")
-            << "\n  max path deviation  " << k.max_path_deviation_m << " m (target <= " << target
-            << ")\n  mean path deviation " << k.mean_path_deviation_m
-            << " m\n  steady-state error  " << k.steady_state_error_m
+  const char* seen = !a.measured ? " (true state)"
+                     : a.raw     ? " (raw sensor state)"
+                                 : " (estimated state)";
+  std::cerr << "track " << a.controller << seen << "\n  max path deviation  "
+            << k.max_path_deviation_m << " m (target <= " << target << ")\n  mean path deviation "
+            << k.mean_path_deviation_m << " m\n  steady-state error  " << k.steady_state_error_m
             << " m\n  heading overshoot   " << k.heading_overshoot_pct
             << " %\n  min clearance       " << k.min_clearance_m << " m\n";
   for (const auto& act : k.actuators) {

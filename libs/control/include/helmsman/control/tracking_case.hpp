@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "helmsman/control/kpi.hpp"
+#include "helmsman/control/state_estimator.hpp"
 #include "helmsman/control/tracking_controller.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/params.hpp"
@@ -22,6 +24,10 @@ struct TrackingCase {
   double vessel_radius_m = 0.0;  // for the clearance KPI
   scenario::Environment environment;
   bool measured_state = false;  // controller sees the sensor model instead of the truth
+  // With measured_state: the controller sees the StateEstimator's output (as in the
+  // ControlLoop), not the raw sensor state. Parameters: nullopt = from the vessel's sensors.
+  bool estimate_state = true;
+  std::optional<StateEstimatorParams> estimator;
   std::uint64_t seed = 1;
 };
 
@@ -35,6 +41,10 @@ struct TrackingRun {
   double max_residual_norm = 0.0;  // largest unallocated |tau| (MPC)
   int solver_not_converged = 0;
   int steps = 0;
+  // What the controller saw minus the truth, RMS over the run (position per axis [m],
+  // heading [rad], sway [m/s], yaw rate [rad/s]); zero with the true state.
+  double seen_position_rms_m = 0.0, seen_heading_rms_rad = 0.0, seen_sway_rms_mps = 0.0,
+         seen_yaw_rate_rms_radps = 0.0;
 };
 
 // `on_step` (optional) runs around every controller update, e.g. to time it.

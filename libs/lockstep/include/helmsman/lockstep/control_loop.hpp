@@ -10,6 +10,7 @@
 #include <string>
 
 #include "helmsman/control/failsafe.hpp"
+#include "helmsman/control/state_estimator.hpp"
 #include "helmsman/control/station_keeping.hpp"
 #include "helmsman/control/tracking_controller.hpp"
 #include "helmsman/vessel/params.hpp"
@@ -22,6 +23,9 @@ struct ControlLoopParams {
   control::StationKeepingParams station_keeping;
   control::PidTrackerParams pid;
   control::MpcTrackerParams mpc;
+  // Filters the sensor state before every consumer (trackers, station keeping, errors),
+  // its 3-DOF model driven by the thrust of the previous command.
+  control::StateEstimatorParams estimator;
   vessel::VesselParams vessel;  // hull for the MPC model, azimuth count and allocator
   // The plan counts as finished (station keeping at its end) once the remaining path is
   // shorter than this and the reference has stopped.
@@ -31,7 +35,7 @@ struct ControlLoopParams {
 };
 
 // Defaults for a vessel: PID designed from the identified Nomoto model (K = 0.674 1/s,
-// T = 6.01 s, 5 s settling), MPC and allocator from the vessel file.
+// T = 6.01 s, 5 s settling), MPC, allocator and estimator from the vessel file.
 ControlLoopParams default_loop_params(const vessel::VesselParams& vessel);
 
 struct ControlInputs {
@@ -42,7 +46,8 @@ struct ControlInputs {
   // Time the trajectory counts as fresh from: receipt of a receding plan; for a global
   // plan, any instant until it ends (it is not refreshed).
   std::optional<std::int64_t> trajectory_fresh_ns;
-  bool plan_hold = false;  // the planner asked to hold position (PLAN_HOLD)
+  bool plan_hold = false;       // the planner asked to hold position (PLAN_HOLD)
+  bool state_is_truth = false;  // simulation ground truth: nothing to estimate
 };
 
 struct ControlStep {
@@ -66,11 +71,14 @@ class ControlLoop {
   bool plan_finished(std::int64_t now_ns, const control::Trajectory& t) const;
   ControlStep track(std::int64_t now_ns, const ControlInputs& in, double dt_s);
   ControlStep keep_station(std::int64_t now_ns, const ControlInputs& in, double dt_s);
+  ControlStep run(std::int64_t now_ns, const ControlInputs& in, double dt_s);
 
   ControlLoopParams p_;
   control::Failsafe failsafe_;
   std::unique_ptr<control::TrackingController> tracker_;
   control::StationKeeper keeper_;
+  control::StateEstimator estimator_;
+  control::ThrustAllocator thrust_model_;  // tau of the last command, for the estimator
   control::ControlMode previous_ = control::ControlMode::hold_zero_thrust;
   bool was_station_keeping_ = false;
   control::HoldPose hold_pose_;
