@@ -27,6 +27,8 @@ pid:
   los_integral_gain_per_s: 0.0  # ILOS cross-track integral rate [1/s], 0 = plain LOS
   speed_preview_s: 2.0        # reference speed taken this far ahead [s]
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]
+  corner_preview_m: 1.5       # path scanned ahead for turns; 0 = no corner speed cap [m]
+  corner_speed_mps: 0.1       # speed cap facing a turn of 90 degrees or more [m/s]
 
 mpc:
   step_s: 0.1                 # prediction step [s]

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "helmsman/control/tracking_controller.hpp"
 
@@ -38,8 +39,18 @@ ControlOutput PidTracker::update(std::int64_t now_ns, const vessel::VesselState&
   const TrajectorySample soon =
       traj.at(now_ns + static_cast<std::int64_t>(p_.speed_preview_s * 1e9));
   out.along_track_lag_m = ref.along_m - los.along_m;
-  const double n =
-      speed_.update(std::hypot(soon.vx_mps, soon.vy_mps), out.along_track_lag_m, s.u_mps, dt);
+  double limit = 1e9;
+  if (p_.corner_preview_m > 0.0) {
+    double worst = 0.0;
+    for (double d = 0.0; d <= p_.corner_preview_m; d += 0.1) {
+      worst = std::max(worst, std::abs(wrap_angle(traj.tangent_at(los.along_m + d) - s.psi_rad)));
+    }
+    const double k = std::min(worst / (0.5 * std::numbers::pi), 1.0);
+    const double top = speed_.params().max_speed_mps;
+    limit = top - (top - p_.corner_speed_mps) * k;
+  }
+  const double n = speed_.update(std::hypot(soon.vx_mps, soon.vy_mps), out.along_track_lag_m,
+                                 s.u_mps, dt, limit);
   out.cross_track_m = los.cross_track_m;
   out.heading_error_rad = wrap_angle(los.heading_ref_rad - s.psi_rad);
   // Feedforward on the path's turn rate at the vessel's own speed.

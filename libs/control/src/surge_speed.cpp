@@ -16,10 +16,10 @@ double SurgeSpeedController::feedforward_n(double u) const {
   return p_.surge_damping_ns_per_m * u + p_.surge_quadratic_ns2_per_m2 * u * std::abs(u);
 }
 
-double SurgeSpeedController::update(double u_ref, double lag_m, double u, double dt) {
+double SurgeSpeedController::update(double u_ref, double lag_m, double u, double dt, double limit) {
   const double corr = std::clamp(p_.along_track_gain_per_s * lag_m, -p_.max_speed_correction_mps,
                                  p_.max_speed_correction_mps);
-  setpoint_mps_ = std::clamp(u_ref + corr, p_.min_speed_mps, p_.max_speed_mps);
+  setpoint_mps_ = std::clamp(std::min(u_ref + corr, limit), p_.min_speed_mps, p_.max_speed_mps);
   const double err = setpoint_mps_ - u;
   const double k = p_.thrust_coefficient_ns2 * p_.thruster_count;
   const double f_max = k * p_.max_propeller_rps * p_.max_propeller_rps;

@@ -113,3 +113,21 @@ TEST(ClosedLoop, MpcTracksWithSensorNoiseThroughTheEstimator) {
   EXPECT_LT(run.kpis.steady_state_error_m, 0.02);
   EXPECT_TRUE(run.kpis.obstacles_avoided);
 }
+
+// Corner preview: facing a 90-degree corner 1 m ahead, the PID asks for less speed than
+// without the preview (same state, same reference).
+TEST(ClosedLoop, PidSlowsForACornerAhead) {
+  const hv::VesselParams vp = vessel();
+  std::vector<hc::TrajectoryPoint> pts;
+  for (int k = 0; k <= 10; ++k) pts.push_back({0.5 * k, 0.15 * k, 0.0});        // north
+  for (int k = 1; k <= 10; ++k) pts.push_back({5.0 + 0.5 * k, 1.5, 0.15 * k});  // east
+  const hc::Trajectory traj(0, pts);
+  const hv::VesselState x{0.5, 0.0, 0.0, 0.3, 0.0, 0.0};
+  auto p = hc::pid_tracker_params(vp, {0.674, 6.01}, 5.0);
+  hc::PidTracker with(p, vp.azimuths.size());
+  p.corner_preview_m = 0.0;
+  hc::PidTracker without(p, vp.azimuths.size());
+  const auto a = with.update(1'000'000'000, x, traj, 0.05);
+  const auto b = without.update(1'000'000'000, x, traj, 0.05);
+  EXPECT_LT(a.command.azimuths[0].speed_rps, 0.8 * b.command.azimuths[0].speed_rps);
+}

@@ -49,6 +49,8 @@ void read_pid(config::Reader& r, const vessel::VesselParams& vessel, control::Pi
   p.speed_preview_s = r.number_or("speed_preview_s", p.speed_preview_s, {0.0, 30.0});
   p.feedforward_preview_s =
       r.number_or("feedforward_preview_s", p.feedforward_preview_s, {0.0, 30.0});
+  p.corner_preview_m = r.number_or("corner_preview_m", p.corner_preview_m, {0.0, 50.0});
+  p.corner_speed_mps = r.number_or("corner_speed_mps", p.corner_speed_mps, {0.01, 5.0});
   r.finish();
 }
 

@@ -73,8 +73,15 @@ ControlStep ControlLoop::run(std::int64_t now_ns, const ControlInputs& in, doubl
   fi.last_trajectory = in.trajectory ? as_nanos(in.trajectory_fresh_ns) : std::nullopt;
   const ControlMode mode = failsafe_.update(control::Nanos(now_ns), fi).mode;
   if (mode == ControlMode::hold_zero_thrust) return safe_output(dt_s, "");
-  ControlStep out = mode == ControlMode::hold_station_keeping || in.plan_hold ||
-                            plan_finished(now_ns, *in.trajectory)
+  // A vessel left far behind a finished plan keeps tracking (catches up along the path)
+  // instead of keeping station wherever it is.
+  const auto finished = [&] {
+    const auto& t = *in.trajectory;
+    if (t.empty() || !plan_finished(now_ns, t)) return false;
+    const auto& end = t.points().back();
+    return std::hypot(end.x_m - in.state->x_m, end.y_m - in.state->y_m) <= p_.capture_radius_m;
+  };
+  ControlStep out = mode == ControlMode::hold_station_keeping || in.plan_hold || finished()
                         ? keep_station(now_ns, in, dt_s)
                         : track(now_ns, in, dt_s);
   out.mode = out.station_keeping ? ControlMode::hold_station_keeping : ControlMode::tracking;

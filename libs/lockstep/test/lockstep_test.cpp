@@ -55,14 +55,16 @@ TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
   EXPECT_LT(r.final_goal_error_m, 0.1);
 }
 
-// What is true today: the PID overshoots the plan's sharp 90-degree corners by over a
-// metre (its turning radius at 0.3 m/s) into the margin; depending on the plan CBC returns
-// within the time limit it can even touch an obstacle. With the planner in the tree on
-// 2026-12-13 20:05 UTC (2 s incumbent) it circles at a corner and does not arrive, with or
-// without the state estimator, so arrival is not asserted (corner preview: not done yet).
-TEST(LockstepPaperScenario, PidOvershootsTheCorners) {
+// What is true today: the PID still overshoots the plan's sharp 90-degree corners into the
+// margin (about 1.1 m with the corner speed cap, 2.0-2.5 m without, where it also fell
+// metres behind and stopped short: the plan counted as finished). Depending on the plan CBC
+// returns within the time limit it can touch an obstacle, so only arrival and a loose
+// deviation bound are asserted.
+TEST(LockstepPaperScenario, PidReachesTheGoalButOvershootsTheCorners) {
   const ScenarioResult r = fly_paper("pid");
   EXPECT_EQ(r.planner.mode, "global");
+  EXPECT_TRUE(r.goal_reached) << r.failure;
+  EXPECT_LT(r.max_path_deviation_m, 1.6);
   EXPECT_EQ(r.safe_outputs, 0);
   EXPECT_GT(r.max_path_deviation_m, 0.23) << "better than expected: make this test strict";
   EXPECT_LT(r.min_clearance_m, r.safety_margin_m - 0.23) << "better than expected";

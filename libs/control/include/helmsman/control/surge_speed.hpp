@@ -26,7 +26,10 @@ class SurgeSpeedController {
  public:
   explicit SurgeSpeedController(const SurgeSpeedParams& p);
   // Propeller speed (rev/s) for every stern thruster.
-  double update(double u_ref_mps, double along_lag_m, double u_mps, double dt_s);
+  // speed_limit_mps caps the set-point after the lag correction (corners).
+  double update(double u_ref_mps, double along_lag_m, double u_mps, double dt_s,
+                double speed_limit_mps = 1e9);
+  const SurgeSpeedParams& params() const { return p_; }
   void reset() { integral_n_ = 0.0; }
   double speed_setpoint_mps() const { return setpoint_mps_; }
   double feedforward_n(double u_mps) const;  // steady surge force at u

@@ -52,6 +52,13 @@ struct PidTrackerParams {
   double speed_preview_s = 2.0;        // reference speed taken this far ahead (surge lag)
   double feedforward_preview_s = 3.0;  // turn-rate feedforward taken this far ahead (the
                                        // Nomoto lag T delays the yaw response)
+  // Corner preview: planner paths have sharp corners the hull cannot turn at speed. The
+  // speed set-point (after the timing correction) is capped by the largest angle between
+  // the heading and the path direction within corner_preview_m ahead: down to
+  // corner_speed_mps at 90 degrees or more, linearly from the speed loop's maximum at 0.
+  // An absolute cap, so a lagging vessel still catches up once aligned. 0 m: off.
+  double corner_preview_m = 1.5;
+  double corner_speed_mps = 0.1;
 };
 // Defaults from the vessel and the identified Nomoto model, designed for settling_time_s.
 PidTrackerParams pid_tracker_params(const vessel::VesselParams& vessel, const NomotoModel& nomoto,
