@@ -1,6 +1,7 @@
 add_executable(helmsman-ctltool src/main.cpp)
 helmsman_warnings(helmsman-ctltool)
-target_link_libraries(helmsman-ctltool PRIVATE helmsman::control nlohmann_json::nlohmann_json)
+target_link_libraries(helmsman-ctltool PRIVATE helmsman::control helmsman::machine
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(helmsman-ctltool PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(HELMSMAN_TESTS)

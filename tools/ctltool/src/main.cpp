@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "helmsman/control/tracking_case.hpp"
+#include "helmsman/machine/machine.hpp"
 
 namespace {
 
@@ -111,14 +111,6 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(i, v.size() - 1)];
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
-}
-
 nlohmann::json track(const Args& a, const hv::VesselParams& vp, bool& ok) {
   auto ctl = make_controller(a.controller, vp);
   auto c = hc::paper_like_case();
@@ -202,7 +194,7 @@ nlohmann::json bench(const hv::VesselParams& vp) {
                    {"mpc_solver", "condensed QP, dense ADMM (Eigen)"},
                    {"allocation_p50_us", percentile(alloc_us, 0.5)},
                    {"allocation_p99_us", percentile(alloc_us, 0.99)},
-                   {"cpu_model", cpu_model()},
+                   {"cpu_model", helmsman::machine::describe_machine().cpu_model},
                    {"cores", std::thread::hardware_concurrency()}};
   std::cerr << "MPC solve (Np " << mp.prediction_horizon << ", Nc " << mp.control_horizon << ", "
             << solve_ms.size() << " solves, includes linearisation, condensing and "

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
-#include <thread>
+
+#include "helmsman/machine/machine.hpp"
 
 namespace helmsman::plantool {
 
@@ -14,15 +15,8 @@ double now_s() {
 }
 
 nlohmann::json machine_info() {
-  std::string model = "unknown";
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  }
-  return {{"cpu", model}, {"cores", std::thread::hardware_concurrency()}};
+  const auto m = machine::describe_machine();
+  return {{"cpu", m.cpu_model}, {"cores", m.logical_cores}};
 }
 
 double quantile(std::vector<double> values, double q) {
