@@ -1,49 +1,33 @@
-helmsman_test(node_integration_test SOURCES node_test.cpp LIBS helmsman::bus
-  LABEL integration TIMEOUT 120)
-target_include_directories(node_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
-target_compile_definitions(node_integration_test PRIVATE
-  HELMSMAN_MONITOR="$<TARGET_FILE:helmsman-monitor>")
-add_dependencies(node_integration_test helmsman-monitor)
+# service_test(name SOURCE file TIMEOUT s SERVICES svc...): a gtest that starts the listed
+# service binaries as child processes; each path is HELMSMAN_<SVC> in the test.
+function(service_test name)
+  cmake_parse_arguments(S "" "SOURCE;TIMEOUT" "SERVICES" ${ARGN})
+  helmsman_test(${name} SOURCES ${S_SOURCE} LIBS helmsman::bus LABEL integration
+    TIMEOUT ${S_TIMEOUT})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
+  target_compile_definitions(${name} PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(svc IN LISTS S_SERVICES)
+    string(TOUPPER ${svc} upper)
+    target_compile_definitions(${name} PRIVATE
+      HELMSMAN_${upper}="$<TARGET_FILE:helmsman-${svc}>")
+    add_dependencies(${name} helmsman-${svc})
+  endforeach()
+endfunction()
+
+service_test(node_integration_test SOURCE node_test.cpp TIMEOUT 120 SERVICES monitor)
+service_test(simulator_integration_test SOURCE simulator_test.cpp TIMEOUT 60
+  SERVICES simulator)
+service_test(guidance_integration_test SOURCE guidance_test.cpp TIMEOUT 90
+  SERVICES simulator guidance)
+service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 60
+  SERVICES simulator perception)
+service_test(control_integration_test SOURCE control_test.cpp TIMEOUT 60
+  SERVICES simulator guidance control)
 
 add_test(NAME multihost_discovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost.sh
   $<TARGET_FILE:helmsman-monitor>)
 set_tests_properties(multihost_discovery PROPERTIES LABELS integration TIMEOUT 60
   SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
-
-helmsman_test(simulator_integration_test SOURCES simulator_test.cpp LIBS helmsman::bus
-  LABEL integration TIMEOUT 60)
-target_include_directories(simulator_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
-target_compile_definitions(simulator_integration_test PRIVATE
-  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>")
-add_dependencies(simulator_integration_test helmsman-simulator)
-
-helmsman_test(guidance_integration_test SOURCES guidance_test.cpp LIBS helmsman::bus
-  LABEL integration TIMEOUT 90)
-target_include_directories(guidance_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
-target_compile_definitions(guidance_integration_test PRIVATE
-  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
-  HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
-  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(guidance_integration_test helmsman-simulator helmsman-guidance)
-
-helmsman_test(perception_integration_test SOURCES perception_test.cpp LIBS helmsman::bus
-  LABEL integration TIMEOUT 60)
-target_include_directories(perception_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
-target_compile_definitions(perception_integration_test PRIVATE
-  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
-  HELMSMAN_PERCEPTION="$<TARGET_FILE:helmsman-perception>"
-  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(perception_integration_test helmsman-simulator helmsman-perception)
-
-helmsman_test(control_integration_test SOURCES control_test.cpp LIBS helmsman::bus
-  LABEL integration TIMEOUT 60)
-target_include_directories(control_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/contract)
-target_compile_definitions(control_integration_test PRIVATE
-  HELMSMAN_SIMULATOR="$<TARGET_FILE:helmsman-simulator>"
-  HELMSMAN_GUIDANCE="$<TARGET_FILE:helmsman-guidance>"
-  HELMSMAN_CONTROL="$<TARGET_FILE:helmsman-control>"
-  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(control_integration_test helmsman-simulator helmsman-guidance helmsman-control)
 
 add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
