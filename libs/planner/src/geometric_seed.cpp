@@ -108,6 +108,26 @@ ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m) {
   return out;
 }
 
+std::vector<Vec2> route_corners(const PlanningProblem& problem, double extra_margin_m) {
+  std::vector<ConvexPolygon> blocks;
+  std::vector<Vec2> nodes{problem.start_m, problem.goal_m};
+  for (const Obstacle& o : problem.obstacles) {
+    if (o.velocity_mps.x != 0.0 || o.velocity_mps.y != 0.0) continue;
+    // Inflated less where the start (drifted into the margin) or the goal is nearer.
+    const double room =
+        std::min(distance(problem.start_m, o.shape), distance(problem.goal_m, o.shape));
+    const double inflation = std::min(problem.safety_margin_m + extra_margin_m, 0.95 * room);
+    ConvexPolygon block = offset_polygon(o.shape, inflation);
+    if (contains(block, problem.start_m) || contains(block, problem.goal_m)) continue;
+    for (const Vec2& v : block.vertices) nodes.push_back(v);
+    blocks.push_back(std::move(block));
+  }
+  const std::vector<int> route = shortest_path(nodes, blocks);
+  std::vector<Vec2> corners;
+  for (std::size_t i = 1; i + 1 < route.size(); ++i) corners.push_back(nodes[route[i]]);
+  return corners;
+}
+
 std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
                                                 double extra_margin_m,
                                                 const std::vector<PassSide>& sides) {

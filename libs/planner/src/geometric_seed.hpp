@@ -23,4 +23,9 @@ std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
                                                 double extra_margin_m,
                                                 const std::vector<PassSide>& sides = {});
 
+// Corners of the shortest route start -> goal round the static obstacles inflated by the
+// safety margin plus extra_margin_m (start and goal excluded; empty if the line is free or
+// no route exists). Near the start or goal an obstacle is inflated less, so they stay out.
+std::vector<Vec2> route_corners(const PlanningProblem& problem, double extra_margin_m);
+
 }  // namespace helmsman::planner::detail

@@ -38,6 +38,11 @@ void read_receding(config::Reader& r, RecedingParams& p) {
   p.dt_s = r.number_or("dt_s", p.dt_s, kPositive);
   p.replan_period_s = r.number_or("replan_period_s", p.replan_period_s, kPositive);
   p.solver_time_limit_s = r.number_or("solver_time_limit_s", p.solver_time_limit_s, kPositive);
+  p.min_recovery_clearance_m =
+      r.number_or("min_recovery_clearance_m", p.min_recovery_clearance_m, kNonNegative);
+  p.margin_recovery_mps = r.number_or("margin_recovery_mps", p.margin_recovery_mps, kNonNegative);
+  p.route_extra_margin_m =
+      r.number_or("route_extra_margin_m", p.route_extra_margin_m, {-1.0, 10.0});
   r.finish();
 }
 

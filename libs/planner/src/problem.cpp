@@ -12,11 +12,14 @@ Obstacle Obstacle::rectangle(int id, Vec2 centre, double psi_rad, double length_
 ConvexPolygon Obstacle::shape_at(double t_s) const { return translated(shape, t_s * velocity_mps); }
 
 double Obstacle::margin_at(double safety_margin_m, double t_s) const {
-  return safety_margin_m + margin_growth_mps * std::max(0.0, t_s);
+  const double t = std::max(0.0, t_s);
+  const double owed = std::max(0.0, margin_deficit_m - margin_recovery_mps * t);
+  return safety_margin_m + margin_growth_mps * t - owed;
 }
 
 bool Obstacle::is_moving() const {
-  return velocity_mps.x != 0.0 || velocity_mps.y != 0.0 || margin_growth_mps != 0.0;
+  return velocity_mps.x != 0.0 || velocity_mps.y != 0.0 || margin_growth_mps != 0.0 ||
+         margin_deficit_m != 0.0;
 }
 
 Vec2 PlanningProblem::reference_at(int k) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "geometric_seed.hpp"
 #include "helmsman/planner/path_checker.hpp"
 
 namespace helmsman::planner {
@@ -31,6 +32,22 @@ Vec2 position_at(const std::vector<PlanPoint>& points, double t) {
 
 }  // namespace
 
+void RecedingHorizonPlanner::forgive_start_deficits(PlanningProblem& p) const {
+  constexpr double kOutside = 0.01;  // the start ends this far outside the eased margin [m]
+  for (Obstacle& o : p.obstacles) {
+    const double clearance = distance(p.start_m, o.shape);
+    const double lacking = o.margin_at(p.safety_margin_m, 0.0) + kOutside - clearance;
+    if (lacking <= kOutside || clearance < receding_.min_recovery_clearance_m) continue;
+    o.margin_deficit_m = std::min(p.safety_margin_m, o.margin_deficit_m + lacking);
+    // Paid off exactly at a sample time: the demanded clearance then bends only at
+    // samples, where the MILP's per-sample faces bound it exactly (a bend inside a
+    // segment would demand more there than the ends promise).
+    const double rate = std::max(receding_.margin_recovery_mps, 1e-6);
+    const double steps = std::ceil(o.margin_deficit_m / (rate * p.dt_s));
+    o.margin_recovery_mps = o.margin_deficit_m / (steps * p.dt_s);
+  }
+}
+
 RecedingHorizonPlanner::RecedingHorizonPlanner(PlannerParams milp, RecedingParams receding,
                                                VesselLimits limits, SecondsClock clock)
     : planner_(with_time_limit(milp, receding.solver_time_limit_s), clock),
@@ -50,6 +67,10 @@ PlanningProblem RecedingHorizonPlanner::problem_for(const ReplanInput& input) co
   p.max_accel_mps2 = limits_.max_accel_mps2;
   p.safety_margin_m = limits_.safety_margin_m;
   p.obstacles = input.obstacles;
+  if (receding_.route_extra_margin_m >= 0.0) {
+    p.waypoints_m = detail::route_corners(p, receding_.route_extra_margin_m);
+  }
+  forgive_start_deficits(p);
   return p;
 }
 

@@ -35,7 +35,14 @@ std::optional<std::string> invalid_obstacle(const PlanningProblem& p, const Obst
   if (!std::isfinite(o.margin_growth_mps) || o.margin_growth_mps < 0.0) {
     return name + " margin growth must be finite and >= 0";
   }
-  if (distance(p.start_m, o.shape) < p.safety_margin_m) {
+  if (!std::isfinite(o.margin_deficit_m) || o.margin_deficit_m < 0.0 ||
+      o.margin_deficit_m > p.safety_margin_m) {
+    return name + " margin deficit must be finite and within [0, safety_margin_m]";
+  }
+  if (!std::isfinite(o.margin_recovery_mps) || o.margin_recovery_mps < 0.0) {
+    return name + " margin recovery must be finite and >= 0";
+  }
+  if (distance(p.start_m, o.shape) < o.margin_at(p.safety_margin_m, 0.0)) {
     return "start inside the inflated " + name;
   }
   if (!o.is_moving() && distance(p.goal_m, o.shape) < p.safety_margin_m) {

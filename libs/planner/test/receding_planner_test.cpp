@@ -45,5 +45,79 @@ TEST(RecedingHorizonPlanner, EveryPublishedPlanIsSafeOrAHold) {
   EXPECT_GE(fresh, 10);
 }
 
+// A wall 8 m wide straight ahead: the horizon (16 steps of 0.5 s) cannot see round it.
+ReplanInput wall_ahead(Vec2 start) {
+  ReplanInput in;
+  in.position_m = start;
+  in.velocity_mps = Vec2{0.0, 0.0};
+  in.goal_m = {20.0, 0.0};
+  in.obstacles = {Obstacle::rectangle(1, {10.0, 0.0}, 0.0, 0.4, 8.0)};
+  return in;
+}
+
+RecedingParams short_horizon() {
+  RecedingParams rp;
+  rp.horizon_steps = 16;
+  rp.solver_time_limit_s = 0.5;
+  return rp;
+}
+
+VesselLimits one_metre_margin() {
+  VesselLimits limits;
+  limits.safety_margin_m = 1.0;
+  return limits;
+}
+
+TEST(RecedingHorizonPlanner, ReferenceRunsRoundStaticObstacles) {
+  const RecedingHorizonPlanner planner(PlannerParams{}, short_horizon(), one_metre_margin());
+  const PlanningProblem p = planner.problem_for(wall_ahead({0.0, 0.0}));
+  ASSERT_FALSE(p.waypoints_m.empty());
+  const PathChecker checker = PathChecker::for_problem(p);
+  // Every reference point keeps the margin (the route is inflated by margin + 0.3 m).
+  std::vector<PlanPoint> reference;
+  for (int k = 0; k <= 200; ++k) reference.push_back({0.5 * k, p.reference_at(k), {}});
+  for (const PlanPoint& r : reference) {
+    EXPECT_GE(distance(r.position_m, p.obstacles[0].shape), 1.0) << r.position_m.x;
+  }
+  EXPECT_NEAR(p.reference_at(400).x, 20.0, 1e-9);  // and ends at the goal
+
+  RecedingParams straight = short_horizon();
+  straight.route_extra_margin_m = -1.0;
+  const RecedingHorizonPlanner direct(PlannerParams{}, straight, one_metre_margin());
+  EXPECT_TRUE(direct.problem_for(wall_ahead({0.0, 0.0})).waypoints_m.empty());
+}
+
+TEST(RecedingHorizonPlanner, StartInsideTheMarginPlansAWayOut) {
+  RecedingHorizonPlanner planner(PlannerParams{}, short_horizon(), one_metre_margin());
+  // 0.8 m from the wall's face: 0.2 m inside the 1 m margin.
+  ReplanInput in = wall_ahead({9.8 - 0.8, 0.0});
+  const Plan plan = planner.replan(in);
+  ASSERT_TRUE(is_usable(plan.status)) << to_string(plan.status) << ": " << plan.reason;
+  EXPECT_TRUE(plan.verified);
+  const double t_back = (0.2 + 0.01) / RecedingParams{}.margin_recovery_mps;
+  for (const PlanPoint& pt : plan.points) {
+    const double clearance = distance(pt.position_m, in.obstacles[0].shape);
+    EXPECT_GE(clearance, 0.79 - 1e-6) << pt.t_s;  // never deeper than it started
+    if (pt.t_s >= t_back) EXPECT_GE(clearance, 1.0 - 1e-3) << pt.t_s;
+  }
+}
+
+TEST(RecedingHorizonPlanner, StartTooDeepInsideTheMarginHolds) {
+  RecedingHorizonPlanner planner(PlannerParams{}, short_horizon(), one_metre_margin());
+  const Plan plan = planner.replan(wall_ahead({9.8 - 0.4, 0.0}));  // below 0.5 m
+  EXPECT_EQ(plan.status, PlanStatus::hold);
+  EXPECT_NE(plan.reason.find("start inside"), std::string::npos) << plan.reason;
+}
+
+TEST(Obstacle, MarginDeficitIsPaidBackAtTheRecoveryRate) {
+  Obstacle o = Obstacle::rectangle(1, {0.0, 0.0}, 0.0, 1.0, 1.0);
+  o.margin_deficit_m = 0.4;
+  o.margin_recovery_mps = 0.1;
+  EXPECT_TRUE(o.is_moving());  // its demanded clearance changes with time
+  EXPECT_NEAR(o.margin_at(2.0, 0.0), 1.6, 1e-12);
+  EXPECT_NEAR(o.margin_at(2.0, 2.0), 1.8, 1e-12);
+  EXPECT_NEAR(o.margin_at(2.0, 10.0), 2.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace helmsman::planner

@@ -17,11 +17,17 @@ struct Obstacle {
   ConvexPolygon shape;             // footprint at t = 0 [m, NED]
   Vec2 velocity_mps;               // predicted translation [m/s]
   double margin_growth_mps = 0.0;  // extra clearance per second of prediction [m/s]
+  // Clearance the start already lacks (the vessel drifted into the margin), forgiven at
+  // t = 0 and paid back at margin_recovery_mps, so a plan can lead out instead of the
+  // planner refusing the start [m, m/s].
+  double margin_deficit_m = 0.0;
+  double margin_recovery_mps = 0.0;
 
   static Obstacle rectangle(int id, Vec2 centre, double psi_rad, double length_m, double width_m,
                             Vec2 velocity_mps = {});
   ConvexPolygon shape_at(double t_s) const;
-  // Clearance demanded at prediction time t: safety margin plus the grown uncertainty.
+  // Clearance demanded at prediction time t: safety margin plus the grown uncertainty,
+  // less what is left of the deficit.
   double margin_at(double safety_margin_m, double t_s) const;
   bool is_moving() const;
 };

@@ -16,6 +16,15 @@ struct RecedingParams {
   double dt_s = 0.5;                  // step of the plan [s]
   double replan_period_s = 0.5;       // caller's replanning interval [s] (2 Hz)
   double solver_time_limit_s = 0.07;  // limit per replan, model building included [s]
+  // A start inside an obstacle's margin (tracking error) but still this far from its
+  // footprint is planned from, with the lacking clearance paid back at this rate; nearer,
+  // the problem is refused and the vessel holds [m, m/s].
+  double min_recovery_clearance_m = 0.5;
+  double margin_recovery_mps = 0.05;
+  // The reference runs along the shortest route round the static obstacles (inflated by
+  // the margin plus this) instead of straight at the goal, so the horizon is not trapped
+  // in front of an obstacle wider than it can see round; negative: straight line [m].
+  double route_extra_margin_m = 0.3;
 };
 
 struct VesselLimits {
@@ -47,6 +56,7 @@ class RecedingHorizonPlanner {
 
  private:
   std::optional<std::vector<Vec2>> shifted_previous(double now_s, int steps) const;
+  void forgive_start_deficits(PlanningProblem& p) const;
   Plan fallback(const PlanningProblem& problem, const ReplanInput& input, Plan failed) const;
 
   MilpPlanner planner_;
