@@ -26,7 +26,8 @@ topics:
     qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 0.25,
           liveliness: automatic, liveliness_lease_s: 1.0}
     publishers: [control]
-    subscribers: [simulator, vessel_gateway, {service: monitor, qos: {reliability: best_effort}}]
+    subscribers: [simulator, vessel_gateway, {service: monitor, qos: {reliability: best_effort}},
+                  {service: evaluation, qos: {deadline_s: 0}}]
 
   - name: helmsman/force_command
     type: helmsman::msg::GeneralizedForce
@@ -62,7 +63,7 @@ topics:
     description: Tracked obstacles (pose, size, velocity, covariance); expire after their lifespan.
     qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 1.0, lifespan_s: 1.0}
     publishers: [perception]
-    subscribers: [guidance, monitor, evaluation]
+    subscribers: [guidance, monitor, {service: evaluation, qos: {deadline_s: 0}}]
 
   - name: helmsman/camera_frame
     type: helmsman::msg::CameraFrame
@@ -83,7 +84,7 @@ topics:
     description: Heartbeat of every service (lifecycle state, diagnostics), one instance per service.
     qos: {reliability: reliable, durability: transient_local, history_depth: 1, deadline_s: 2.0,
           liveliness: automatic, liveliness_lease_s: 3.0}
-    publishers: [simulator, vessel_gateway, perception, guidance, control, monitor]
+    publishers: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation]
     subscribers: [supervisor, monitor]
 
   - name: helmsman/truth/vessels

@@ -1,7 +1,7 @@
 # Lockstep scenario runs and the control loop shared with helmsman-control (pure: no DDS,
 # no clock).
 add_library(helmsman_lockstep src/control_loop.cpp src/control_config.cpp src/runner.cpp
-  src/world.cpp)
+  src/world.cpp src/judge.cpp)
 add_library(helmsman::lockstep ALIAS helmsman_lockstep)
 target_include_directories(helmsman_lockstep PUBLIC include)
 target_link_libraries(helmsman_lockstep PUBLIC helmsman::control helmsman::planner

@@ -32,3 +32,15 @@ set_tests_properties(multihost_discovery PROPERTIES LABELS integration TIMEOUT 6
 add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_up_down PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+service_test(evaluation_integration_test SOURCE evaluation_test.cpp TIMEOUT 120
+  SERVICES evaluation)
+target_link_libraries(evaluation_integration_test PRIVATE nlohmann_json::nlohmann_json)
+
+# The paper scenario and one moving-vessel encounter over the real services at real time.
+foreach(_scenario paper crossing_starboard)
+  add_test(NAME dds_scenario_${_scenario} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_scenario.sh
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml)
+  set_tests_properties(dds_scenario_${_scenario} PROPERTIES LABELS "integration;dds_scenario"
+    TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()

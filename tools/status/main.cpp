@@ -1,5 +1,7 @@
 // helmsman-status: the supervisor's view of helmsman/service_status. `wait` blocks until the
-// named services report active (the launcher's readiness check); `show` prints what runs.
+// named services report active (the launcher's readiness check); `wait-diagnostic` until
+// one service reports a diagnostic with a given message (e.g. evaluation's mission end);
+// `show` prints what runs.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -23,6 +25,11 @@ The supervisor's view of every service's heartbeat (helmsman/service_status).
 commands:
   wait --services a,b,c [--timeout S]   exit 0 once every named service reports active,
                                         1 on timeout (default 30 s) or when one reports error
+  wait-diagnostic --service S --name N --values a,b [--timeout S]
+                                        exit 0 once service S reports diagnostic N with a
+                                        message starting with one of the values (printed;
+                                        with --json also on stdout), 1 on timeout (default
+                                        30 s) or when S finalizes or reports error first
   show [--duration S]                   list the services heard within S seconds (default 2)
 options:
   --domain N   DDS domain (default 0)
@@ -33,6 +40,7 @@ struct Seen {
   std::string state, host;
   int pid = 0;
   std::size_t warnings = 0;
+  std::map<std::string, std::string> diagnostics;  // name -> latest message
 };
 
 class StatusBoard {
@@ -55,10 +63,14 @@ class StatusBoard {
   }
   void on_status(const helmsman::msg::ServiceStatus& s) {
     std::size_t warnings = 0;
-    for (const auto& d : s.diagnostics()) warnings += d.level() != helmsman::msg::DIAG_OK;
+    std::map<std::string, std::string> diagnostics;
+    for (const auto& d : s.diagnostics()) {
+      warnings += d.level() != helmsman::msg::DIAG_OK;
+      diagnostics[d.name()] = d.message();
+    }
     std::lock_guard lock(m_);
-    seen_[s.service_name()] =
-        Seen{helmsman::bus::lifecycle_name(s.state()), s.host(), s.pid(), warnings};
+    seen_[s.service_name()] = Seen{helmsman::bus::lifecycle_name(s.state()), s.host(), s.pid(),
+                                   warnings, std::move(diagnostics)};
   }
   std::mutex m_;
   std::map<std::string, Seen> seen_;
@@ -113,6 +125,61 @@ int wait_active(StatusBoard& board, const std::set<std::string>& wanted, double 
   return missing.empty() ? 0 : 1;
 }
 
+struct DiagnosticWait {
+  std::string service, name;
+  std::set<std::string> values;
+};
+
+bool starts_with_any(const std::string& message, const std::set<std::string>& values) {
+  for (const auto& v : values) {
+    if (message.rfind(v, 0) == 0) return true;
+  }
+  return false;
+}
+
+int wait_diagnostic(StatusBoard& board, const DiagnosticWait& w, double timeout_s, bool json) {
+  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+  std::string message, state, why = "timed out";
+  bool matched = false;
+  while (Clock::now() < end) {
+    const auto seen = board.snapshot();
+    if (auto it = seen.find(w.service); it != seen.end()) {
+      state = it->second.state;
+      if (auto d = it->second.diagnostics.find(w.name); d != it->second.diagnostics.end()) {
+        message = d->second;
+      }
+      matched = starts_with_any(message, w.values);
+      if (matched) break;
+      if (state == "finalized" || state == "error") {
+        why = w.service + " is " + state;
+        break;
+      }
+    }
+    std::this_thread::sleep_for(100ms);
+  }
+  if (matched) {
+    std::cerr << w.service << " " << w.name << ": " << message << "\n";
+  } else {
+    std::cerr << "helmsman-status: " << w.service << " " << w.name << " not in {" <<
+        [&] {
+          std::string s;
+          for (const auto& v : w.values) s += (s.empty() ? "" : ",") + v;
+          return s;
+        }()
+              << "}: " << why << " (last: '" << message << "', state '" << state << "')\n";
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"service", w.service},
+                                {"name", w.name},
+                                {"message", message},
+                                {"state", state},
+                                {"ok", matched}}
+                     .dump()
+              << "\n";
+  }
+  return matched ? 0 : 1;
+}
+
 std::set<std::string> split(const std::string& list) {
   std::set<std::string> out;
   std::stringstream s(list);
@@ -132,7 +199,8 @@ int main(int argc, char** argv) {
   }
   int domain = 0;
   double timeout = 30.0, duration = 2.0;
-  std::string services;
+  std::string services, values;
+  DiagnosticWait diag;
   bool json = false, bad = false;
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
@@ -147,16 +215,27 @@ int main(int argc, char** argv) {
       duration = std::atof(argv[++i]);
     else if (a == "--services" && has_value)
       services = argv[++i];
+    else if (a == "--service" && has_value)
+      diag.service = argv[++i];
+    else if (a == "--name" && has_value)
+      diag.name = argv[++i];
+    else if (a == "--values" && has_value)
+      values = argv[++i];
     else
       bad = true;
   }
+  diag.values = split(values);
+  const bool diag_usage = !diag.service.empty() && !diag.name.empty() && !diag.values.empty();
   if (bad || domain < 0 || domain > 232 || timeout <= 0 || duration <= 0 ||
-      (command == "wait" && split(services).empty()) || (command != "wait" && command != "show")) {
+      (command == "wait" && split(services).empty()) ||
+      (command == "wait-diagnostic" && !diag_usage) ||
+      (command != "wait" && command != "show" && command != "wait-diagnostic")) {
     std::cerr << "helmsman-status: bad usage\n" << kUsage;
     return 2;
   }
   StatusBoard board(domain);
   if (command == "wait") return wait_active(board, split(services), timeout, json);
+  if (command == "wait-diagnostic") return wait_diagnostic(board, diag, timeout, json);
   std::this_thread::sleep_for(std::chrono::duration<double>(duration));
   const auto seen = board.snapshot();
   for (const auto& [name, s] : seen) {

@@ -179,16 +179,8 @@ void score_step(const ScenarioWorld& world, const vessel::VesselParams& vp, doub
 }
 
 void judge(const scenario::Scenario& s, const RunSettings& rs, ScenarioResult& r) {
-  const double floor = s.safety_margin_m - rs.clearance_tolerance_m;
-  if (!r.goal_reached) {
-    r.failure = "goal not reached within " + std::to_string(s.duration_s) + " s (" +
-                std::to_string(r.final_goal_error_m) + " m short)";
-  } else if (r.collisions > 0) {
-    r.failure = std::to_string(r.collisions) + " collision(s)";
-  } else if (r.min_clearance_m < floor) {
-    r.failure = "clearance " + std::to_string(r.min_clearance_m) + " m below margin " +
-                std::to_string(s.safety_margin_m) + " m - tolerance";
-  }
+  r.failure = failure_reason({r.goal_reached, s.duration_s, r.final_goal_error_m, r.collisions,
+                              r.min_clearance_m, s.safety_margin_m, rs.clearance_tolerance_m});
   r.success = r.failure.empty();
 }
 

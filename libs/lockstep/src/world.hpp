@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "helmsman/control/kpi.hpp"
+#include "helmsman/lockstep/judge.hpp"  // clearance_m, hull_overlaps
 #include "helmsman/planner/problem.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/fossen_model.hpp"
@@ -24,11 +25,5 @@ class ScenarioWorld {
   double margin_growth_mps_;
   std::vector<control::Polygon> static_;
 };
-
-// Distance from the vessel's reference point to the nearest footprint (inf: none).
-double clearance_m(const std::vector<control::Polygon>& footprints, double x_m, double y_m);
-// True when the hull rectangle (length x beam about the reference point) overlaps one.
-bool hull_overlaps(const std::vector<control::Polygon>& footprints, const vessel::VesselState& x,
-                   double length_m, double beam_m);
 
 }  // namespace helmsman::lockstep

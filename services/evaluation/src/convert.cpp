@@ -1,0 +1,149 @@
+#include "convert.hpp"
+
+#include <cmath>
+
+namespace helmsman::evaluation {
+namespace {
+
+bool finite(std::initializer_list<double> values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+bool twin_azimuth(const vessel::VesselParams& p) {
+  if (p.azimuths.size() != 2) return false;
+  const auto& a = p.azimuths[0].id;
+  const auto& b = p.azimuths[1].id;
+  return (a == "starboard" && b == "port") || (a == "port" && b == "starboard");
+}
+
+}  // namespace
+
+std::optional<MissionInfo> to_mission(const msg::Mission& m) {
+  if (!finite({m.goal().x(), m.goal().y(), m.safety_margin(), m.goal_tolerance()})) {
+    return std::nullopt;
+  }
+  if (m.safety_margin() < 0.0 || m.goal_tolerance() <= 0.0) return std::nullopt;
+  return MissionInfo{m.goal().x(), m.goal().y(), m.safety_margin(), m.goal_tolerance()};
+}
+
+std::optional<vessel::VesselState> to_state(const msg::VesselState& s) {
+  vessel::VesselState x{s.pose().x(), s.pose().y(), s.pose().psi(), s.u(), s.v(), s.r()};
+  if (!finite({x.x_m, x.y_m, x.psi_rad, x.u_mps, x.v_mps, x.r_radps})) return std::nullopt;
+  return x;
+}
+
+std::optional<std::vector<TruthObstacle>> to_obstacles(const msg::ObstacleList& l) {
+  std::vector<TruthObstacle> out;
+  for (const auto& o : l.obstacles()) {
+    TruthObstacle t{o.id(),     o.pose().x(), o.pose().y(),      o.pose().psi(),
+                    o.length(), o.width(),    o.velocity().vx(), o.velocity().vy(),
+                    {}};
+    if (!finite({t.x_m, t.y_m, t.psi_rad, t.length_m, t.width_m, t.vx_mps, t.vy_mps})) {
+      return std::nullopt;
+    }
+    if (t.length_m < 0.0 || t.width_m < 0.0) return std::nullopt;
+    for (const auto& p : o.polygon()) {
+      if (!finite({p.x(), p.y()})) return std::nullopt;
+      t.polygon.push_back({p.x(), p.y()});
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::optional<control::Trajectory> to_trajectory(const msg::Trajectory& t, std::int64_t start_ns,
+                                                 std::string& why) {
+  if (t.points().empty()) {
+    why = "trajectory without points";
+    return std::nullopt;
+  }
+  const std::int64_t first = t.points().front().time_ns();
+  std::vector<control::TrajectoryPoint> pts;
+  for (const auto& p : t.points()) {
+    pts.push_back(
+        {static_cast<double>(p.time_ns() - first) / kNsPerS, p.position().x(), p.position().y()});
+  }
+  try {
+    return control::Trajectory(first - start_ns, std::move(pts));
+  } catch (const std::invalid_argument& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
+std::string plan_mode(msg::PlanMode m) {
+  return m == msg::PLAN_GLOBAL ? "global" : m == msg::PLAN_RECEDING ? "receding" : "";
+}
+
+std::string plan_status_name(const msg::PlanStatus& s) {
+  const std::string& text = s.message();
+  const auto colon = text.find(':');
+  if (!text.empty() && colon != 0) return text.substr(0, colon);
+  switch (s.status()) {
+    case msg::SOLVER_OPTIMAL:
+      return "optimal";
+    case msg::SOLVER_FEASIBLE_TIME_LIMIT:
+      return "feasible_time_limit";
+    case msg::SOLVER_INFEASIBLE:
+      return "infeasible";
+    case msg::SOLVER_INVALID_INPUT:
+      return "invalid_input";
+    case msg::SOLVER_FALLBACK_SHIFTED:
+      return "fallback_previous";
+    case msg::SOLVER_FALLBACK_HOLD:
+      return "hold";
+    case msg::SOLVER_ERROR:
+      break;
+  }
+  return "solver_error";
+}
+
+bool plan_usable(msg::SolverStatus s) {
+  return s == msg::SOLVER_OPTIMAL || s == msg::SOLVER_FEASIBLE_TIME_LIMIT ||
+         s == msg::SOLVER_FALLBACK_SHIFTED;
+}
+
+ControlMode to_mode(msg::ControlMode m) {
+  switch (m) {
+    case msg::CONTROL_IDLE:
+      return ControlMode::idle;
+    case msg::CONTROL_TRACKING:
+      return ControlMode::tracking;
+    case msg::CONTROL_HOLD_ZERO_THRUST:
+      return ControlMode::hold_zero_thrust;
+    case msg::CONTROL_HOLD_STATION:
+      return ControlMode::hold_station;
+  }
+  return ControlMode::unknown;
+}
+
+std::optional<std::vector<std::string>> actuator_names(const vessel::VesselParams& p) {
+  if (!twin_azimuth(p)) return std::nullopt;
+  std::vector<std::string> names;
+  for (const auto& a : p.azimuths) {
+    names.push_back(a.id + "_speed_rps");
+    names.push_back(a.id + "_angle_rad");
+  }
+  names.push_back("bow_pwm");
+  return names;
+}
+
+std::optional<std::vector<double>> actuator_values(const msg::ThrusterCommand& c,
+                                                   const vessel::VesselParams& p) {
+  std::vector<double> v;
+  for (const auto& a : p.azimuths) {
+    const auto& cmd = a.id == "starboard" ? c.starboard() : c.port();
+    v.push_back(cmd.propeller_speed());
+    v.push_back(cmd.angle());
+  }
+  v.push_back(c.bow_pwm());
+  for (double x : v) {
+    if (!std::isfinite(x)) return std::nullopt;
+  }
+  return v;
+}
+
+}  // namespace helmsman::evaluation

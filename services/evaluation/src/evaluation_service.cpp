@@ -1,0 +1,398 @@
+#include "evaluation_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "convert.hpp"
+
+namespace helmsman::evaluation {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::int64_t system_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string utc_text(std::int64_t ns, const char* format) {
+  const std::time_t t = static_cast<std::time_t>(ns / 1'000'000'000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, format, &tm);
+  return buf;
+}
+
+std::int64_t ns_of(double s) { return static_cast<std::int64_t>(s * kNsPerS); }
+
+std::vector<std::string> obstacle_row(double t_s, const TruthObstacle& o) {
+  return {field(t_s),       o.id,
+          field(o.x_m),     field(o.y_m),
+          field(o.psi_rad), field(o.length_m),
+          field(o.width_m), field(o.vx_mps),
+          field(o.vy_mps)};
+}
+
+constexpr const char* kObstacleHeader = "t_s,id,x_m,y_m,psi_rad,length_m,width_m,vx_mps,vy_mps";
+
+}  // namespace
+
+void EvaluationService::configure(config::Reader& c) {
+  settings_.scenario_path =
+      c.existing_file("scenario", "config/scenarios/paper.yaml", HELMSMAN_SOURCE_DIR);
+  settings_.run_dir = c.text_or("run_dir", "");
+  settings_.vessel_id = c.text_or("vessel_id", settings_.vessel_id);
+  settings_.settle_s = c.number_or("settle_s", settings_.settle_s, {0.0, 600.0});
+  settings_.clearance_tolerance_m =
+      c.number_or("clearance_tolerance_m", settings_.clearance_tolerance_m, {0.0, 10.0});
+  settings_.steady_state_window_s =
+      c.number_or("steady_state_window_s", settings_.steady_state_window_s, {0.1, 600.0});
+  settings_.flush_period_s = c.number_or("flush_period_s", settings_.flush_period_s, {0.05, 60.0});
+  settings_.truth_obstacles_period_s =
+      c.number_or("truth_obstacles_period_s", settings_.truth_obstacles_period_s, {0.01, 0.5});
+  try {
+    scenario_ = scenario::load(settings_.scenario_path);
+  } catch (const std::exception& e) {
+    c.fail("scenario", e.what());
+  }
+  vessel_ = vessel::load_vessel_params(scenario_.vessel_config_path);
+  const auto names = actuator_names(vessel_);
+  if (!names) c.fail("scenario", "vessel is not the starboard/port twin-azimuth layout");
+  actuator_names_ = *names;
+  known_vessels_ = {settings_.vessel_id};
+  for (const auto& v : scenario_.traffic) known_vessels_.insert(v.id);
+  for (const auto& o : scenario_.obstacles) static_obstacle_ids_.insert(o.id);
+}
+
+void EvaluationService::activate(node::Context& ctx) {
+  diagnostics_ = &ctx.diagnostics;
+  activated_ns_ = last_flush_ns_ = system_now_ns();
+  if (settings_.run_dir.empty()) {
+    settings_.run_dir = "runs/" + utc_text(activated_ns_, "%Y%m%d-%H%M%S") + "-" + scenario_.name;
+  }
+  fs::create_directories(settings_.run_dir);
+  const std::string& d = settings_.run_dir;
+  std::string actuators = "t_s";
+  for (const auto& n : actuator_names_) actuators += "," + n;
+  files_.trace = std::make_unique<CsvFile>(
+      d + "/trace.csv",
+      "t_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,ref_x_m,ref_y_m,cross_track_m,heading_ref_rad,mode");
+  files_.actuators = std::make_unique<CsvFile>(d + "/actuators.csv", actuators);
+  files_.plans =
+      std::make_unique<CsvFile>(d + "/plans.csv", "plan,t_issued_s,status,k,t_s,x_m,y_m");
+  files_.obstacles_truth = std::make_unique<CsvFile>(d + "/obstacles_truth.csv", kObstacleHeader);
+  files_.tracks = std::make_unique<CsvFile>(d + "/tracks.csv", kObstacleHeader);
+  write_run_json();
+  diagnostics_->report("mission", node::Level::kOk, "waiting");
+
+  auto& bus = ctx.bus;
+  mission_reader_.emplace(bus.reader<msg::Mission>(
+      "helmsman/mission", [this](const msg::Mission& m, const auto&) { on_mission(m); }));
+  truth_vessels_reader_.emplace(bus.reader<msg::VesselState>(
+      "helmsman/truth/vessels",
+      [this](const msg::VesselState& s, const auto&) { on_own_truth(s); }));
+  truth_obstacles_reader_.emplace(bus.reader<msg::ObstacleList>(
+      "helmsman/truth/obstacles",
+      [this](const msg::ObstacleList& l, const auto&) { on_truth_obstacles(l); }));
+  trajectory_reader_.emplace(bus.reader<msg::Trajectory>(
+      "helmsman/trajectory", [this](const msg::Trajectory& t, const auto&) { on_trajectory(t); }));
+  plan_status_reader_.emplace(bus.reader<msg::PlanStatus>(
+      "helmsman/plan_status",
+      [this](const msg::PlanStatus& s, const auto&) { on_plan_status(s); }));
+  command_reader_.emplace(bus.reader<msg::ThrusterCommand>(
+      "helmsman/thruster_command",
+      [this](const msg::ThrusterCommand& c, const auto&) { on_command(c); }));
+  control_status_reader_.emplace(bus.reader<msg::ControlStatus>(
+      "helmsman/control_status",
+      [this](const msg::ControlStatus& s, const auto&) { on_control_status(s); }));
+  tracks_reader_.emplace(bus.reader<msg::ObstacleList>(
+      "helmsman/obstacles", [this](const msg::ObstacleList& l, const auto&) { on_tracks(l); }));
+  spdlog::info("evaluation: scenario '{}' ({} s), run folder {}", scenario_.name,
+               scenario_.duration_s, settings_.run_dir);
+}
+
+// Counted on the heartbeat and logged (the first of each kind, then every 100th).
+void EvaluationService::reject(const std::string& what, const std::string& detail) {
+  const std::uint64_t n = ++rejected_[what];
+  diagnostics_->report(what, node::Level::kWarn, detail);
+  if (n == 1 || n % 100 == 0) spdlog::warn("rejected sample #{}: {} ({})", n, what, detail);
+}
+
+void EvaluationService::on_mission(const msg::Mission& m) {
+  std::lock_guard lock(mutex_);
+  if (m.vessel_id() != settings_.vessel_id) {
+    return reject("mission_unknown_vessel", "mission for vessel '" + m.vessel_id() + "'");
+  }
+  if (start_ns_) {
+    if (m.mission_id() != mission_id_ || m.header().stamp_ns() != *start_ns_) {
+      reject("mission_changed", "a second mission '" + m.mission_id() + "' ignored");
+    }
+    return;
+  }
+  const auto info = to_mission(m);
+  if (!info) return reject("mission_invalid", "NaN/inf or negative margin/tolerance");
+  start_ns_ = m.header().stamp_ns();
+  mission_ = info;
+  mission_id_ = m.mission_id();
+  ScorerParams p;
+  p.scenario_name = scenario_.name;
+  p.duration_s = scenario_.duration_s;
+  p.settle_s = settings_.settle_s;
+  p.clearance_tolerance_m = settings_.clearance_tolerance_m;
+  p.steady_state_window_s = settings_.steady_state_window_s;
+  p.vessel_length_m = vessel_.length_m;
+  p.vessel_beam_m = vessel_.beam_m;
+  p.actuator_names = actuator_names_;
+  scorer_.emplace(std::move(p), *info);
+  if (mission_id_ != scenario_.name) {
+    spdlog::warn("mission '{}' is not the configured scenario '{}'", mission_id_, scenario_.name);
+  }
+  spdlog::info("mission '{}' started at {} UTC", mission_id_,
+               utc_text(*start_ns_, "%Y-%m-%dT%H:%M:%S"));
+  diagnostics_->report("mission", node::Level::kOk, "running");
+  write_run_json();
+  if (early_plan_) apply_trajectory(*early_plan_);
+  early_plan_.reset();
+}
+
+void EvaluationService::on_own_truth(const msg::VesselState& s) {
+  std::lock_guard lock(mutex_);
+  if (!known_vessels_.contains(s.vessel_id())) {
+    return reject("truth_vessels_unknown_id", "vessel '" + s.vessel_id() + "'");
+  }
+  const auto x = to_state(s);
+  if (!x) return reject("truth_vessels_non_finite", "NaN/inf field in '" + s.vessel_id() + "'");
+  if (s.vessel_id() != settings_.vessel_id || !recording()) return;
+  const auto row = scorer_->add_own_truth(run_time_s(s.header().stamp_ns(), *start_ns_), *x);
+  if (!row) return;
+  files_.trace->row({field(row->t_s), field(x->x_m), field(x->y_m), field(x->psi_rad),
+                     field(x->u_mps), field(x->v_mps), field(x->r_radps), field(row->ref_x_m),
+                     field(row->ref_y_m), field(row->cross_track_m), field(row->heading_ref_rad),
+                     row->mode});
+}
+
+void EvaluationService::on_truth_obstacles(const msg::ObstacleList& l) {
+  std::lock_guard lock(mutex_);
+  auto obstacles = to_obstacles(l);
+  if (!obstacles) return reject("truth_obstacles_non_finite", "NaN/inf or negative size");
+  if (!recording()) return;
+  const double t_s = run_time_s(l.header().stamp_ns(), *start_ns_);
+  write_obstacles_truth(t_s, *obstacles);
+  scorer_->set_obstacles(t_s, std::move(*obstacles));
+}
+
+// Static obstacles once at t = 0, moving ones every truth_obstacles_period_s.
+void EvaluationService::write_obstacles_truth(double t_s,
+                                              const std::vector<TruthObstacle>& obstacles) {
+  const bool moving_due = t_s - last_obstacles_row_s_ >= settings_.truth_obstacles_period_s;
+  for (const auto& o : obstacles) {
+    const bool is_static = static_obstacle_ids_.contains(o.id);
+    if (is_static && !static_rows_written_) files_.obstacles_truth->row(obstacle_row(0.0, o));
+    if (!is_static && moving_due) files_.obstacles_truth->row(obstacle_row(t_s, o));
+  }
+  static_rows_written_ = true;
+  if (moving_due) last_obstacles_row_s_ = t_s;
+}
+
+void EvaluationService::on_trajectory(const msg::Trajectory& t) {
+  std::lock_guard lock(mutex_);
+  if (t.vessel_id() != settings_.vessel_id) {
+    return reject("trajectory_unknown_vessel", "plan for vessel '" + t.vessel_id() + "'");
+  }
+  if (!start_ns_) {
+    early_plan_ = t;
+    return;
+  }
+  if (recording()) apply_trajectory(t);
+}
+
+void EvaluationService::apply_trajectory(const msg::Trajectory& t) {
+  std::string why;
+  auto core = to_trajectory(t, *start_ns_, why);
+  if (!core) return reject("trajectory_invalid", why);
+  scorer_->set_plan(std::move(*core), t.mode() == msg::PLAN_HOLD, plan_mode(t.mode()));
+  if (pending_plan_) write_plan_rows(*pending_plan_, "");
+  pending_plan_ = t;
+}
+
+void EvaluationService::write_plan_rows(const msg::Trajectory& t, const std::string& status) {
+  const std::string plan = std::to_string(plans_written_++);
+  const std::string issued = field(run_time_s(t.header().stamp_ns(), *start_ns_));
+  for (std::size_t k = 0; k < t.points().size(); ++k) {
+    const auto& p = t.points()[k];
+    files_.plans->row({plan, issued, status, std::to_string(k),
+                       field(run_time_s(p.time_ns(), *start_ns_)), field(p.position().x()),
+                       field(p.position().y())});
+  }
+}
+
+void EvaluationService::on_plan_status(const msg::PlanStatus& s) {
+  std::lock_guard lock(mutex_);
+  if (s.vessel_id() != settings_.vessel_id) {
+    return reject("plan_status_unknown_vessel", "status for vessel '" + s.vessel_id() + "'");
+  }
+  if (!std::isfinite(s.solve_time()) || s.solve_time() < 0.0) {
+    return reject("plan_status_non_finite", "solve time NaN/inf or negative");
+  }
+  if (!recording()) return;
+  scorer_->add_plan_status(s.solve_time(), plan_usable(s.status()), s.fallback_used());
+  if (pending_plan_ && pending_plan_->plan_id() == s.plan_id()) {
+    write_plan_rows(*pending_plan_, plan_status_name(s));
+    pending_plan_.reset();
+  }
+}
+
+void EvaluationService::on_command(const msg::ThrusterCommand& c) {
+  std::lock_guard lock(mutex_);
+  if (c.vessel_id() != settings_.vessel_id) {
+    return reject("thruster_command_unknown_vessel", "command for vessel '" + c.vessel_id() + "'");
+  }
+  auto values = actuator_values(c, vessel_);
+  if (!values) return reject("thruster_command_non_finite", "NaN/inf field");
+  if (!recording()) return;
+  std::vector<std::string> row{field(run_time_s(c.header().stamp_ns(), *start_ns_))};
+  for (double v : *values) row.push_back(field(v));
+  files_.actuators->row(row);
+  scorer_->set_actuators(std::move(*values));
+}
+
+void EvaluationService::on_control_status(const msg::ControlStatus& s) {
+  std::lock_guard lock(mutex_);
+  if (s.vessel_id() != settings_.vessel_id) {
+    return reject("control_status_unknown_vessel", "status for vessel '" + s.vessel_id() + "'");
+  }
+  if (!std::isfinite(s.cross_track_error()) || !std::isfinite(s.heading_error())) {
+    return reject("control_status_non_finite", "NaN/inf tracking error");
+  }
+  if (controller_ != s.controller()) {
+    controller_ = s.controller();
+    write_run_json();
+  }
+  if (recording())
+    scorer_->set_control(to_mode(s.mode()), s.cross_track_error(), s.heading_error());
+}
+
+void EvaluationService::on_tracks(const msg::ObstacleList& l) {
+  std::lock_guard lock(mutex_);
+  const auto tracks = to_obstacles(l);
+  if (!tracks) return reject("obstacles_non_finite", "NaN/inf or negative size in a track");
+  if (!recording()) return;
+  const double t_s = run_time_s(l.header().stamp_ns(), *start_ns_);
+  for (const auto& o : *tracks) files_.tracks->row(obstacle_row(t_s, o));
+}
+
+void EvaluationService::flush_files() {
+  for (auto* f : {files_.trace.get(), files_.actuators.get(), files_.plans.get(),
+                  files_.obstacles_truth.get(), files_.tracks.get()}) {
+    if (!f) continue;
+    try {
+      f->flush();
+    } catch (const std::exception& e) {
+      diagnostics_->report("run_folder_write_error", node::Level::kError, e.what());
+      spdlog::error("{}", e.what());
+    }
+  }
+}
+
+void EvaluationService::step(std::int64_t now_ns) {
+  std::lock_guard lock(mutex_);
+  if (!finished_ && scorer_ && scorer_->check_end(run_time_s(now_ns, *start_ns_))) {
+    finish(now_ns, true);
+  }
+  if (now_ns - last_flush_ns_ >= ns_of(settings_.flush_period_s)) {
+    flush_files();
+    last_flush_ns_ = now_ns;
+  }
+}
+
+void EvaluationService::finish(std::int64_t now_ns, bool complete) {
+  finished_ = true;
+  if (pending_plan_) write_plan_rows(*pending_plan_, "");
+  pending_plan_.reset();
+  flush_files();
+  lockstep::ScenarioResult r;
+  if (scorer_) {
+    r = scorer_->result();
+    r.wall_s = run_time_s(now_ns, *start_ns_);
+  } else {
+    r.name = scenario_.name;
+    r.safety_margin_m = scenario_.safety_margin_m;
+    r.failure = "no mission received on helmsman/mission";
+  }
+  if (!complete) {
+    r.success = false;
+    r.failure = "incomplete: stopped at " + std::to_string(scorer_ ? scorer_->last_t_s() : 0.0) +
+                " s, before the mission ended" + (r.failure.empty() ? "" : "; " + r.failure);
+  }
+  try {
+    write_json_file(settings_.run_dir, "kpis.json",
+                    kpis_json(r, controller_, complete, rejected_json()));
+    write_run_json();
+  } catch (const std::exception& e) {
+    diagnostics_->report("run_folder_write_error", node::Level::kError, e.what());
+    spdlog::error("{}", e.what());
+  }
+  const std::string verdict = r.success ? "succeeded" : "failed: " + r.failure;
+  diagnostics_->report("mission", r.success ? node::Level::kOk : node::Level::kWarn, verdict);
+  spdlog::info(
+      "mission {} (min clearance {:.3f} m, max deviation {:.3f} m, arrival {:.1f} s); "
+      "kpis in {}/kpis.json",
+      verdict, r.min_clearance_m, r.max_path_deviation_m, r.arrival_time_s, settings_.run_dir);
+}
+
+nlohmann::json EvaluationService::rejected_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [what, n] : rejected_) j[what] = n;
+  return j;
+}
+
+void EvaluationService::write_run_json() {
+  auto point = [](double x, double y) { return nlohmann::json{{"x_m", x}, {"y_m", y}}; };
+  const auto& s = scenario_;
+  nlohmann::json j{
+      {"format", "helmsman-run/1"},
+      {"source", "dds"},
+      {"scenario", s.name},
+      {"scenario_file", settings_.scenario_path},
+      {"controller", controller_.empty() ? nlohmann::json(nullptr) : nlohmann::json(controller_)},
+      {"planner_mode", nullptr},
+      {"safety_margin_m", mission_ ? mission_->safety_margin_m : s.safety_margin_m},
+      {"start", {{"x_m", s.start.x_m}, {"y_m", s.start.y_m}, {"psi_rad", s.start.psi_rad}}},
+      {"goal",
+       mission_ ? point(mission_->goal_x_m, mission_->goal_y_m) : point(s.goal.x_m, s.goal.y_m)},
+      {"vessel_length_m", vessel_.length_m},
+      {"vessel_beam_m", vessel_.beam_m},
+      {"actuators", actuator_names_},
+      {"started_utc", start_ns_ ? nlohmann::json(utc_text(*start_ns_, "%Y-%m-%dT%H:%M:%SZ"))
+                                : nlohmann::json(nullptr)}};
+  if (scorer_ && !scorer_->planner_mode().empty()) j["planner_mode"] = scorer_->planner_mode();
+  try {
+    write_json_file(settings_.run_dir, "run.json", j);
+  } catch (const std::exception& e) {
+    diagnostics_->report("run_folder_write_error", node::Level::kError, e.what());
+    spdlog::error("{}", e.what());
+  }
+}
+
+void EvaluationService::deactivate() {
+  // Readers first: no callback may run while the files close.
+  mission_reader_.reset();
+  truth_vessels_reader_.reset();
+  truth_obstacles_reader_.reset();
+  trajectory_reader_.reset();
+  plan_status_reader_.reset();
+  command_reader_.reset();
+  control_status_reader_.reset();
+  tracks_reader_.reset();
+  std::lock_guard lock(mutex_);
+  if (!finished_) finish(system_now_ns(), false);
+  flush_files();
+  files_ = Files{};
+}
+
+}  // namespace helmsman::evaluation

@@ -1,0 +1,118 @@
+// helmsman-kpis: the KPI table of a run folder's kpis.json (written by helmsman-evaluation
+// or by the lockstep runner), as helmsman-scenario prints it.
+//   helmsman-kpis RUN_DIR [--json]
+// Exit codes: 0 the mission succeeded, 1 it failed or is incomplete, 2 bad usage or no
+// readable kpis.json.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: helmsman-kpis RUN_DIR [--json]
+Prints the KPI table of RUN_DIR/kpis.json on stderr; --json prints the object on stdout.
+exit status: 0 the mission succeeded, 1 failed or incomplete, 2 bad usage or no kpis.json
+)";
+
+std::string number(const nlohmann::json& j, const char* key, const char* format) {
+  if (!j.contains(key) || !j[key].is_number()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, j[key].get<double>());
+  return buf;
+}
+
+void print_table(const nlohmann::json& k) {
+  auto text = [&](const char* key) {
+    return k.contains(key) && k[key].is_string() ? k[key].get<std::string>() : std::string("-");
+  };
+  const bool ok = k.value("success", false);
+  const auto& p = k.contains("planner") ? k["planner"] : nlohmann::json::object();
+  std::fprintf(
+      stderr, "scenario %s, controller %s, planner %s (%s%s)\n", text("name").c_str(),
+      text("controller").c_str(),
+      p.contains("mode") && p["mode"].is_string() ? p["mode"].get<std::string>().c_str() : "-",
+      text("source").c_str(), k.value("complete", true) ? "" : ", incomplete");
+  const std::string failure = text("failure");
+  std::fprintf(stderr, "  %-26s %s%s%s\n", "success", ok ? "yes" : "NO",
+               failure.empty() || failure == "-" ? "" : ": ",
+               failure == "-" ? "" : failure.c_str());
+  std::fprintf(stderr, "  %-26s %s\n", "collisions", number(k, "collisions", "%.0f").c_str());
+  std::fprintf(stderr, "  %-26s %s m (margin %s m)\n", "min clearance",
+               number(k, "min_clearance_m", "%.3f").c_str(),
+               number(k, "safety_margin_m", "%.2f").c_str());
+  std::fprintf(stderr, "  %-26s %s m\n", "max path deviation",
+               number(k, "max_path_deviation_m", "%.3f").c_str());
+  std::fprintf(stderr, "  %-26s %s m\n", "mean path deviation",
+               number(k, "mean_path_deviation_m", "%.3f").c_str());
+  std::fprintf(stderr, "  %-26s %s m\n", "steady-state error",
+               number(k, "steady_state_error_m", "%.3f").c_str());
+  std::fprintf(stderr, "  %-26s %s %%\n", "heading overshoot",
+               number(k, "heading_overshoot_pct", "%.1f").c_str());
+  std::fprintf(stderr, "  %-26s %s s\n", "arrival time",
+               number(k, "arrival_time_s", "%.1f").c_str());
+  std::fprintf(stderr, "  %-26s %s replans, %s holds, p50 %s ms, p99 %s ms\n", "planner",
+               number(p, "replans", "%.0f").c_str(), number(p, "holds", "%.0f").c_str(),
+               number(p, "p50_ms", "%.1f").c_str(), number(p, "p99_ms", "%.1f").c_str());
+  if (k.contains("actuator_total_variation") && k["actuator_total_variation"].is_object()) {
+    const auto& f = k.value("actuator_dominant_frequency_hz", nlohmann::json::object());
+    for (const auto& [name, tv] : k["actuator_total_variation"].items()) {
+      std::fprintf(stderr, "  %-26s TV %.2f, dominant %s Hz\n", name.c_str(),
+                   tv.is_number() ? tv.get<double>() : 0.0,
+                   number(f, name.c_str(), "%.3f").c_str());
+    }
+  }
+  std::fprintf(stderr, "  %-26s %s s in %s s wall\n", "time",
+               number(k, "simulated_s", "%.1f").c_str(), number(k, "wall_s", "%.1f").c_str());
+  if (k.contains("rejected_samples") && k["rejected_samples"].is_object()) {
+    for (const auto& [what, n] : k["rejected_samples"].items()) {
+      std::fprintf(stderr, "  %-26s %s\n", ("rejected " + what).c_str(), n.dump().c_str());
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kHelp;
+      return 0;
+    }
+    if (a == "--json") {
+      json = true;
+    } else if (dir.empty() && a.rfind("--", 0) != 0) {
+      dir = a;
+    } else {
+      std::cerr << "helmsman-kpis: unexpected argument '" << a << "'\n" << kHelp;
+      return 2;
+    }
+  }
+  if (dir.empty()) {
+    std::cerr << "helmsman-kpis: RUN_DIR missing\n" << kHelp;
+    return 2;
+  }
+  std::ifstream in(dir + "/kpis.json");
+  if (!in) {
+    std::cerr << "helmsman-kpis: no " << dir << "/kpis.json\n";
+    return 2;
+  }
+  nlohmann::json k;
+  try {
+    k = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "helmsman-kpis: " << dir << "/kpis.json is not valid JSON: " << e.what() << "\n";
+    return 2;
+  }
+  if (!k.is_object() || !k.contains("success") || !k["success"].is_boolean()) {
+    std::cerr << "helmsman-kpis: " << dir << "/kpis.json has no boolean 'success'\n";
+    return 2;
+  }
+  print_table(k);
+  if (json) std::cout << k.dump() << std::endl;
+  return k["success"].get<bool>() && k.value("complete", true) ? 0 : 1;
+}

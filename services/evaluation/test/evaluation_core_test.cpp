@@ -1,0 +1,230 @@
+// The evaluation core without DDS: the scorer's verdicts (arrival + settle, collision,
+// clearance below the margin, time-out), footprints of moving obstacles, the conversions'
+// rejection of NaN, and the run folder's files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "convert.hpp"
+#include "helmsman/lockstep/judge.hpp"
+#include "mission_scorer.hpp"
+#include "run_folder.hpp"
+
+namespace helmsman::evaluation {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+ScorerParams params() {
+  ScorerParams p;
+  p.scenario_name = "test";
+  p.duration_s = 60.0;
+  p.settle_s = 2.0;
+  p.vessel_length_m = 1.0;
+  p.vessel_beam_m = 0.4;
+  p.actuator_names = {"a_speed_rps", "bow_pwm"};
+  return p;
+}
+
+MissionInfo mission() { return {10.0, 0.0, 1.0, 0.5}; }
+
+TruthObstacle box(const std::string& id, double x, double y, double vx = 0.0) {
+  return {id, x, y, 0.0, 2.0, 2.0, vx, 0.0, {}};
+}
+
+control::Trajectory straight_plan() {
+  return control::Trajectory(0, {{0.0, 0.0, 0.0}, {50.0, 10.0, 0.0}});
+}
+
+// Drives north along y = offset at 0.2 m/s from x = 0, 10 samples a second, up to t_end.
+void sail(MissionScorer& s, double offset, double t_end, double t0 = 0.1) {
+  for (double t = t0; t <= t_end + 1e-9; t += 0.1) {
+    const double x = std::min(0.2 * t, 10.0);
+    s.add_own_truth(t, {x, offset, 0.0, 0.2, 0.0, 0.0});
+    if (s.check_end(t)) return;
+  }
+}
+
+TEST(MissionScorer, ArrivalThenSettleEndsASuccessfulMission) {
+  MissionScorer s(params(), mission());
+  s.set_obstacles(0.0, {box("rock", 5.0, 5.0)});
+  s.set_plan(straight_plan(), false, "receding");
+  s.set_control(ControlMode::tracking, 0.0, 0.0);
+  s.add_plan_status(0.05, true, false);
+  sail(s, 0.1, 59.0);
+  ASSERT_TRUE(s.ended());
+  const auto r = s.result();
+  EXPECT_TRUE(r.success) << r.failure;
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_NEAR(r.arrival_time_s, 47.5, 0.11);  // 9.5 m at 0.2 m/s
+  EXPECT_NEAR(r.simulated_s, 49.5, 0.11);     // + settle 2 s
+  EXPECT_NEAR(r.max_path_deviation_m, 0.1, 1e-9);
+  EXPECT_NEAR(r.min_clearance_m, 5.0 - 1.0 - 0.1, 1e-9);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.planner.mode, "receding");
+  EXPECT_EQ(r.planner.replans, 1);
+  EXPECT_NEAR(r.planner.p99_ms, 50.0, 1e-9);
+  ASSERT_EQ(r.kpis.actuators.size(), 2u);
+  EXPECT_FALSE(s.add_own_truth(60.0, {10, 0, 0, 0, 0, 0})) << "scored after the end";
+}
+
+TEST(MissionScorer, CollisionWithAMovingObstacleFails) {
+  MissionScorer s(params(), mission());
+  // Comes from the east along y at -0.5 m/s: at t = 20 s it is at (4, 0), on the route.
+  TruthObstacle crossing{"tug", 4.0, 10.0, -1.5708, 2.0, 0.6, 0.0, -0.5, {}};
+  s.set_obstacles(0.0, {crossing});
+  s.set_plan(straight_plan(), false, "receding");
+  s.set_control(ControlMode::tracking, 0.0, 0.0);
+  sail(s, 0.0, 59.0);
+  const auto r = s.result();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_LT(r.min_clearance_m, 0.0);
+  EXPECT_NE(r.failure.find("collision"), std::string::npos) << r.failure;
+}
+
+TEST(MissionScorer, ClearanceBelowMarginMinusToleranceFails) {
+  MissionScorer s(params(), mission());
+  s.set_obstacles(0.0, {box("rock", 5.0, 1.6)});  // edge 0.6 m from the route: margin 1 m
+  s.set_plan(straight_plan(), false, "global");
+  s.set_control(ControlMode::tracking, 0.0, 0.0);
+  sail(s, 0.0, 59.0);
+  const auto r = s.result();
+  EXPECT_TRUE(r.goal_reached);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_NEAR(r.min_clearance_m, 0.6, 1e-9);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("clearance"), std::string::npos) << r.failure;
+}
+
+TEST(MissionScorer, DurationEndsAMissionThatNeverArrives) {
+  MissionScorer s(params(), mission());
+  s.add_own_truth(1.0, {0, 0, 0, 0, 0, 0});
+  EXPECT_FALSE(s.check_end(59.9));
+  // No truth for a while: the caller's clock still ends the run.
+  EXPECT_TRUE(s.check_end(60.0));
+  const auto r = s.result();
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("goal not reached"), std::string::npos) << r.failure;
+  EXPECT_NEAR(r.final_goal_error_m, 10.0, 1e-9);
+}
+
+TEST(MissionScorer, SamplesOutOfOrderAreNotScored) {
+  MissionScorer s(params(), mission());
+  EXPECT_TRUE(s.add_own_truth(1.0, {0, 0, 0, 0, 0, 0}));
+  EXPECT_FALSE(s.add_own_truth(0.5, {0, 0, 0, 0, 0, 0}));
+  EXPECT_FALSE(s.add_own_truth(1.0, {0, 0, 0, 0, 0, 0}));
+}
+
+TEST(Footprint, MovingBoxIsCarriedByItsVelocity) {
+  const auto p = footprint_at(box("tug", 0.0, 0.0, 1.0), 2.0, 4.0);  // 2 s later: x + 2
+  ASSERT_EQ(p.size(), 4u);
+  double cx = 0.0;
+  for (const auto& v : p) cx += v[0] / 4.0;
+  EXPECT_NEAR(cx, 2.0, 1e-12);
+  EXPECT_NEAR(lockstep::clearance_m({p}, 5.0, 0.0), 2.0, 1e-12);
+}
+
+TEST(Judge, SameRuleAsTheLockstepRunner) {
+  lockstep::RunOutcome o{true, 60.0, 0.1, 0, 0.8, 1.0, 0.23};
+  EXPECT_EQ(lockstep::failure_reason(o), "");
+  o.min_clearance_m = 0.76;
+  EXPECT_NE(lockstep::failure_reason(o), "");
+  o.min_clearance_m = 2.0;
+  o.goal_reached = false;
+  EXPECT_NE(lockstep::failure_reason(o).find("goal not reached"), std::string::npos);
+}
+
+TEST(Convert, NonFiniteSamplesAreRejectedWhole) {
+  msg::VesselState s;
+  s.pose().x(1.0);
+  EXPECT_TRUE(to_state(s));
+  s.u(kNaN);
+  EXPECT_FALSE(to_state(s));
+
+  msg::ObstacleList l;
+  msg::Obstacle o;
+  o.length(1.0);
+  o.width(1.0);
+  l.obstacles().push_back(o);
+  EXPECT_TRUE(to_obstacles(l));
+  msg::Point2D bad;
+  bad.x(kNaN);
+  l.obstacles()[0].polygon().push_back(bad);
+  EXPECT_FALSE(to_obstacles(l));
+
+  msg::Mission m;
+  m.goal_tolerance(0.5);
+  EXPECT_TRUE(to_mission(m));
+  m.safety_margin(kNaN);
+  EXPECT_FALSE(to_mission(m));
+
+  msg::Trajectory t;
+  std::string why;
+  EXPECT_FALSE(to_trajectory(t, 0, why));
+  EXPECT_FALSE(why.empty());
+}
+
+TEST(Convert, ActuatorColumnsFollowTheVesselFile) {
+  vessel::VesselParams p;
+  p.azimuths.resize(2);
+  p.azimuths[0].id = "port";
+  p.azimuths[1].id = "starboard";
+  const auto names = actuator_names(p);
+  ASSERT_TRUE(names);
+  EXPECT_EQ(names->front(), "port_speed_rps");
+  EXPECT_EQ(names->back(), "bow_pwm");
+  msg::ThrusterCommand c;
+  c.port().propeller_speed(3.0);
+  c.starboard().angle(0.5);
+  c.bow_pwm(-0.2);
+  const auto v = actuator_values(c, p);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(*v, (std::vector<double>{3.0, 0.0, 0.0, 0.5, -0.2}));
+  c.bow_pwm(kNaN);
+  EXPECT_FALSE(actuator_values(c, p));
+  p.azimuths[1].id = "centre";
+  EXPECT_FALSE(actuator_names(p));
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(RunFolder, CsvHoldsOnlyWholeRowsAndJsonHasNoNaN) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("eval_core_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    CsvFile f((dir / "a.csv").string(), "t_s,x_m");
+    f.row({field(0.5), field(kNaN)});
+    EXPECT_EQ(slurp((dir / "a.csv").string()), "t_s,x_m\n") << "rows before flush";
+    f.flush();
+    EXPECT_EQ(slurp((dir / "a.csv").string()), "t_s,x_m\n0.5,\n");
+  }
+  lockstep::ScenarioResult r;
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  r.final_goal_error_m = kNaN;
+  write_json_file(dir.string(), "kpis.json", kpis_json(r, "pid", false, nlohmann::json::object()));
+  const auto j = nlohmann::json::parse(slurp((dir / "kpis.json").string()));
+  EXPECT_TRUE(j["min_clearance_m"].is_null());
+  EXPECT_TRUE(j["final_goal_error_m"].is_null());
+  EXPECT_FALSE(j["complete"].get<bool>());
+  for (const char* key :
+       {"success", "failure", "collisions", "max_path_deviation_m", "steady_state_error_m",
+        "heading_overshoot_pct", "arrival_time_s", "actuator_total_variation", "planner"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "kpis.json.tmp"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace helmsman::evaluation
