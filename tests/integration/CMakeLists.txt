@@ -33,7 +33,7 @@ add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_up_down PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 service_test(evaluation_integration_test SOURCE evaluation_test.cpp TIMEOUT 120
-  SERVICES evaluation)
+  SERVICES evaluation status kpis)
 target_link_libraries(evaluation_integration_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The paper scenario and one moving-vessel encounter over the real services at real time.

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -222,6 +223,14 @@ void expect_whole_rows(const std::string& path, std::size_t min_rows) {
   EXPECT_GE(rows, min_rows) << path;
 }
 
+// helmsman-kpis on a run folder: its exit code, its stdout in `out`.
+int kpis_tool(const std::string& run_dir, const std::string& out) {
+  ChildProcess p(
+      {"/bin/sh", "-c",
+       std::string(HELMSMAN_KPIS) + " " + run_dir + " --json > " + out + " 2>/dev/null"});
+  return p.wait_for_exit(10s);
+}
+
 bool mission_verdict(Stack& stack, const std::string& prefix) {
   return eventually([&] { return stack.diagnostic("mission").first.rfind(prefix, 0) == 0; }, 15s);
 }
@@ -233,10 +242,20 @@ TEST(Evaluation, GoalReachedGivesSuccessAndBadSamplesAreCounted) {
   ASSERT_TRUE(eventually([&] { return stack.matched(); }, 15s))
       << "evaluation endpoints not matched";
   ASSERT_TRUE(mission_verdict(stack, "waiting"));
+  // What the launcher waits with: helmsman-status until the verdict.
+  const std::string verdict_out = temp_path("eval_verdict.json");
+  ChildProcess verdict({"/bin/sh", "-c",
+                        std::string(HELMSMAN_STATUS) + " wait-diagnostic --service evaluation" +
+                            " --name mission --values succeeded,failed --timeout 30 --json" +
+                            " --domain " + std::to_string(domain) + " > " + verdict_out});
   stack.start_mission();
   ASSERT_TRUE(mission_verdict(stack, "running"));
   stack.sail(2.0 + 1.0, 13.0);  // box edge 2 m east of the route
   ASSERT_TRUE(mission_verdict(stack, "succeeded")) << stack.diagnostic("mission").first;
+  EXPECT_EQ(verdict.wait_for_exit(10s), 0);
+  const auto said = nlohmann::json::parse(read_file(verdict_out));
+  EXPECT_EQ(said["message"], "succeeded");
+  EXPECT_TRUE(said["ok"].get<bool>());
   const auto k = eval.kpis();
   EXPECT_TRUE(k["success"].get<bool>()) << k.dump();
   EXPECT_TRUE(k["complete"].get<bool>());
@@ -251,6 +270,9 @@ TEST(Evaluation, GoalReachedGivesSuccessAndBadSamplesAreCounted) {
   EXPECT_GE(k["rejected_samples"]["truth_vessels_non_finite"].get<int>(), 1) << k.dump();
   EXPECT_GE(k["rejected_samples"]["truth_vessels_unknown_id"].get<int>(), 1) << k.dump();
   EXPECT_GE(stack.diagnostic("truth_vessels_non_finite").second, 1u);
+  const std::string table = temp_path("eval_kpis_out.json");
+  EXPECT_EQ(kpis_tool(eval.run_dir, table), 0);
+  EXPECT_EQ(nlohmann::json::parse(read_file(table)), k);
   // Idle after the verdict, until stopped; then a clean exit that keeps the verdict.
   std::this_thread::sleep_for(1s);
   EXPECT_EQ(eval.process.stop(), 0);
@@ -283,6 +305,7 @@ TEST(Evaluation, ACollisionFailsTheMission) {
   EXPECT_FALSE(k["success"].get<bool>());
   EXPECT_EQ(k["collisions"], 1);
   EXPECT_LT(k["min_clearance_m"].get<double>(), 0.0);
+  EXPECT_EQ(kpis_tool(eval.run_dir, temp_path("eval_kpis_fail.json")), 1);
   EXPECT_EQ(eval.process.stop(), 0);
 }
 
@@ -303,6 +326,27 @@ TEST(Evaluation, SigtermMidRunLeavesWholeRowsAndIncompleteKpis) {
   EXPECT_NE(k["failure"].get<std::string>().find("incomplete"), std::string::npos) << k.dump();
   expect_whole_rows(eval.run_dir + "/trace.csv", 20);
   expect_whole_rows(eval.run_dir + "/actuators.csv", 20);
+}
+
+TEST(Evaluation, StatusWaitTimesOutWithoutTheVerdict) {
+  const int domain = test_domain(0);
+  Evaluation eval(domain, "no_verdict");
+  ChildProcess wait({HELMSMAN_STATUS, "wait-diagnostic", "--service", "evaluation", "--name",
+                     "mission", "--values", "succeeded", "--timeout", "3", "--domain",
+                     std::to_string(domain)});
+  EXPECT_EQ(wait.wait_for_exit(15s), 1) << "no mission was sent: there is no verdict";
+  ChildProcess usage({HELMSMAN_STATUS, "wait-diagnostic", "--service", "evaluation"});
+  EXPECT_EQ(usage.wait_for_exit(15s), 2);
+}
+
+TEST(Evaluation, KpisToolRejectsAMissingOrMalformedFile) {
+  const std::string dir = fresh_dir(temp_path("eval_kpis_bad"));
+  fs::create_directories(dir);
+  EXPECT_EQ(kpis_tool(dir, temp_path("eval_kpis_none.json")), 2);
+  std::ofstream(dir + "/kpis.json") << "{\"success\": tru";
+  EXPECT_EQ(kpis_tool(dir, temp_path("eval_kpis_bad.json")), 2);
+  std::ofstream(dir + "/kpis.json") << "{\"success\": true, \"complete\": false}";
+  EXPECT_EQ(kpis_tool(dir, temp_path("eval_kpis_incomplete.json")), 1);
 }
 
 TEST(Evaluation, MisspeltKeyExitsTwo) {

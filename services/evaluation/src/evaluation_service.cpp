@@ -325,9 +325,14 @@ void EvaluationService::finish(std::int64_t now_ns, bool complete) {
     r.failure = "no mission received on helmsman/mission";
   }
   if (!complete) {
+    // The time-limit verdict does not apply to a cut-short run; what did happen does.
+    std::string why = "incomplete: stopped at " +
+                      std::to_string(scorer_ ? scorer_->last_t_s() : 0.0) +
+                      " s, before the mission ended";
+    if (!scorer_) why += "; " + r.failure;
+    if (r.collisions > 0) why += "; " + std::to_string(r.collisions) + " collision(s)";
     r.success = false;
-    r.failure = "incomplete: stopped at " + std::to_string(scorer_ ? scorer_->last_t_s() : 0.0) +
-                " s, before the mission ended" + (r.failure.empty() ? "" : "; " + r.failure);
+    r.failure = why;
   }
   try {
     write_json_file(settings_.run_dir, "kpis.json",

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -23,7 +24,24 @@ std::string number(const nlohmann::json& j, const char* key, const char* format)
   return buf;
 }
 
-void print_table(const nlohmann::json& k) {
+// Actuator names in run.json's order (the vessel file's), else kpis.json's.
+std::vector<std::string> actuator_order(const std::string& dir, const nlohmann::json& k) {
+  std::vector<std::string> names;
+  std::ifstream in(dir + "/run.json");
+  const auto run = nlohmann::json::parse(in, nullptr, false);
+  if (!run.is_discarded() && run.contains("actuators") && run["actuators"].is_array()) {
+    for (const auto& a : run["actuators"]) {
+      if (a.is_string()) names.push_back(a.get<std::string>());
+    }
+  }
+  if (names.empty() && k.contains("actuator_total_variation") &&
+      k["actuator_total_variation"].is_object()) {
+    for (const auto& [name, tv] : k["actuator_total_variation"].items()) names.push_back(name);
+  }
+  return names;
+}
+
+void print_table(const nlohmann::json& k, const std::vector<std::string>& actuators) {
   auto text = [&](const char* key) {
     return k.contains(key) && k[key].is_string() ? k[key].get<std::string>() : std::string("-");
   };
@@ -55,13 +73,11 @@ void print_table(const nlohmann::json& k) {
   std::fprintf(stderr, "  %-26s %s replans, %s holds, p50 %s ms, p99 %s ms\n", "planner",
                number(p, "replans", "%.0f").c_str(), number(p, "holds", "%.0f").c_str(),
                number(p, "p50_ms", "%.1f").c_str(), number(p, "p99_ms", "%.1f").c_str());
-  if (k.contains("actuator_total_variation") && k["actuator_total_variation"].is_object()) {
-    const auto& f = k.value("actuator_dominant_frequency_hz", nlohmann::json::object());
-    for (const auto& [name, tv] : k["actuator_total_variation"].items()) {
-      std::fprintf(stderr, "  %-26s TV %.2f, dominant %s Hz\n", name.c_str(),
-                   tv.is_number() ? tv.get<double>() : 0.0,
-                   number(f, name.c_str(), "%.3f").c_str());
-    }
+  const auto& tv = k.value("actuator_total_variation", nlohmann::json::object());
+  const auto& f = k.value("actuator_dominant_frequency_hz", nlohmann::json::object());
+  for (const auto& name : actuators) {
+    std::fprintf(stderr, "  %-26s TV %s, dominant %s Hz\n", name.c_str(),
+                 number(tv, name.c_str(), "%.2f").c_str(), number(f, name.c_str(), "%.3f").c_str());
   }
   std::fprintf(stderr, "  %-26s %s s in %s s wall\n", "time",
                number(k, "simulated_s", "%.1f").c_str(), number(k, "wall_s", "%.1f").c_str());
@@ -112,7 +128,7 @@ int main(int argc, char** argv) {
     std::cerr << "helmsman-kpis: " << dir << "/kpis.json has no boolean 'success'\n";
     return 2;
   }
-  print_table(k);
+  print_table(k, actuator_order(dir, k));
   if (json) std::cout << k.dump() << std::endl;
   return k["success"].get<bool>() && k.value("complete", true) ? 0 : 1;
 }
