@@ -343,7 +343,8 @@ void EvaluationService::finish(std::int64_t now_ns, bool complete) {
     spdlog::error("{}", e.what());
   }
   const std::string verdict = r.success ? "succeeded" : "failed: " + r.failure;
-  diagnostics_->report("mission", r.success ? node::Level::kOk : node::Level::kWarn, verdict);
+  // A failed mission is a result, not a fault of this service: level ok either way.
+  diagnostics_->report("mission", node::Level::kOk, verdict);
   spdlog::info(
       "mission {} (min clearance {:.3f} m, max deviation {:.3f} m, arrival {:.1f} s); "
       "kpis in {}/kpis.json",
