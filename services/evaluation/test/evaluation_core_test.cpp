@@ -1,8 +1,9 @@
 // The evaluation core without DDS: the scorer's verdicts (arrival + settle, collision,
-// clearance below the margin, time-out), footprints of moving obstacles, the conversions'
-// rejection of NaN, and the run folder's files.
+// clearance below the margin, time-out) and their agreement with the lockstep runner's,
+// footprints of moving obstacles, the conversions' rejection of NaN, and the run folder.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,10 @@
 #include <sstream>
 
 #include "convert.hpp"
+#include "helmsman/lockstep/control_config.hpp"
 #include "helmsman/lockstep/judge.hpp"
+#include "helmsman/planner/params_yaml.hpp"
+#include "helmsman/scenario/scenario.hpp"
 #include "mission_scorer.hpp"
 #include "run_folder.hpp"
 
@@ -225,6 +229,77 @@ TEST(RunFolder, CsvHoldsOnlyWholeRowsAndJsonHasNoNaN) {
   EXPECT_FALSE(std::filesystem::exists(dir / "kpis.json.tmp"));
   std::filesystem::remove_all(dir);
 }
+
+// The same run scored twice: by the lockstep runner, and by MissionScorer fed the runner's
+// trace with the scenario's true obstacles at each step (what the simulator publishes as
+// truth). The verdicts must agree: one rule set for both modes.
+class SameVerdictAsLockstep : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SameVerdictAsLockstep, OnTheRunnersTrace) {
+  const std::string src = HELMSMAN_SOURCE_DIR;
+  const auto s = scenario::load(src + "/config/scenarios/" + GetParam() + ".yaml");
+  const auto vp = vessel::load_vessel_params(s.vessel_config_path);
+  lockstep::RunSettings rs;
+  rs.control = lockstep::default_loop_params(vp);
+  rs.planner = planner::load_planner_config(src + "/config/planner.yaml");
+  const auto wall = [] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  const auto expected = lockstep::run_scenario(s, rs, wall);
+
+  ScorerParams p;
+  p.scenario_name = s.name;
+  p.duration_s = s.duration_s;
+  p.settle_s = rs.settle_s;
+  p.clearance_tolerance_m = rs.clearance_tolerance_m;
+  p.vessel_length_m = vp.length_m;
+  p.vessel_beam_m = vp.beam_m;
+  MissionScorer scorer(p, {s.goal.x_m, s.goal.y_m, s.safety_margin_m, rs.goal_tolerance_m});
+  for (const auto& row : expected.trace) {
+    std::vector<TruthObstacle> truth;
+    for (const auto& o : s.obstacles) {
+      TruthObstacle t{o.id, 0, 0, 0, 0, 0, 0, 0, {}};
+      for (const auto& v : o.vertices) t.polygon.push_back({v.x_m, v.y_m});
+      truth.push_back(t);
+    }
+    for (const auto& v : s.traffic) {
+      const auto st = scenario::traffic_state_at(v, row.t_s);
+      const auto& dims = s.classes.at(v.vessel_class);
+      truth.push_back({v.id,
+                       st.pose.x_m,
+                       st.pose.y_m,
+                       st.pose.psi_rad,
+                       dims.length_m,
+                       dims.beam_m,
+                       st.velocity_north_mps,
+                       st.velocity_east_mps,
+                       {}});
+    }
+    scorer.set_obstacles(row.t_s, truth);
+    scorer.set_control(row.mode == control::ControlMode::tracking ? ControlMode::tracking
+                                                                  : ControlMode::hold_zero_thrust,
+                       0.0, 0.0);
+    scorer.add_own_truth(row.t_s, {row.x_m, row.y_m, row.psi_rad, 0, 0, 0});
+    scorer.check_end(row.t_s);
+  }
+  const auto got = scorer.result();
+  std::printf("%s: lockstep %s, evaluation %s\n", s.name.c_str(),
+              expected.success ? "success" : expected.failure.c_str(),
+              got.success ? "success" : got.failure.c_str());
+  EXPECT_EQ(got.success, expected.success);
+  EXPECT_EQ(got.failure, expected.failure);
+  EXPECT_EQ(got.goal_reached, expected.goal_reached);
+  EXPECT_NEAR(got.arrival_time_s, expected.arrival_time_s, 1e-9);
+  EXPECT_EQ(got.collisions, expected.collisions);
+  EXPECT_NEAR(got.min_clearance_m, expected.min_clearance_m, 1e-9);
+  EXPECT_EQ(got.hold_steps, expected.hold_steps);
+}
+
+// One that succeeds in lockstep today and one that fails (the planner runs against the
+// wall clock, so the exact failure varies from run to run; both scorers see the same run).
+INSTANTIATE_TEST_SUITE_P(Scenarios, SameVerdictAsLockstep,
+                         ::testing::Values("crossing_starboard", "head_on"));
 
 }  // namespace
 }  // namespace helmsman::evaluation
