@@ -3,6 +3,9 @@
 // and QoS. The same check against a contract that differs must fail.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "process.hpp"
 
 namespace helmsman::test {
@@ -23,6 +26,7 @@ int check_endpoints(int domain, const std::string& service, const std::string& c
 struct ServiceBinary {
   std::string service;  // contract name
   std::string path;
+  std::vector<std::string> extra = {};  // service-specific flags
   friend void PrintTo(const ServiceBinary& s, std::ostream* os) { *os << s.service; }
 };
 
@@ -30,9 +34,11 @@ class Endpoints : public ::testing::TestWithParam<ServiceBinary> {};
 
 TEST_P(Endpoints, RunningServiceMatchesContract) {
   const int domain = test_domain(0);
-  const auto& [name, path] = GetParam();
-  ChildProcess service(
-      {path, "--domain", std::to_string(domain), "--run-for", "30", "--log-level", "warn"});
+  const auto& [name, path, extra] = GetParam();
+  std::vector<std::string> args{
+      path, "--domain", std::to_string(domain), "--run-for", "30", "--log-level", "warn"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  ChildProcess service(args);
   ASSERT_TRUE(service.started());
   EXPECT_EQ(check_endpoints(domain, name, ""), 0);
   EXPECT_EQ(check_endpoints(domain, name == "guidance" ? "simulator" : "guidance", ""), 1)
@@ -57,7 +63,10 @@ INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                                            ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
                                            ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
                                            ServiceBinary{"perception", HELMSMAN_PERCEPTION},
-                                           ServiceBinary{"control", HELMSMAN_CONTROL}),
+                                           ServiceBinary{"control", HELMSMAN_CONTROL},
+                                           ServiceBinary{"evaluation",
+                                                         HELMSMAN_EVALUATION,
+                                                         {"--set", "run_dir=" HELMSMAN_RUN_DIR}}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

@@ -148,8 +148,11 @@ void GuidanceService::step(std::int64_t now_ns) {
     return;
   }
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
-  publish(global.plan(global_problem(*input, *in.mission)), now_ns);
-  global_done_ = true;
+  const planner::Plan plan = global.plan(global_problem(*input, *in.mission));
+  publish(plan, now_ns);
+  // One plan per mission, once it is usable; an unusable one (e.g. made from the first
+  // few obstacle tracks) is retried on the next step.
+  global_done_ = planner::is_usable(plan.status) && plan.verified;
 }
 
 void GuidanceService::publish(const planner::Plan& plan, std::int64_t now_ns) {
