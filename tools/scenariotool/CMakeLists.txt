@@ -1,7 +1,8 @@
 # helmsman-scenario: scenario runs and the scenario suite, lockstep (no DDS).
-add_executable(helmsman-scenario src/main.cpp src/report.cpp)
+add_executable(helmsman-scenario src/main.cpp src/report.cpp src/run_folder.cpp)
 helmsman_warnings(helmsman-scenario)
-target_link_libraries(helmsman-scenario PRIVATE helmsman::lockstep nlohmann_json::nlohmann_json)
+target_link_libraries(helmsman-scenario PRIVATE helmsman::lockstep helmsman::report
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(helmsman-scenario PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(HELMSMAN_TESTS)
@@ -14,4 +15,14 @@ if(HELMSMAN_TESTS)
     PASS_REGULAR_EXPRESSION "\"max_path_deviation_m\"")
   set_tests_properties(scenario_tool.help scenario_tool.bad_usage scenario_tool.run_paper_json
     PROPERTIES LABELS unit TIMEOUT 60)
+endif()
+
+# End to end through both executables: the run folder and its report.
+if(HELMSMAN_TESTS AND TARGET helmsman-report)
+  helmsman_test(run_folder_test SOURCES test/run_folder_test.cpp LIBS helmsman::report
+    LABEL integration TIMEOUT 180)
+  target_compile_definitions(run_folder_test PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HELMSMAN_SCENARIO_EXE="$<TARGET_FILE:helmsman-scenario>"
+    HELMSMAN_REPORT_EXE="$<TARGET_FILE:helmsman-report>")
+  add_dependencies(run_folder_test helmsman-scenario helmsman-report)
 endif()

@@ -85,6 +85,8 @@ ControlStep ControlLoop::run(std::int64_t now_ns, const ControlInputs& in, doubl
                         ? keep_station(now_ns, in, dt_s)
                         : track(now_ns, in, dt_s);
   out.mode = out.station_keeping ? ControlMode::hold_station_keeping : ControlMode::tracking;
+  out.heading_ref_rad =
+      std::remainder(in.state->psi_rad + out.output.heading_error_rad, 2.0 * M_PI);
   if (!is_finite(out.output.command)) return safe_output(dt_s, "non-finite command replaced");
   previous_ = out.mode;
   return out;

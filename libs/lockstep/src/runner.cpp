@@ -57,7 +57,7 @@ class ScenarioPlanner {
     in.obstacles = world_.obstacles_at(in.now_s);
     const planner::Plan p = global_ ? global_plan(in) : receding_.replan(in);
     next_ns_ = t_ns + to_ns(rs_.planner.receding.replan_period_s);
-    record(p);
+    record(p, in.now_s);
     current.hold = !planner::is_usable(p.status);
     current.planned_ns = t_ns;
     std::vector<control::TrajectoryPoint> pts;
@@ -73,6 +73,7 @@ class ScenarioPlanner {
     return s;
   }
   bool global() const { return global_; }
+  std::vector<PlanRecord> take_plans() { return std::move(plans_); }
 
  private:
   static bool is_global(const RunSettings& rs, const ScenarioWorld& w) {
@@ -104,7 +105,13 @@ class ScenarioPlanner {
     return planner::MilpPlanner(rs_.planner.milp, clock_).plan(p);
   }
 
-  void record(const planner::Plan& p) {
+  void record(const planner::Plan& p, double now_s) {
+    PlanRecord rec{now_s, planner::to_string(p.status), {}};
+    rec.points.reserve(p.points.size());
+    for (const auto& q : p.points) {
+      rec.points.push_back({now_s + q.t_s, q.position_m.x, q.position_m.y});
+    }
+    plans_.push_back(std::move(rec));
     ++stats_.replans;
     stats_.holds += planner::is_usable(p.status) ? 0 : 1;
     stats_.fallbacks += p.status == planner::PlanStatus::fallback_previous ? 1 : 0;
@@ -120,6 +127,7 @@ class ScenarioPlanner {
   std::int64_t next_ns_ = 0;
   PlannerStats stats_;
   std::vector<double> solve_ms_;
+  std::vector<PlanRecord> plans_;
 };
 
 control::RunSample sample_of(const vessel::VesselSimulator& sim, double t_s) {
@@ -156,6 +164,25 @@ struct Score {
   std::vector<TraceRow> trace;
 };
 
+TraceRow trace_row(double t_s, const vessel::VesselState& x, const ControlStep& step) {
+  TraceRow row;
+  row.t_s = t_s;
+  row.x_m = row.ref_x_m = x.x_m;  // the reference is set when there is a plan
+  row.y_m = row.ref_y_m = x.y_m;
+  row.psi_rad = x.psi_rad;
+  row.mode = step.mode;
+  row.u_mps = x.u_mps, row.v_mps = x.v_mps, row.r_radps = x.r_radps;
+  if (step.mode == control::ControlMode::tracking) row.cross_track_m = step.output.cross_track_m;
+  row.heading_ref_rad = step.heading_ref_rad;
+  const vessel::ThrusterCommand& c = step.output.command;
+  for (const auto& a : c.azimuths) {
+    row.commands.push_back(a.speed_rps);
+    row.commands.push_back(a.angle_rad);
+  }
+  row.commands.push_back(c.bow_pwm);
+  return row;
+}
+
 void score_step(const ScenarioWorld& world, const vessel::VesselParams& vp, double t_s,
                 const vessel::VesselState& x, const CurrentPlan& plan, const ControlStep& step,
                 std::int64_t t_ns, Score& sc) {
@@ -166,7 +193,7 @@ void score_step(const ScenarioWorld& world, const vessel::VesselParams& vp, doub
   sc.in_collision = overlap;
   if (step.mode != control::ControlMode::tracking) ++sc.hold_steps;
   if (!step.diagnostic.empty()) ++sc.safe_outputs;
-  sc.trace.push_back({t_s, x.x_m, x.y_m, x.psi_rad, x.x_m, x.y_m, step.mode});
+  sc.trace.push_back(trace_row(t_s, x, step));
   if (!plan.trajectory) return;
   const auto ref = plan.trajectory->at(t_ns);
   sc.trace.back().ref_x_m = ref.x_m;
@@ -219,6 +246,9 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
   Score sc;
   sc.log.actuator_names = actuator_names(vp);
   CurrentPlan plan;
+  std::vector<ObstacleTruthRow> truth = world.static_truth();
+  const std::int64_t truth_period_ns = to_ns(rs.truth_period_s);
+  std::int64_t next_truth_ns = 0;
   std::int64_t t = 0;
   for (; t <= to_ns(s.duration_s); t += period_ns) {
     sim.advance_to(t);
@@ -236,6 +266,10 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
     const double t_s = to_s(t);
     sc.log.samples.push_back(sample_of(sim, t_s));
     score_step(world, vp, t_s, sim.truth(), plan, step, t, sc);
+    if (t >= next_truth_ns) {
+      for (auto& row : world.traffic_truth(t_s)) truth.push_back(std::move(row));
+      next_truth_ns += truth_period_ns;
+    }
     const double to_goal = std::hypot(sim.truth().x_m - s.goal.x_m, sim.truth().y_m - s.goal.y_m);
     if (!sc.arrival_s && to_goal <= rs.goal_tolerance_m) sc.arrival_s = t_s;
     if (sc.arrival_s && t_s - *sc.arrival_s >= rs.settle_s) break;
@@ -261,6 +295,9 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
   r.simulated_s = to_s(std::min(t, to_ns(s.duration_s)));
   r.wall_s = clock ? clock() - wall0 : 0.0;
   r.trace = std::move(sc.trace);
+  r.actuator_names = sc.log.actuator_names;
+  r.plans = planner.take_plans();
+  r.obstacles_truth = std::move(truth);
   judge(s, rs, r);
   return r;
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "helmsman/control/kpi.hpp"
+#include "helmsman/lockstep/runner.hpp"
 #include "helmsman/planner/problem.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/fossen_model.hpp"
@@ -18,6 +19,9 @@ class ScenarioWorld {
   std::vector<control::Polygon> footprints_at(double t_s) const;
   const std::vector<control::Polygon>& static_footprints() const { return static_; }
   bool has_traffic() const { return !scenario_.traffic.empty(); }
+  // Ground truth for the run folder: the static obstacles, the traffic at t_s.
+  std::vector<ObstacleTruthRow> static_truth() const;
+  std::vector<ObstacleTruthRow> traffic_truth(double t_s) const;
 
  private:
   const scenario::Scenario& scenario_;
@@ -28,6 +32,8 @@ class ScenarioWorld {
 // Distance from the vessel's reference point to the nearest footprint (inf: none).
 double clearance_m(const std::vector<control::Polygon>& footprints, double x_m, double y_m);
 // True when the hull rectangle (length x beam about the reference point) overlaps one.
+// Smallest rectangle around a convex polygon (one side lies on an edge), at t = 0.
+ObstacleTruthRow enclosing_rectangle(const std::vector<scenario::Point2>& polygon);
 bool hull_overlaps(const std::vector<control::Polygon>& footprints, const vessel::VesselState& x,
                    double length_m, double beam_m);
 

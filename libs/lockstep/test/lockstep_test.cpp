@@ -3,9 +3,11 @@
 // strict control config.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "../src/world.hpp"
 #include "helmsman/lockstep/control_config.hpp"
 #include "helmsman/lockstep/runner.hpp"
 #include "helmsman/vessel/params.hpp"
@@ -47,9 +49,36 @@ void expect_safe_arrival(const ScenarioResult& r) {
   EXPECT_LT(r.wall_s, r.simulated_s) << "not faster than real time";
 }
 
+// What the run folder is written from: every period with velocities, commands and the
+// controller's references; every plan; the three static boxes at t = 0.
+void expect_recorded(const ScenarioResult& r) {
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_EQ(r.actuator_names.size(), 5u);  // two azimuths (speed, angle) and the bow
+  int tracking = 0;
+  double max_speed = 0.0;
+  for (const auto& row : r.trace) {
+    EXPECT_EQ(row.commands.size(), r.actuator_names.size());
+    max_speed = std::max(max_speed, row.u_mps);
+    if (row.mode != control::ControlMode::tracking) continue;
+    ++tracking;
+    EXPECT_TRUE(std::isfinite(row.cross_track_m));
+    EXPECT_TRUE(std::isfinite(row.heading_ref_rad));
+  }
+  EXPECT_GT(tracking, static_cast<int>(r.trace.size()) / 2);
+  EXPECT_GT(max_speed, 0.2);
+  ASSERT_EQ(r.plans.size(), static_cast<std::size_t>(r.planner.replans));
+  EXPECT_GT(r.plans.front().points.size(), 10u);
+  EXPECT_DOUBLE_EQ(r.plans.front().points.front().t_s, r.plans.front().t_issued_s);
+  ASSERT_EQ(r.obstacles_truth.size(), 3u);
+  EXPECT_EQ(r.obstacles_truth[1].id, "o2");
+  EXPECT_DOUBLE_EQ(r.obstacles_truth[1].y_m, 8.95);
+  EXPECT_DOUBLE_EQ(r.obstacles_truth[1].length_m, 1.6);
+}
+
 TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
   const ScenarioResult r = fly_paper("mpc");
   expect_safe_arrival(r);
+  expect_recorded(r);
   EXPECT_TRUE(r.success) << r.failure;
   EXPECT_LT(r.max_path_deviation_m, 0.23);
   EXPECT_LT(r.final_goal_error_m, 0.1);
@@ -73,6 +102,24 @@ TEST(LockstepPaperScenario, PidReachesTheGoalButOvershootsTheCorners) {
   EXPECT_GT(r.max_path_deviation_m, 0.23) << "better than expected: make this test strict";
 }
 
+TEST(LockstepWorld, TrafficTruthHasClassSizesAndPolygonsTheirEnclosingRectangle) {
+  const auto s = scenario::load(kSource + "/config/scenarios/crowded.yaml");
+  const ScenarioWorld world(s, 0.0);
+  const auto at10 = world.traffic_truth(10.0);
+  ASSERT_EQ(at10.size(), 5u);
+  EXPECT_EQ(at10[2].id, "tug_crossing_port");
+  EXPECT_NEAR(at10[2].x_m, 6.0 - 1.5, 1e-9);  // -0.15 m/s north for 10 s
+  EXPECT_DOUBLE_EQ(at10[2].vx_mps, -0.15);
+  EXPECT_DOUBLE_EQ(at10[2].length_m, s.classes.at(scenario::VesselClass::kTugboat).length_m);
+  // A quay wall given as a polygon: 1 m north-south by 27 m east-west.
+  const auto r = enclosing_rectangle({{3.0, -2.0}, {4.0, -2.0}, {4.0, 25.0}, {3.0, 25.0}});
+  EXPECT_NEAR(r.x_m, 3.5, 1e-9);
+  EXPECT_NEAR(r.y_m, 11.5, 1e-9);
+  EXPECT_NEAR(std::min(r.length_m, r.width_m), 1.0, 1e-9);
+  EXPECT_NEAR(std::max(r.length_m, r.width_m), 27.0, 1e-9);
+  EXPECT_NEAR(r.length_m * r.width_m, 27.0, 1e-9);
+}
+
 vessel::VesselParams tito_neri() {
   return vessel::load_vessel_params(kSource + "/config/vessels/tito_neri.yaml");
 }
@@ -94,10 +141,12 @@ TEST(LockstepControlLoop, TracksFreshDataAndHoldsWithZeroThrustOnStaleState) {
   const auto tracking = loop.step(50'000'000, in, 0.05);
   EXPECT_EQ(tracking.mode, control::ControlMode::tracking);
   EXPECT_FALSE(tracking.hold);
+  EXPECT_TRUE(std::isfinite(tracking.heading_ref_rad));
   // 300 ms later without a new state: past the 250 ms deadline.
   const auto held = loop.step(300'000'000, in, 0.05);
   EXPECT_EQ(held.mode, control::ControlMode::hold_zero_thrust);
   EXPECT_TRUE(held.hold);
+  EXPECT_TRUE(std::isnan(held.heading_ref_rad)) << "no heading is steered to in a hold";
   for (const auto& a : held.output.command.azimuths) EXPECT_EQ(a.speed_rps, 0.0);
   EXPECT_EQ(held.output.command.bow_pwm, 0.0);
   in.state_received_ns = 300'000'000;

@@ -9,7 +9,7 @@ namespace helmsman::report::svg {
 namespace {
 
 constexpr double kMarginLeft = 64, kMarginRight = 16, kMarginTop = 34, kMarginBottom = 44;
-constexpr double kLegendWidth = 190, kLegendRow = 16;
+constexpr double kLegendWidth = 270, kLegendRow = 16;
 
 std::string f1(double v) {
   char buf[32];
@@ -94,7 +94,9 @@ std::string marker_svg(double x, double y, MarkerShape shape, const Style& s, do
 
 std::string axis_ticks(const Mapping& m) {
   std::string out;
-  const auto xt = nice_ticks(m.x), yt = nice_ticks(m.y);
+  // About one tick per 110 px across and per 40 px up.
+  const auto xt = nice_ticks(m.x, std::clamp(static_cast<int>(m.width / 110), 3, 10));
+  const auto yt = nice_ticks(m.y, std::clamp(static_cast<int>(m.height / 40), 3, 8));
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   const double bottom = m.top + m.height;
@@ -188,6 +190,10 @@ void Axes::polygon(std::vector<Point> points, const Style& s, const std::string&
   add_legend(legend, s, LegendEntry::patch);
 }
 
+void Axes::label(double x, double y, const std::string& text, const std::string& cls) {
+  if (std::isfinite(x) && std::isfinite(y)) labels_.push_back({x, y, text, cls});
+}
+
 void Axes::marker(double x, double y, MarkerShape shape, const Style& s,
                   const std::string& legend) {
   if (!std::isfinite(x) || !std::isfinite(y)) return;
@@ -244,8 +250,9 @@ std::string Axes::render_legend(double x, double y) const {
   return out + "</g>\n";
 }
 
-std::string Axes::render(double left, double top, double width, double height) const {
-  if (has_legend()) width -= kLegendWidth;
+std::string Axes::render(double left, double top, double width, double height,
+                         bool legend_space) const {
+  if (legend_space || has_legend()) width -= kLegendWidth;
   Mapping m{padded(data_x(), 0.03), padded(data_y(), 0.05), left, top, width, height};
   if (equal_aspect) equalize(m.x, m.y, width, height);
   std::string out = "<g class=\"axes\" data-x-min=\"" + g6(m.x.lo) + "\" data-x-max=\"" +
@@ -286,6 +293,10 @@ std::string Axes::render(double left, double top, double width, double height) c
     flush();
   }
   for (const auto& k : markers_) out += marker_svg(m.px(k.x), m.py(k.y), k.shape, k.style, 6);
+  for (const auto& l : labels_) {
+    out += text(m.px(l.x) + 4, m.py(l.y) - 4, l.text,
+                " class=\"" + escape(l.cls) + "\" font-size=\"10\"");
+  }
   if (has_legend()) out += render_legend(left + width + 14, top + 8);
   return out + "</g>\n";
 }
@@ -315,11 +326,14 @@ std::string Figure::render() const {
   if (!title_.empty()) {
     out += text(w / 2, 20, title_, " text-anchor=\"middle\" font-size=\"15\" class=\"title\"");
   }
+  // Panels of a figure share their plot width, so stacked time axes line up.
+  const bool legend_space =
+      std::any_of(axes_.begin(), axes_.end(), [](const Axes& a) { return a.has_legend(); });
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     const double x0 = panel_w_ * static_cast<double>(static_cast<int>(i) % columns_);
     const double y0 = head + panel_h_ * static_cast<double>(static_cast<int>(i) / columns_);
     out += axes_[i].render(x0 + kMarginLeft, y0 + kMarginTop, panel_w_ - kMarginLeft - kMarginRight,
-                           panel_h_ - kMarginTop - kMarginBottom);
+                           panel_h_ - kMarginTop - kMarginBottom, legend_space);
   }
   return out + "</svg>\n";
 }

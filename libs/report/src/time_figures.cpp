@@ -72,6 +72,21 @@ void series_panel(svg::Axes& ax, const std::vector<double>& t, std::vector<doubl
   ax.polyline(t, std::move(y), {"#1f77b4", "none", 1.4, 1.0, "", cls});
 }
 
+// The unit from the name's suffix (port_speed_rps -> rev/s).
+std::string unit_of(const std::string& name) {
+  for (const auto& [suffix, unit] : {std::pair{"_rps", "[rev/s]"},
+                                     {"_rad", "[rad]"},
+                                     {"_pwm", "[-1..1]"},
+                                     {"_n", "[N]"},
+                                     {"_deg", "[deg]"}}) {
+    const std::string s = suffix;
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
+      return unit;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string time_figure(const RunFolder& f) {
@@ -99,7 +114,7 @@ std::string actuator_figure(const RunFolder& f) {
   for (std::size_t k = 0; k < a.names.size(); ++k) {
     std::vector<double> y;
     for (const auto& row : a.values) y.push_back(value_or_nan(row[k]));
-    series_panel(fig.add_panel(), a.t_s, std::move(y), a.names[k], a.names[k], "actuator");
+    series_panel(fig.add_panel(), a.t_s, std::move(y), a.names[k], unit_of(a.names[k]), "actuator");
   }
   return fig.render();
 }

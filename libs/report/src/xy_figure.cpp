@@ -73,10 +73,23 @@ void draw_obstacles(svg::Axes& ax, const RunFolder& f) {
     for (const auto& s : samples) xs.push_back(s.y_m), ys.push_back(s.x_m);
     ax.polyline(xs, ys, {"#9467bd", "none", 1.0, 0.6, "2 3", "obstacle-track"},
                 "moving obstacle track");
-    for (std::size_t i = 0; i < times.size(); ++i) {
+    // A vessel that has stopped is drawn once, labelled with every time it was there.
+    std::vector<std::pair<ObstacleSample, std::string>> snapshots;
+    for (const double t : times) {
+      const ObstacleSample o = truth.at(id, t);
+      if (!snapshots.empty() && std::hypot(o.x_m - snapshots.back().first.x_m,
+                                           o.y_m - snapshots.back().first.y_m) < 0.01) {
+        snapshots.back().second += ", " + fmt(t, "%.0f");
+      } else {
+        snapshots.emplace_back(o, fmt(t, "%.0f"));
+      }
+    }
+    for (std::size_t i = 0; i < snapshots.size(); ++i) {
+      const auto& [o, label] = snapshots[i];
       const double opacity =
-          0.25 + 0.6 * static_cast<double>(i) / static_cast<double>(times.size() - 1);
-      draw_obstacle(ax, truth.at(id, times[i]), margin, true, opacity, when, margin_label);
+          0.25 + 0.6 * static_cast<double>(i + 1) / static_cast<double>(snapshots.size());
+      draw_obstacle(ax, o, margin, true, opacity, when, margin_label);
+      ax.label(o.y_m, o.x_m, label + " s", "obstacle-time");
     }
   }
 }
@@ -92,6 +105,7 @@ void draw_own_ship(svg::Axes& ax, const RunFolder& f, const std::vector<double>&
         0.25 + 0.6 * static_cast<double>(i) / static_cast<double>(times.size() - 1);
     ax.polygon(rectangle(s.x_m, s.y_m, s.psi_rad, *f.run.vessel_length_m, *f.run.vessel_beam_m),
                {"#d62728", "#d62728", 1.0, opacity, "", "own-ship"}, "own ship at the same times");
+    ax.label(s.y_m, s.x_m, fmt(times[i], "%.0f s"), "own-ship-time");
   }
 }
 
@@ -120,7 +134,7 @@ void draw_reference(svg::Axes& ax, const RunFolder& f) {
     xs.push_back(s.ref_x_m && s.ref_y_m ? *s.ref_y_m : NAN);
     ys.push_back(s.ref_x_m && s.ref_y_m ? *s.ref_x_m : NAN);
   }
-  std::string label = "reference (given to the controller)";
+  std::string label = "reference (to the controller)";
   if (std::none_of(xs.begin(), xs.end(), [](double v) { return std::isfinite(v); })) {
     xs.clear(), ys.clear();
     if (f.plans.empty()) return;

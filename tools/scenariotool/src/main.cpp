@@ -19,6 +19,7 @@
 #include "helmsman/lockstep/runner.hpp"
 #include "helmsman/vessel/params.hpp"
 #include "report.hpp"
+#include "run_folder.hpp"
 
 namespace {
 
@@ -45,6 +46,9 @@ options:
   --planner-config FILE    default config/planner.yaml
   --scenarios DIR          suite: default config/scenarios
   --csv FILE               run: per control period t, true pose, reference, mode
+  --run-dir DIR            write the run folder (docs/run-folder.md: run.json, trace.csv,
+                           actuators.csv, plans.csv, obstacles_truth.csv, kpis.json) and
+                           its report (DIR/report/index.html); suite: one DIR/<scenario>
   --json                   exactly one JSON object on stdout (text goes to stderr)
   -h, --help               this text
 
@@ -56,16 +60,20 @@ exit status: 0 success, 1 a scenario failed, 2 bad usage or bad input
 
 struct Args {
   std::string command, file, controller, planner = "receding";
-  std::string control_config, planner_config, scenarios, csv;
+  std::string control_config, planner_config, scenarios, csv, run_dir;
   bool fast = false, json = false, truth = false, help = false;
 };
 
 std::optional<Args> parse(int argc, char** argv, std::string& error) {
   Args a;
   const std::map<std::string, std::string Args::*> valued{
-      {"--controller", &Args::controller},         {"--planner", &Args::planner},
-      {"--control-config", &Args::control_config}, {"--planner-config", &Args::planner_config},
-      {"--scenarios", &Args::scenarios},           {"--csv", &Args::csv}};
+      {"--controller", &Args::controller},
+      {"--planner", &Args::planner},
+      {"--control-config", &Args::control_config},
+      {"--planner-config", &Args::planner_config},
+      {"--scenarios", &Args::scenarios},
+      {"--csv", &Args::csv},
+      {"--run-dir", &Args::run_dir}};
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     if (s == "--json" || s == "--fast" || s == "--truth") {
@@ -135,6 +143,22 @@ lockstep::RunSettings settings_for(const scenario::Scenario& s, const Args& a) {
   return rs;
 }
 
+// The run folder and its report; what was written goes to stderr.
+void write_run_dir(const std::string& dir, const lockstep::ScenarioResult& r,
+                   const scenario::Scenario& s, const lockstep::RunSettings& rs,
+                   const std::string& started_utc) {
+  const auto kpis = scenariotool::to_json(r, rs.control.controller);
+  const auto w =
+      scenariotool::write_run(scenariotool::to_run_folder(r, s, rs, kpis, started_utc), dir);
+  std::string files;
+  for (const auto& f : w.folder_files) files += " " + f;
+  std::fprintf(stderr, "run folder %s:%s\n", dir.c_str(), files.c_str());
+  files.clear();
+  for (const auto& f : w.report.files) files += " " + f;
+  std::fprintf(stderr, "report %s:%s\n", w.report.out_dir.c_str(), files.c_str());
+  for (const auto& n : w.report.notes) std::fprintf(stderr, "  note: %s\n", n.c_str());
+}
+
 int run_one(const Args& a) {
   if (!a.fast) {
     std::fprintf(stderr,
@@ -144,9 +168,11 @@ int run_one(const Args& a) {
   }
   const auto s = scenario::load(a.file);
   const auto rs = settings_for(s, a);
+  const std::string started = scenariotool::utc_now();
   const auto r = lockstep::run_scenario(s, rs, wall_s);
   scenariotool::print_kpi_table(r, rs.control.controller);
   if (!a.csv.empty()) scenariotool::write_trace_csv(a.csv, r);
+  if (!a.run_dir.empty()) write_run_dir(a.run_dir, r, s, rs, started);
   if (a.json) std::cout << scenariotool::to_json(r, rs.control.controller).dump() << std::endl;
   return r.success ? kOk : kFailed;
 }
@@ -167,8 +193,11 @@ int run_suite(const Args& a) {
     const auto s = scenario::load(f.string());
     const auto rs = settings_for(s, a);
     controller = rs.control.controller;
+    const std::string started = scenariotool::utc_now();
     const auto r = lockstep::run_scenario(s, rs, wall_s);
     scenariotool::print_suite_line(r);
+    if (!a.run_dir.empty())
+      write_run_dir((fs::path(a.run_dir) / s.name).string(), r, s, rs, started);
     passed += r.success ? 1 : 0;
     list.push_back(scenariotool::to_json(r, controller));
   }

@@ -5,6 +5,7 @@
 // turns any non-finite command into zero thrust. Pure: time and inputs are passed in.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,7 +57,9 @@ struct ControlStep {
   bool hold = true;  // zero-thrust hold (ThrusterCommand.hold)
   bool station_keeping = false;
   double speed_error_mps = 0.0;  // reference speed - speed over ground
-  std::string diagnostic;        // non-empty: why the output was made safe
+  // Heading the tracker or station keeper steered to [rad, NED]; NaN in a zero-thrust hold.
+  double heading_ref_rad = std::numeric_limits<double>::quiet_NaN();
+  std::string diagnostic;  // non-empty: why the output was made safe
 };
 
 class ControlLoop {

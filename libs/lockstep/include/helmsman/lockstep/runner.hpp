@@ -6,6 +6,7 @@
 // scenario's ground truth (no perception in the loop yet).
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ struct RunSettings {
   // path-deviation target): the plan keeps the margin exactly, the vessel follows it.
   double clearance_tolerance_m = 0.23;
   double traffic_margin_growth_mps = 0.02;  // prediction uncertainty of traffic [m/s]
+  double truth_period_s = 0.5;              // traffic ground truth recorded this often [s]
 };
 
 struct PlannerStats {
@@ -46,12 +48,34 @@ struct PlannerStats {
   std::string mode;  // global | receding
 };
 
-// One control period of a run, for plots and CSV.
+// One control period of a run, for plots and CSV. NaN: unknown.
 struct TraceRow {
   double t_s = 0.0;
   double x_m = 0.0, y_m = 0.0, psi_rad = 0.0;  // true pose
   double ref_x_m = 0.0, ref_y_m = 0.0;         // reference the controller was given
   control::ControlMode mode = control::ControlMode::hold_zero_thrust;
+  double u_mps = 0.0, v_mps = 0.0, r_radps = 0.0;  // true body velocities
+  // The controller's cross-track error (while tracking) and heading reference (unless in a
+  // zero-thrust hold), from the state it was given.
+  double cross_track_m = std::numeric_limits<double>::quiet_NaN();
+  double heading_ref_rad = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> commands;  // commanded actuators, ScenarioResult::actuator_names order
+};
+
+// Every plan the planner issued, its points at absolute run time.
+struct PlanRecord {
+  double t_issued_s = 0.0;
+  std::string status;  // planner::to_string(PlanStatus)
+  std::vector<control::TrajectoryPoint> points;
+};
+
+// A true obstacle footprint as an oriented rectangle (length along psi); a static polygon
+// is given as its smallest enclosing rectangle.
+struct ObstacleTruthRow {
+  double t_s = 0.0;
+  std::string id;
+  double x_m = 0.0, y_m = 0.0, psi_rad = 0.0, length_m = 0.0, width_m = 0.0;
+  double vx_mps = 0.0, vy_mps = 0.0;  // NED velocity
 };
 
 struct ScenarioResult {
@@ -72,6 +96,10 @@ struct ScenarioResult {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   std::vector<TraceRow> trace;
+  std::vector<std::string> actuator_names;  // e.g. port_speed_rps, ..., bow_pwm
+  std::vector<PlanRecord> plans;
+  // Static obstacles once at t = 0, traffic every truth_period_s.
+  std::vector<ObstacleTruthRow> obstacles_truth;
 };
 
 // Wall-clock seconds from the caller: the planner's time limit and the timing figures.

@@ -39,6 +39,8 @@ class Axes {
   void polygon(std::vector<Point> points, const Style& s, const std::string& legend = "");
   void marker(double x, double y, MarkerShape shape, const Style& s,
               const std::string& legend = "");
+  // Text at a data point (not counted in the ranges), e.g. the time of a snapshot.
+  void label(double x, double y, const std::string& text, const std::string& cls = "label");
   // A line of text under the title (e.g. "no data").
   void note(const std::string& text) { notes_.push_back(text); }
 
@@ -48,8 +50,10 @@ class Axes {
   Range data_y() const;
   bool has_legend() const { return !legend_.empty(); }
 
-  // Draws into a plot rectangle (pixels) and returns the SVG group.
-  std::string render(double left, double top, double width, double height) const;
+  // Draws into a rectangle (pixels; the legend, if any or if legend_space, takes its right
+  // part) and returns the SVG group.
+  std::string render(double left, double top, double width, double height,
+                     bool legend_space = false) const;
 
  private:
   struct Line {
@@ -78,7 +82,12 @@ class Axes {
   std::vector<Line> lines_;
   std::vector<Shape> polygons_;
   std::vector<Mark> markers_;
+  struct Label {
+    double x, y;
+    std::string text, cls;
+  };
   std::vector<LegendEntry> legend_;
+  std::vector<Label> labels_;
   std::vector<std::string> notes_;
 };
 
