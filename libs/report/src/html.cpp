@@ -1,4 +1,5 @@
 // index.html: one self-contained page (inline SVG, inline CSS, no scripts).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -46,9 +47,31 @@ void flatten(const json& j, const std::string& prefix,
   }
 }
 
+// The outcome first, in the paper's Table 2 order, then the rest alphabetically.
+void order_kpis(std::vector<std::pair<std::string, json>>& rows) {
+  static const std::vector<std::string> first{"success",
+                                              "failure",
+                                              "goal_reached",
+                                              "collisions",
+                                              "min_clearance_m",
+                                              "safety_margin_m",
+                                              "max_path_deviation_m",
+                                              "mean_path_deviation_m",
+                                              "steady_state_error_m",
+                                              "heading_overshoot_pct",
+                                              "arrival_time_s"};
+  const auto rank = [&](const std::string& k) {
+    const auto it = std::find(first.begin(), first.end(), k);
+    return static_cast<std::size_t>(it - first.begin());
+  };
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
+}
+
 std::string table(const json& j, bool highlight_success) {
   std::vector<std::pair<std::string, json>> rows;
   flatten(j, "", rows);
+  if (highlight_success) order_kpis(rows);
   std::string out = "<table>\n";
   for (const auto& [k, v] : rows) {
     std::string cls;

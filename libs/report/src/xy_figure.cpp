@@ -1,6 +1,7 @@
 // The xy plot (the paper's Figs. 6, 10, 11): north up, east to the right, equal aspect.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "helmsman/report/report.hpp"
@@ -150,6 +151,34 @@ void draw_actual(svg::Axes& ax, const RunFolder& f) {
   ax.polyline(xs, ys, {"#d62728", "none", 2.0, 1.0, "", "actual"}, "actual path");
 }
 
+// Signed distance from a point to an oriented rectangle (negative inside).
+double rectangle_distance(const ObstacleSample& o, double x_m, double y_m) {
+  const double dx = x_m - o.x_m, dy = y_m - o.y_m, c = std::cos(o.psi_rad), s = std::sin(o.psi_rad);
+  const double qu = std::abs(c * dx + s * dy) - 0.5 * o.length_m;
+  const double qw = std::abs(-s * dx + c * dy) - 0.5 * o.width_m;
+  if (qu <= 0.0 && qw <= 0.0) return std::max(qu, qw);
+  return std::hypot(std::max(qu, 0.0), std::max(qw, 0.0));
+}
+
+// Where the vessel's reference point came nearest to a true footprint (the KPI's
+// min_clearance_m, recomputed from the folder), marked so the reader sees where it was.
+void draw_closest_approach(svg::Axes& ax, const RunFolder& f, const TruthTracks& truth) {
+  double best = std::numeric_limits<double>::infinity();
+  const TraceSample* where = nullptr;
+  std::string id;
+  for (const auto& s : f.trace) {
+    for (const auto& o : truth.ids()) {
+      const double d = rectangle_distance(truth.at(o, s.t_s), s.x_m, s.y_m);
+      if (d < best) best = d, where = &s, id = o;
+    }
+  }
+  if (!where) return;
+  const std::string text = "closest approach " + fmt(best, "%.2f") + " m to " + id + " at " +
+                           fmt(where->t_s, "%.1f") + " s";
+  ax.marker(where->y_m, where->x_m, MarkerShape::cross, {"#000", "none", 2.0, 1.0, "", "closest"},
+            text);
+}
+
 void draw_start_goal(svg::Axes& ax, const RunFolder& f) {
   const RunInfo& r = f.run;
   if (r.start_x_m && r.start_y_m) {
@@ -184,6 +213,7 @@ std::string xy_figure(const RunFolder& f) {
   draw_reference(ax, f);
   draw_actual(ax, f);
   draw_start_goal(ax, f);
+  draw_closest_approach(ax, f, truth);
   if (f.trace.empty()) ax.note("no trace.csv: actual path not drawn");
   return fig.render();
 }

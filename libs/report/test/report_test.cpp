@@ -270,6 +270,8 @@ TEST(ReportFigures, XyDrawsEveryObstaclePlanAndMarginInsideTheAxes) {
   EXPECT_EQ(count(s, "class=\"start\""), 1);
   EXPECT_EQ(count(s, "class=\"goal\""), 1);
   EXPECT_EQ(count(s, "class=\"reference\""), 1);
+  // (-0.2, 5) at t = 2 is 0.85 m east of o1's east face; everything else is farther.
+  EXPECT_NE(s.find("closest approach 0.85 m to o1 at 2.0 s"), std::string::npos);
   const auto r = axes_ranges(s);
   ASSERT_EQ(r.size(), 1u);
   // Horizontal is east (y), vertical north (x). The tug's margin reaches x = -6 - 0.985,
