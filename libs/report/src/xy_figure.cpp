@@ -124,7 +124,7 @@ void draw_plans(svg::Axes& ax, const RunFolder& f) {
   std::vector<double> xs, ys;
   for (const auto& q : final_plan->points) xs.push_back(q.y_m), ys.push_back(q.x_m);
   ax.polyline(
-      xs, ys, {"#1f77b4", "none", 2.2, 1.0, "", "final-plan"},
+      xs, ys, {"#1f77b4", "none", 2.8, 1.0, "", "final-plan"},
       "final plan (" + fmt(final_plan->t_issued_s, "%.1f") + " s, " + final_plan->status + ")");
 }
 
@@ -148,7 +148,7 @@ void draw_reference(svg::Axes& ax, const RunFolder& f) {
 void draw_actual(svg::Axes& ax, const RunFolder& f) {
   std::vector<double> xs, ys;
   for (const auto& s : f.trace) xs.push_back(s.y_m), ys.push_back(s.x_m);
-  ax.polyline(xs, ys, {"#d62728", "none", 2.0, 1.0, "", "actual"}, "actual path");
+  ax.polyline(xs, ys, {"#d62728", "none", 1.5, 1.0, "", "actual"}, "actual path");
 }
 
 // Signed distance from a point to an oriented rectangle (negative inside).

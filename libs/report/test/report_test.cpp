@@ -194,6 +194,26 @@ TEST(RunFolderRead, MissingColumnsBackwardsTimeAndSplitPlansAreRejected) {
       << d.error();
 }
 
+TEST(CsvTable, AcceptsCrLfAndNoFinalNewlineButNotABlankLineInside) {
+  const CsvTable t = CsvTable::parse("a,b\r\n1,\r\n2,3", "x.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_FALSE(t.optional_number(0, 1).has_value());
+  EXPECT_DOUBLE_EQ(t.number(1, 1), 3.0);
+  EXPECT_THROW(t.number(0, 1), RunFolderError);
+  try {
+    CsvTable::parse("a,b\n1,2\n\n3,4\n", "x.csv");
+    FAIL() << "blank line accepted";
+  } catch (const RunFolderError& e) {
+    EXPECT_STREQ(e.what(), "x.csv:3: 1 fields, the header has 2");
+  }
+  EXPECT_THROW(CsvTable::parse("", "x.csv"), RunFolderError);
+  EXPECT_THROW(CsvTable::parse("a,,b\n", "x.csv"), RunFolderError);  // empty header name
+  EXPECT_THROW(CsvTable::parse("a,a\n", "x.csv"), RunFolderError);   // duplicate
+  EXPECT_FALSE(parse_finite("+1").has_value());
+  EXPECT_FALSE(parse_finite("1e999").has_value());
+  EXPECT_DOUBLE_EQ(*parse_finite("-2.5e-3"), -2.5e-3);
+}
+
 TEST(RunFolderRead, BadJsonNamesLineAndColumn) {
   Folder d;
   d.put("kpis.json", "{\n  \"success\": true,\n  \"collisions\": ,\n}\n");
