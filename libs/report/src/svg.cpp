@@ -190,6 +190,12 @@ void Axes::polygon(std::vector<Point> points, const Style& s, const std::string&
   add_legend(legend, s, LegendEntry::patch);
 }
 
+void Axes::band(double x0, double x1, const Style& s, const std::string& legend) {
+  if (!std::isfinite(x0) || !std::isfinite(x1) || x1 <= x0) return;
+  bands_.push_back({{x0, x1}, {}, s});
+  add_legend(legend, s, LegendEntry::patch);
+}
+
 void Axes::label(double x, double y, const std::string& text, const std::string& cls) {
   if (std::isfinite(x) && std::isfinite(y)) labels_.push_back({x, y, text, cls});
 }
@@ -212,6 +218,7 @@ Range Axes::data_x() const {
     for (const auto& q : p.points) b.add(q[0]);
   }
   for (const auto& m : markers_) b.add(m.x);
+  for (const auto& band : bands_) b.add(band.x[0]), b.add(band.x[1]);
   return b.range();
 }
 
@@ -260,6 +267,11 @@ std::string Axes::render(double left, double top, double width, double height,
                     "\">\n";
   out += "<rect x=\"" + f1(left) + "\" y=\"" + f1(top) + "\" width=\"" + f1(width) +
          "\" height=\"" + f1(height) + "\" class=\"frame\"/>\n";
+  for (const auto& b : bands_) {
+    out += "<rect x=\"" + f1(m.px(b.x[0])) + "\" y=\"" + f1(top) + "\" width=\"" +
+           f1(m.px(b.x[1]) - m.px(b.x[0])) + "\" height=\"" + f1(height) + "\"" +
+           style_attrs(b.style) + "/>\n";
+  }
   out += axis_ticks(m);
   out += text(left + width / 2, top - 18, title, " class=\"title\" text-anchor=\"middle\"");
   for (std::size_t i = 0; i < notes_.size(); ++i) {
@@ -276,18 +288,22 @@ std::string Axes::render(double left, double top, double width, double height,
     out += "\"" + style_attrs(p.style) + "/>\n";
   }
   for (const auto& l : lines_) {
-    std::string pts;
+    std::string pts, last;
     int n = 0;
     const auto flush = [&] {
       if (n >= 1) out += "<polyline points=\"" + pts + "\"" + style_attrs(l.style) + "/>\n";
-      pts.clear(), n = 0;
+      pts.clear(), last.clear(), n = 0;
     };
     for (std::size_t i = 0; i < l.x.size(); ++i) {
       if (!std::isfinite(l.x[i]) || !std::isfinite(l.y[i])) {
         flush();
         continue;
       }
-      pts += f1(m.px(l.x[i])) + "," + f1(m.py(l.y[i])) + " ";
+      // A point on the same 0.1 px as the last one adds nothing but bytes.
+      std::string p = f1(m.px(l.x[i])) + "," + f1(m.py(l.y[i])) + " ";
+      if (p == last) continue;
+      pts += p;
+      last = std::move(p);
       ++n;
     }
     flush();

@@ -87,6 +87,26 @@ std::string unit_of(const std::string& name) {
   return "";
 }
 
+// Spans of every mode but tracking, shaded behind the curves (why the cross-track error
+// has gaps, why the heading reference jumps).
+void mode_bands(svg::Axes& ax, const std::vector<TraceSample>& tr) {
+  static const std::vector<std::string> colours{"#fde0c5", "#d9e8f5", "#e5d8ef", "#e0e0e0"};
+  std::vector<std::string> seen;
+  std::size_t begin = 0;
+  for (std::size_t i = 1; i <= tr.size(); ++i) {
+    if (i < tr.size() && tr[i].mode == tr[begin].mode) continue;
+    const std::string& mode = tr[begin].mode;
+    if (!mode.empty() && mode != "tracking") {
+      auto it = std::find(seen.begin(), seen.end(), mode);
+      if (it == seen.end()) it = seen.insert(seen.end(), mode);
+      const std::string& c = colours[static_cast<std::size_t>(it - seen.begin()) % colours.size()];
+      const double end = i < tr.size() ? tr[i].t_s : tr.back().t_s;
+      ax.band(tr[begin].t_s, end, {"none", c, 0.0, 1.0, "", "mode-band"}, mode);
+    }
+    begin = i;
+  }
+}
+
 }  // namespace
 
 std::string time_figure(const RunFolder& f) {
@@ -102,8 +122,9 @@ std::string time_figure(const RunFolder& f) {
   heading_panel(fig.add_panel(), tr, t);
   speed_panel(fig.add_panel(), tr, t);
   series_panel(fig.add_panel(), t, r, "Yaw rate", "r [deg/s]", "yaw-rate");
-  series_panel(fig.add_panel(), t, xte, "Cross-track error (gaps: not tracking)", "[m]",
-               "cross-track");
+  svg::Axes& xt = fig.add_panel();
+  mode_bands(xt, tr);
+  series_panel(xt, t, xte, "Cross-track error (gaps: not tracking)", "[m]", "cross-track");
   return fig.render();
 }
 

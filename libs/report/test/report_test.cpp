@@ -311,6 +311,8 @@ TEST(ReportFigures, TimePlotsHaveOnePanelPerQuantityAndPerActuator) {
   EXPECT_EQ(count(t, "class=\"heading\""), 1);
   // The cross-track error is unknown at t = 2: the line breaks there.
   EXPECT_EQ(count(t, "class=\"cross-track\""), 2);
+  EXPECT_EQ(count(t, "class=\"mode-band\""), 1);  // station keeping from 2 to 3 s
+  EXPECT_NE(t.find(">hold_station_keeping</text>"), std::string::npos);
   const std::string a = actuator_figure(f);
   const auto ranges = axes_ranges(a);
   ASSERT_EQ(ranges.size(), 2u);

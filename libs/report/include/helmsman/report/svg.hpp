@@ -39,6 +39,8 @@ class Axes {
   void polygon(std::vector<Point> points, const Style& s, const std::string& legend = "");
   void marker(double x, double y, MarkerShape shape, const Style& s,
               const std::string& legend = "");
+  // A full-height background band from x0 to x1 (e.g. a control mode's time span).
+  void band(double x0, double x1, const Style& s, const std::string& legend = "");
   // Text at a data point (not counted in the ranges), e.g. the time of a snapshot.
   void label(double x, double y, const std::string& text, const std::string& cls = "label");
   // A line of text under the title (e.g. "no data").
@@ -88,6 +90,7 @@ class Axes {
   };
   std::vector<LegendEntry> legend_;
   std::vector<Label> labels_;
+  std::vector<Line> bands_;  // x: {x0, x1}
   std::vector<std::string> notes_;
 };
 
