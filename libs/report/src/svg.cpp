@@ -9,7 +9,7 @@ namespace helmsman::report::svg {
 namespace {
 
 constexpr double kMarginLeft = 64, kMarginRight = 16, kMarginTop = 34, kMarginBottom = 44;
-constexpr double kLegendWidth = 270, kLegendRow = 16;
+constexpr double kLegendRow = 16;
 
 std::string f1(double v) {
   char buf[32];
@@ -236,6 +236,13 @@ Range Axes::data_y() const {
   return b.range();
 }
 
+double Axes::legend_width() const {
+  std::size_t longest = 0;
+  for (const auto& e : legend_) longest = std::max(longest, e.label.size());
+  // About 6.8 px per character at 12 px sans-serif, after the 28 px key.
+  return legend_.empty() ? 0.0 : std::clamp(44.0 + 6.8 * static_cast<double>(longest), 90.0, 380.0);
+}
+
 std::string Axes::render_legend(double x, double y) const {
   std::string out = "<g class=\"legend\">\n";
   for (const auto& e : legend_) {
@@ -258,8 +265,8 @@ std::string Axes::render_legend(double x, double y) const {
 }
 
 std::string Axes::render(double left, double top, double width, double height,
-                         bool legend_space) const {
-  if (legend_space || has_legend()) width -= kLegendWidth;
+                         double legend_px) const {
+  width -= std::max(legend_px, legend_width());
   Mapping m{padded(data_x(), 0.03), padded(data_y(), 0.05), left, top, width, height};
   if (equal_aspect) equalize(m.x, m.y, width, height);
   std::string out = "<g class=\"axes\" data-x-min=\"" + g6(m.x.lo) + "\" data-x-max=\"" +
@@ -342,14 +349,17 @@ std::string Figure::render() const {
   if (!title_.empty()) {
     out += text(w / 2, 20, title_, " text-anchor=\"middle\" font-size=\"15\" class=\"title\"");
   }
-  // Panels of a figure share their plot width, so stacked time axes line up.
-  const bool legend_space =
-      std::any_of(axes_.begin(), axes_.end(), [](const Axes& a) { return a.has_legend(); });
+  // Panels of one column share their plot width, so stacked time axes line up.
+  std::vector<double> legend_px(static_cast<std::size_t>(columns_), 0.0);
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    double& w_col = legend_px[i % legend_px.size()];
+    w_col = std::max(w_col, axes_[i].legend_width());
+  }
   for (std::size_t i = 0; i < axes_.size(); ++i) {
     const double x0 = panel_w_ * static_cast<double>(static_cast<int>(i) % columns_);
     const double y0 = head + panel_h_ * static_cast<double>(static_cast<int>(i) / columns_);
     out += axes_[i].render(x0 + kMarginLeft, y0 + kMarginTop, panel_w_ - kMarginLeft - kMarginRight,
-                           panel_h_ - kMarginTop - kMarginBottom, legend_space);
+                           panel_h_ - kMarginTop - kMarginBottom, legend_px[i % legend_px.size()]);
   }
   return out + "</svg>\n";
 }

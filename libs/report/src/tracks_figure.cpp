@@ -1,4 +1,4 @@
-// Perception tracks against ground truth: per track its position over time next to the
+// Perception tracks against ground truth: per track its x and y over time next to the
 // true obstacle it is nearest to on average, and the distance between the two.
 #include <algorithm>
 #include <cmath>
@@ -41,16 +41,21 @@ void track_panels(svg::Figure& fig, const std::string& id, const std::vector<Obs
     tx.push_back(g.x_m), ty.push_back(g.y_m);
     err.push_back(distance(s, g));
   }
-  svg::Axes& pos = fig.add_panel();
-  pos.title = "track " + id + " vs true " + match;
-  pos.x_label = "t [s]";
-  pos.y_label = "position [m]";
-  pos.polyline(t, tx, {"#1f77b4", "none", 1.2, 1.0, "5 3", "truth-x"}, "true x north");
-  pos.polyline(t, ty, {"#2ca02c", "none", 1.2, 1.0, "5 3", "truth-y"}, "true y east");
-  pos.polyline(t, x, {"#1f77b4", "none", 1.6, 1.0, "", "track-x"}, "track x north");
-  pos.polyline(t, y, {"#2ca02c", "none", 1.6, 1.0, "", "track-y"}, "track y east");
+  // Truth drawn over the track, dashed, so both stay visible where they agree.
+  svg::Axes& px = fig.add_panel();
+  px.title = "track " + id + " vs true " + match + ": x north";
+  px.x_label = "t [s]";
+  px.y_label = "x [m]";
+  px.polyline(t, x, {"#1f77b4", "none", 1.8, 0.8, "", "track-x"}, "track");
+  px.polyline(t, tx, {"#111", "none", 1.2, 1.0, "5 3", "truth-x"}, "truth");
+  svg::Axes& py = fig.add_panel();
+  py.title = "y east";
+  py.x_label = "t [s]";
+  py.y_label = "y [m]";
+  py.polyline(t, y, {"#1f77b4", "none", 1.8, 0.8, "", "track-y"});
+  py.polyline(t, ty, {"#111", "none", 1.2, 1.0, "5 3", "truth-y"});
   svg::Axes& e = fig.add_panel();
-  e.title = "track " + id + ": position error";
+  e.title = "position error";
   e.x_label = "t [s]";
   e.y_label = "[m]";
   e.polyline(t, err, {"#d62728", "none", 1.5, 1.0, "", "track-error"});
@@ -61,7 +66,7 @@ void track_panels(svg::Figure& fig, const std::string& id, const std::vector<Obs
 std::string tracks_figure(const RunFolder& f) {
   if (f.tracks.empty() || f.obstacles_truth.empty()) return "";
   const TruthTracks tracks(f.tracks), truth(f.obstacles_truth);
-  svg::Figure fig("Perception tracks against ground truth", 2, 640, 230);
+  svg::Figure fig("Perception tracks against ground truth", 3, 440, 220);
   std::size_t drawn = 0;
   for (const auto& id : tracks.ids()) {
     if (drawn++ == kMaxTracks) break;

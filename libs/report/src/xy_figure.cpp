@@ -173,8 +173,8 @@ void draw_closest_approach(svg::Axes& ax, const RunFolder& f, const TruthTracks&
     }
   }
   if (!where) return;
-  const std::string text = "closest approach " + fmt(best, "%.2f") + " m to " + id + " at " +
-                           fmt(where->t_s, "%.1f") + " s";
+  const std::string text =
+      "closest: " + fmt(best, "%.2f") + " m to " + id + " at " + fmt(where->t_s, "%.1f") + " s";
   ax.marker(where->y_m, where->x_m, MarkerShape::cross, {"#000", "none", 2.0, 1.0, "", "closest"},
             text);
 }
@@ -198,7 +198,7 @@ void draw_start_goal(svg::Axes& ax, const RunFolder& f) {
 
 std::string xy_figure(const RunFolder& f) {
   if (f.trace.empty() && f.plans.empty() && f.obstacles_truth.empty()) return "";
-  svg::Figure fig("", 1, 1000, 620);
+  svg::Figure fig("", 1, 1100, 640);
   svg::Axes& ax = fig.add_panel();
   ax.title = "Paths: " + (f.run.scenario.empty() ? std::string("run") : f.run.scenario) +
              (f.run.controller.empty() ? "" : ", " + f.run.controller) +

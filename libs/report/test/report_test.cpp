@@ -291,7 +291,7 @@ TEST(ReportFigures, XyDrawsEveryObstaclePlanAndMarginInsideTheAxes) {
   EXPECT_EQ(count(s, "class=\"goal\""), 1);
   EXPECT_EQ(count(s, "class=\"reference\""), 1);
   // (-0.2, 5) at t = 2 is 0.85 m east of o1's east face; everything else is farther.
-  EXPECT_NE(s.find("closest approach 0.85 m to o1 at 2.0 s"), std::string::npos);
+  EXPECT_NE(s.find("closest: 0.85 m to o1 at 2.0 s"), std::string::npos);
   const auto r = axes_ranges(s);
   ASSERT_EQ(r.size(), 1u);
   // Horizontal is east (y), vertical north (x). The tug's margin reaches x = -6 - 0.985,
@@ -330,12 +330,12 @@ TEST(ReportFigures, TracksAreComparedWithTheNearestTrueObstacle) {
         "0.5,8,-1.1,4.0,0,1.5,0.3,,\n");
   const RunFolder f = load_run_folder(d.path());
   const std::string s = tracks_figure(f);
-  EXPECT_EQ(axes_ranges(s).size(), 4u);  // two tracks, two panels each
+  EXPECT_EQ(axes_ranges(s).size(), 6u);  // two tracks: x, y, error
   EXPECT_NE(s.find("track 7 vs true tug"), std::string::npos);
   EXPECT_NE(s.find("track 8 vs true o1"), std::string::npos);
   // Track 7's error: truth at 0.5 s is x = -5.75, so 0.1 north and 0.1 east off.
   const auto r = axes_ranges(s);
-  EXPECT_GE(r[1].y_max, std::hypot(0.15, 0.1));
+  EXPECT_GE(r[2].y_max, std::hypot(0.15, 0.1));
 }
 
 TEST(ReportWrite, WritesFiguresAndAPageThatShowsThem) {

@@ -52,10 +52,12 @@ class Axes {
   Range data_y() const;
   bool has_legend() const { return !legend_.empty(); }
 
-  // Draws into a rectangle (pixels; the legend, if any or if legend_space, takes its right
-  // part) and returns the SVG group.
+  // Pixels the legend takes to the right of the plot (0 without one).
+  double legend_width() const;
+  // Draws into a rectangle (pixels; the legend takes its right part, at least legend_px)
+  // and returns the SVG group.
   std::string render(double left, double top, double width, double height,
-                     bool legend_space = false) const;
+                     double legend_px = 0.0) const;
 
  private:
   struct Line {
