@@ -5,6 +5,7 @@
 
 #include "helmsman/control/kpi.hpp"
 #include "helmsman/lockstep/judge.hpp"  // clearance_m, hull_overlaps
+#include "helmsman/lockstep/runner.hpp"
 #include "helmsman/planner/problem.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/fossen_model.hpp"
@@ -19,11 +20,17 @@ class ScenarioWorld {
   std::vector<control::Polygon> footprints_at(double t_s) const;
   const std::vector<control::Polygon>& static_footprints() const { return static_; }
   bool has_traffic() const { return !scenario_.traffic.empty(); }
+  // Ground truth for the run folder: the static obstacles, the traffic at t_s.
+  std::vector<ObstacleTruthRow> static_truth() const;
+  std::vector<ObstacleTruthRow> traffic_truth(double t_s) const;
 
  private:
   const scenario::Scenario& scenario_;
   double margin_growth_mps_;
   std::vector<control::Polygon> static_;
 };
+
+// Smallest rectangle around a convex polygon (one side lies on an edge), at t = 0.
+ObstacleTruthRow enclosing_rectangle(const std::vector<scenario::Point2>& polygon);
 
 }  // namespace helmsman::lockstep
