@@ -1,0 +1,40 @@
+# helmsman-deploycheck: static checks of deploy/*.yaml compose files (no containers, no DDS).
+add_library(helmsman_deploycheck STATIC src/compose_check.cpp)
+target_include_directories(helmsman_deploycheck PUBLIC src)
+target_link_libraries(helmsman_deploycheck PUBLIC yaml-cpp)
+helmsman_warnings(helmsman_deploycheck)
+
+add_executable(helmsman-deploycheck src/main.cpp)
+target_link_libraries(helmsman-deploycheck PRIVATE helmsman_deploycheck nlohmann_json::nlohmann_json)
+target_compile_definitions(helmsman-deploycheck PRIVATE
+  HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELMSMAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+helmsman_warnings(helmsman-deploycheck)
+
+if(HELMSMAN_TESTS)
+  add_executable(deploycheck_test test/compose_check_test.cpp)
+  target_link_libraries(deploycheck_test PRIVATE helmsman_deploycheck GTest::gtest GTest::gtest_main)
+  target_compile_definitions(deploycheck_test PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  helmsman_warnings(deploycheck_test)
+  # One ctest entry (not gtest_discover_tests) so it can carry both labels.
+  add_test(NAME deploycheck_test COMMAND deploycheck_test)
+  set_tests_properties(deploycheck_test PROPERTIES LABELS "unit;deploy" TIMEOUT 60)
+  # The real compose files against the real binaries' --help (so a removed flag fails).
+  if(HELMSMAN_DDS)
+    set(_split_env --env HELMSMAN_VESSEL_HOST=192.168.1.10 --env HELMSMAN_PLANNER_HOST=192.168.1.20)
+    add_test(NAME deploy_compose_files
+      COMMAND helmsman-deploycheck --root ${PROJECT_SOURCE_DIR} --build-dir ${PROJECT_BINARY_DIR}
+        ${_split_env} ${PROJECT_SOURCE_DIR}/deploy/compose.yaml
+        ${PROJECT_SOURCE_DIR}/deploy/compose.split.yaml)
+    set_tests_properties(deploy_compose_files PROPERTIES LABELS "unit;deploy" TIMEOUT 60)
+  endif()
+endif()
+
+# deploy/smoke.sh as a test only when asked: it needs root, podman and the Debian mirror,
+# and takes minutes on a first run (debootstrap + image builds).
+option(HELMSMAN_CONTAINER_SMOKE "Register deploy/smoke.sh (podman) as the ctest deploy_smoke" OFF)
+if(HELMSMAN_TESTS AND HELMSMAN_DDS AND HELMSMAN_CONTAINER_SMOKE)
+  add_test(NAME deploy_smoke COMMAND ${PROJECT_SOURCE_DIR}/deploy/smoke.sh
+    --build-dir ${PROJECT_BINARY_DIR})
+  set_tests_properties(deploy_smoke PROPERTIES LABELS "deploy;integration" TIMEOUT 900
+    RUN_SERIAL TRUE)
+endif()
