@@ -1,0 +1,498 @@
+// helmsman-pipebench: end-to-end latency of the running stack over DDS.
+//  (a) a vessel entering the camera's view -> first published plan that clears its true
+//      footprint plus the safety margin (and, on the way, perception's first report of it);
+//  (b) helmsman/vessel_state latency simulator -> another process (DDS source timestamp to
+//      the reader's callback, same host clock), and the state's age at receipt;
+//  (c) the reference: helmsman-busbench (Fast DDS ping-pong and Cyclone's ddsperf) on the
+//      same machine in the same run.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "appearance.hpp"
+#include "helmsman/bus/participant.hpp"
+#include "helmsman/contract/contract.hpp"
+#include "helmsman/machine/machine.hpp"
+#include "helmsman/scenario/scenario.hpp"
+#include "stack.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace pb = helmsman::pipebench;
+namespace msg = helmsman::msg;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr const char* kUsage = R"(usage: helmsman-pipebench [--scenario FILE] [--controller pid|mpc]
+                          [--runs N] [--domain N] [--timeout S] [--tolerance-m M]
+                          [--extend-s S]
+                          [--no-reference] [--log-dir DIR] [--json]
+Starts simulator, perception, guidance and control as separate processes on a private DDS
+domain and measures, per run:
+  appearance -> avoiding plan: from a traffic vessel entering the camera's view (its centre
+    or a footprint corner inside the image at a measurable depth, from truth and the
+    scenario's camera mount) to
+    the first trajectory published after that which keeps its true footprint plus the
+    mission's safety margin clear (libs/planner PathChecker, within --tolerance-m for
+    perception error), the plan judged continued at its final velocity for --extend-s
+    (a receding horizon often ends before the encounter); only appearances the plan of
+    that moment did not already clear;
+  appearance -> first perception report within 1.5 m of the vessel;
+  helmsman/vessel_state latency simulator -> this process (source timestamp to callback),
+    and the state's age at receipt (header stamp = measurement time, to callback);
+then runs helmsman-busbench (Fast DDS ping-pong, Cyclone ddsperf) as the reference.
+
+  --scenario FILE   default config/bench/pipeline.yaml (a tug appears ahead after ~9 s)
+  --controller C    pid (default) or mpc
+  --runs N          runs of the scenario, each a fresh stack (default 3)
+  --domain N        DDS domain (default 201 + pid % 30; busbench uses N + 1)
+  --timeout S       per run, after the stack is active (default 120)
+  --tolerance-m M   allowed intrusion into the margin, true vs perceived (default 0.2)
+  --extend-s S      plan continuation at its final velocity when judged (default 30)
+  --no-reference    skip busbench/ddsperf
+  --log-dir DIR     service logs (default a new /tmp/helmsman-pipebench-* folder)
+  --root DIR, --build-dir DIR   source and build trees (default: the ones it was built from)
+  --json            one JSON object on stdout
+exit codes: 0 measured, 1 a service failed or nothing was measured, 2 bad usage or input
+)";
+
+struct Args {
+  fs::path root = HELMSMAN_SOURCE_DIR;
+  fs::path build_dir = HELMSMAN_BINARY_DIR;
+  std::string scenario = "config/bench/pipeline.yaml";
+  std::string controller = "pid";
+  int runs = 3;
+  int domain = 201 + static_cast<int>(getpid() % 30);
+  double timeout_s = 120.0;
+  double tolerance_m = 0.2;
+  double extend_s = 30.0;
+  bool reference = true;
+  bool json = false;
+  fs::path log_dir;
+};
+
+bool number(const char* text, double lo, double hi, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(out) && out >= lo && out <= hi;
+}
+
+bool parse(int argc, char** argv, Args& a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    double n = 0;
+    if (s == "--json") {
+      a.json = true;
+      continue;
+    }
+    if (s == "--no-reference") {
+      a.reference = false;
+      continue;
+    }
+    if (v == nullptr) {
+      return false;
+    } else if (s == "--scenario") {
+      a.scenario = v;
+    } else if (s == "--controller" && (std::string(v) == "pid" || std::string(v) == "mpc")) {
+      a.controller = v;
+    } else if (s == "--runs" && number(v, 1, 100, n) && n == std::floor(n)) {
+      a.runs = static_cast<int>(n);
+    } else if (s == "--domain" && number(v, 0, 231, n) && n == std::floor(n)) {
+      a.domain = static_cast<int>(n);
+    } else if (s == "--timeout" && number(v, 5, 3600, n)) {
+      a.timeout_s = n;
+    } else if (s == "--tolerance-m" && number(v, 0, 5, n)) {
+      a.tolerance_m = n;
+    } else if (s == "--extend-s" && number(v, 0, 600, n)) {
+      a.extend_s = n;
+    } else if (s == "--log-dir") {
+      a.log_dir = v;
+    } else if (s == "--root") {
+      a.root = v;
+    } else if (s == "--build-dir") {
+      a.build_dir = v;
+    } else {
+      return false;
+    }
+    ++i;
+  }
+  return true;
+}
+
+std::int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The simulator's camera: the scenario's mount, the renderer's intrinsics, the depth range
+// of the simulator config (camera.max_range_m, default 10 m as in the simulator).
+pb::CameraView camera_view(const helmsman::scenario::Scenario& s, const fs::path& sim_config) {
+  pb::CameraView view;
+  view.mount = {s.camera.x_m, s.camera.y_m, s.camera.z_m, s.camera.yaw_rad, s.camera.pitch_rad};
+  const YAML::Node cfg = YAML::LoadFile(sim_config.string());
+  if (cfg["camera"] && cfg["camera"]["max_range_m"]) {
+    view.max_range_m = cfg["camera"]["max_range_m"].as<double>();
+  }
+  view.min_range_m = helmsman::camera::DepthNoiseModel{}.min_range_m;
+  return view;
+}
+
+// What one run collects; filled from DDS callbacks under the mutex.
+struct RunData {
+  std::mutex mutex;
+  pb::AppearanceLog log;
+  std::set<std::string> traffic_ids;
+  std::optional<helmsman::camera::OwnShipPose> own;
+  std::set<std::string> active;
+  std::vector<double> state_transport_us, state_age_us;
+  int plans = 0;
+
+  RunData(pb::AppearanceLog l, std::set<std::string> ids)
+      : log(std::move(l)), traffic_ids(std::move(ids)) {}
+};
+
+void on_truth_obstacles(RunData& d, const msg::ObstacleList& list) {
+  std::lock_guard lock(d.mutex);
+  if (!d.own) return;
+  std::vector<pb::TruthVessel> vessels;
+  for (const auto& o : list.obstacles()) {
+    if (!d.traffic_ids.count(o.id())) continue;
+    vessels.push_back({o.id(),
+                       {o.pose().x(), o.pose().y()},
+                       o.pose().psi(),
+                       o.length(),
+                       o.width(),
+                       {o.velocity().vx(), o.velocity().vy()}});
+  }
+  d.log.on_truth(list.header().stamp_ns(), *d.own, vessels);
+}
+
+void on_trajectory(RunData& d, const msg::Trajectory& t, const helmsman::bus::SampleMeta& m) {
+  pb::TimedPlan plan;
+  plan.published_ns = m.source_timestamp_ns;
+  for (const auto& p : t.points()) {
+    plan.times_ns.push_back(p.time_ns());
+    plan.positions_m.push_back({p.position().x(), p.position().y()});
+  }
+  std::lock_guard lock(d.mutex);
+  ++d.plans;
+  d.log.on_plan(plan);
+}
+
+void on_perceived(RunData& d, const msg::ObstacleList& list, const helmsman::bus::SampleMeta& m) {
+  std::vector<helmsman::planner::Vec2> centres;
+  for (const auto& o : list.obstacles()) centres.push_back({o.pose().x(), o.pose().y()});
+  std::lock_guard lock(d.mutex);
+  d.log.on_perceived(m.source_timestamp_ns, centres);
+}
+
+void on_state(RunData& d, const msg::VesselState& s, const helmsman::bus::SampleMeta& m) {
+  const std::int64_t now = wall_ns();
+  std::lock_guard lock(d.mutex);
+  d.state_transport_us.push_back(static_cast<double>(now - m.source_timestamp_ns) * 1e-3);
+  d.state_age_us.push_back(static_cast<double>(now - s.header().stamp_ns()) * 1e-3);
+}
+
+std::vector<pb::ServiceSpec> stack_services(const Args& a, const fs::path& scenario) {
+  std::vector<pb::ServiceSpec> out;
+  for (const std::string name : {"simulator", "perception", "guidance", "control"}) {
+    pb::ServiceSpec s{name, pb::find_binary(a.build_dir, "helmsman-" + name), {}};
+    if (s.binary.empty()) throw std::runtime_error("helmsman-" + name + " is not built");
+    s.args = {"--domain", std::to_string(a.domain), "--config",
+              (a.root / "config" / (name + ".yaml")).string()};
+    if (name == "simulator")
+      s.args.insert(s.args.end(), {"--set", "scenario=" + scenario.string()});
+    if (name == "control") s.args.insert(s.args.end(), {"--set", "controller=" + a.controller});
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+struct RunResult {
+  std::vector<pb::Appearance> appearances;
+  std::vector<double> transport_us, age_us;
+  int plans = 0;
+  std::string failure;  // empty: the run completed
+};
+
+// Every appearance reported by perception, or given up on 20 s after it.
+bool detections_done(const std::vector<pb::Appearance>& apps) {
+  const std::int64_t now = wall_ns();
+  return std::all_of(apps.begin(), apps.end(), [&](const pb::Appearance& a) {
+    return a.detected_ns || now - a.entered_ns > 20'000'000'000LL;
+  });
+}
+
+// Waits until every service is active, then until every traffic vessel has appeared and
+// been avoided (or the timeout).
+std::string wait_for_run(RunData& d, const pb::Stack& stack, double timeout_s, int run) {
+  const auto start = Clock::now();
+  while (true) {
+    std::this_thread::sleep_for(50ms);
+    if (auto gone = stack.exited(); !gone.empty()) return gone + " exited";
+    std::lock_guard lock(d.mutex);
+    if (d.active.size() == 4) break;
+    if (Clock::now() - start > 30s) return "not every service became active within 30 s";
+  }
+  spdlog::info("run {}: stack active, waiting for {} appearance(s)", run, d.traffic_ids.size());
+  const auto active_at = Clock::now();
+  std::size_t reported = 0;
+  while (Clock::now() - active_at < std::chrono::duration<double>(timeout_s)) {
+    std::this_thread::sleep_for(100ms);
+    if (auto gone = stack.exited(); !gone.empty()) return gone + " exited";
+    std::lock_guard lock(d.mutex);
+    const auto& apps = d.log.appearances();
+    for (; reported < apps.size(); ++reported) {
+      spdlog::info("run {}: {} in view{}", run, apps[reported].vessel_id,
+                   apps[reported].conflict_at_entry ? "" : " (current plan already clear)");
+    }
+    if (apps.size() == d.traffic_ids.size() && d.log.pending() == 0 && detections_done(apps)) {
+      return "";
+    }
+  }
+  return "";  // a timeout leaves the unresolved appearances unmeasured, not a failure
+}
+
+RunResult run_once(const Args& a, const helmsman::scenario::Scenario& sc, const fs::path& scenario,
+                   const fs::path& log_dir, int run) {
+  std::set<std::string> ids;
+  for (const auto& v : sc.traffic) ids.insert(v.id);
+  const pb::CameraView view = camera_view(sc, a.root / "config/simulator.yaml");
+  RunData d(pb::AppearanceLog(view, {sc.safety_margin_m, a.tolerance_m, a.extend_s, 1.5}), ids);
+  helmsman::bus::ParticipantConfig pc;
+  pc.domain = a.domain;
+  const auto& contract = helmsman::contract::embedded();
+  // Two identities of the contract: evaluation reads truth and what the stack publishes,
+  // monitor reads the state and the heartbeats.
+  helmsman::bus::Participant eval(pc, contract, "evaluation", nullptr);
+  helmsman::bus::Participant mon(pc, contract, "monitor", nullptr);
+  auto r1 =
+      eval.reader<msg::VesselState>("helmsman/truth/vessels", [&](const auto& s, const auto&) {
+        if (s.vessel_id() != "own") return;
+        std::lock_guard lock(d.mutex);
+        d.own = helmsman::camera::OwnShipPose{s.pose().x(), s.pose().y(), s.pose().psi()};
+      });
+  auto r2 = eval.reader<msg::ObstacleList>(
+      "helmsman/truth/obstacles", [&](const auto& l, const auto&) { on_truth_obstacles(d, l); });
+  auto r3 = eval.reader<msg::Trajectory>(
+      "helmsman/trajectory", [&](const auto& t, const auto& m) { on_trajectory(d, t, m); });
+  auto r4 = eval.reader<msg::ObstacleList>(
+      "helmsman/obstacles", [&](const auto& l, const auto& m) { on_perceived(d, l, m); });
+  auto r5 = mon.reader<msg::VesselState>("helmsman/vessel_state",
+                                         [&](const auto& s, const auto& m) { on_state(d, s, m); });
+  auto r6 =
+      mon.reader<msg::ServiceStatus>("helmsman/service_status", [&](const auto& s, const auto&) {
+        std::lock_guard lock(d.mutex);
+        if (s.state() == msg::LIFECYCLE_ACTIVE) d.active.insert(s.service_name());
+      });
+  pb::Stack stack(stack_services(a, scenario), a.root, log_dir / ("run" + std::to_string(run)));
+  RunResult r;
+  r.failure = wait_for_run(d, stack, a.timeout_s, run);
+  stack.stop();
+  std::lock_guard lock(d.mutex);
+  r.appearances = d.log.appearances();
+  r.transport_us = d.state_transport_us;
+  r.age_us = d.state_age_us;
+  r.plans = d.plans;
+  return r;
+}
+
+nlohmann::json reference(const Args& a, const fs::path& log_dir) {
+  const fs::path bench = pb::find_binary(a.build_dir, "helmsman-busbench");
+  if (bench.empty()) return nullptr;
+  const std::string cmd = "'" + bench.string() + "' run --json --samples 2000 --domain " +
+                          std::to_string(a.domain + 1) + " 2>'" +
+                          (log_dir / "busbench.log").string() + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return nullptr;
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  if (pclose(p) != 0) return nullptr;
+  return nlohmann::json::parse(out, nullptr, false);
+}
+
+double ms(std::int64_t ns) { return static_cast<double>(ns) * 1e-6; }
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+struct Summary {
+  std::vector<double> avoid_ms, detect_ms, transport_us, age_us;
+  int appeared = 0, no_conflict = 0, unresolved = 0, plans = 0;
+  nlohmann::json appearances = nlohmann::json::array();
+};
+
+void add_run(Summary& s, const RunResult& r, int run) {
+  s.plans += r.plans;
+  s.transport_us.insert(s.transport_us.end(), r.transport_us.begin(), r.transport_us.end());
+  s.age_us.insert(s.age_us.end(), r.age_us.begin(), r.age_us.end());
+  for (const auto& a : r.appearances) {
+    ++s.appeared;
+    nlohmann::json j{{"run", run},
+                     {"vessel", a.vessel_id},
+                     {"conflict_at_entry", a.conflict_at_entry},
+                     {"entry_clearance_m", number_or_null(a.entry_clearance_m)},
+                     {"own_at_entry_m", {a.own_at_entry.x_m, a.own_at_entry.y_m}},
+                     {"vessel_at_entry_m", {a.vessel_at_entry.x, a.vessel_at_entry.y}}};
+    if (a.detected_ns) {
+      s.detect_ms.push_back(ms(*a.detected_ns - a.entered_ns));
+      j["detected_after_ms"] = s.detect_ms.back();
+    }
+    if (!a.conflict_at_entry) {
+      ++s.no_conflict;
+    } else if (a.avoided_ns) {
+      s.avoid_ms.push_back(ms(*a.avoided_ns - a.entered_ns));
+      j["avoided_after_ms"] = s.avoid_ms.back();
+      j["clearance_m"] = a.clearance_m;
+      j["avoiding_plan_samples"] = a.avoiding_plan_samples;
+    } else {
+      ++s.unresolved;
+    }
+    s.appearances.push_back(j);
+  }
+}
+
+nlohmann::json figures(const Summary& s, const nlohmann::json& ref) {
+  const auto m = helmsman::machine::describe_machine();
+  const auto max_of = [](const std::vector<double>& v) {
+    return v.empty() ? NAN : pb::percentile(v, 1.0);
+  };
+  return {{"appearances", s.appeared},
+          {"avoided", s.avoid_ms.size()},
+          {"already_clear", s.no_conflict},
+          {"unresolved", s.unresolved},
+          {"appear_to_avoiding_plan_median_ms", number_or_null(pb::percentile(s.avoid_ms, 0.5))},
+          {"appear_to_avoiding_plan_max_ms", number_or_null(max_of(s.avoid_ms))},
+          {"appear_to_detection_median_ms", number_or_null(pb::percentile(s.detect_ms, 0.5))},
+          {"appear_to_detection_max_ms", number_or_null(max_of(s.detect_ms))},
+          {"plans_received", s.plans},
+          {"state_samples", s.transport_us.size()},
+          {"state_latency_p50_us", number_or_null(pb::percentile(s.transport_us, 0.5))},
+          {"state_latency_p99_us", number_or_null(pb::percentile(s.transport_us, 0.99))},
+          {"state_age_p50_us", number_or_null(pb::percentile(s.age_us, 0.5))},
+          {"state_age_p99_us", number_or_null(pb::percentile(s.age_us, 0.99))},
+          {"reference", ref},
+          {"per_appearance", s.appearances},
+          {"cpu", m.cpu_model},
+          {"cores", m.logical_cores}};
+}
+
+void print(const nlohmann::json& f) {
+  auto num = [&](const char* k) {
+    return f[k].is_null() ? std::string("-") : fmt::format("{:.1f}", f[k].get<double>());
+  };
+  std::cerr << fmt::format(
+      "appearance -> avoiding plan: median {} ms, max {} ms over {} (of {} appearances; {} "
+      "already clear, {} unresolved)\n",
+      num("appear_to_avoiding_plan_median_ms"), num("appear_to_avoiding_plan_max_ms"),
+      f["avoided"].get<std::size_t>(), f["appearances"].get<int>(), f["already_clear"].get<int>(),
+      f["unresolved"].get<int>());
+  std::cerr << fmt::format("appearance -> first perception report: median {} ms, max {} ms\n",
+                           num("appear_to_detection_median_ms"), num("appear_to_detection_max_ms"));
+  std::cerr << fmt::format(
+      "vessel_state simulator -> other process, Fast DDS 2.9 (source stamp to callback) over {} "
+      "samples: p50 {} us, p99 {} us; state age at receipt p50 {} us, p99 {} us\n",
+      f["state_samples"].get<std::size_t>(), num("state_latency_p50_us"),
+      num("state_latency_p99_us"), num("state_age_p50_us"), num("state_age_p99_us"));
+  const auto& r = f["reference"];
+  if (r.is_object()) {
+    auto rn = [&](const char* k) {
+      return r.contains(k) && r[k].is_number() ? fmt::format("{:.1f}", r[k].get<double>())
+                                               : std::string("-");
+    };
+    std::cerr << fmt::format(
+        "reference, same run: Fast DDS ping-pong one way p50 {} us, p99 {} us; Cyclone ddsperf "
+        "one way p50 {} us, p99 {} us\n",
+        rn("state_latency_p50_us"), rn("state_latency_p99_us"), rn("ddsperf_p50_us"),
+        rn("ddsperf_p99_us"));
+  } else {
+    std::cerr << "reference: not run\n";
+  }
+  std::cerr << "machine: " << f["cpu"].get<std::string>() << ", " << f["cores"].get<int>()
+            << " cores\n";
+}
+
+fs::path make_log_dir(const Args& a) {
+  if (!a.log_dir.empty()) {
+    fs::create_directories(a.log_dir);
+    return a.log_dir;
+  }
+  std::string tmpl = (fs::temp_directory_path() / "helmsman-pipebench-XXXXXX").string();
+  if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a log folder");
+  return tmpl;
+}
+
+int run_bench(const Args& a) {
+  const fs::path scenario_path = fs::absolute(a.root / a.scenario).lexically_normal();
+  const fs::path scenario = fs::exists(a.scenario) ? fs::absolute(a.scenario) : scenario_path;
+  helmsman::scenario::Scenario sc;
+  try {
+    sc = helmsman::scenario::load(scenario.string());
+  } catch (const std::exception& e) {
+    std::cerr << "pipebench: scenario: " << e.what() << "\n";
+    return 2;
+  }
+  if (sc.traffic.empty()) {
+    std::cerr << "pipebench: scenario '" << scenario.string() << "' has no traffic vessel\n";
+    return 2;
+  }
+  const fs::path log_dir = make_log_dir(a);
+  spdlog::info("pipebench: scenario {}, {} run(s), domain {}, logs in {}", scenario.string(),
+               a.runs, a.domain, log_dir.string());
+  Summary s;
+  for (int run = 1; run <= a.runs; ++run) {
+    fs::create_directories(log_dir / ("run" + std::to_string(run)));
+    const RunResult r = run_once(a, sc, scenario, log_dir, run);
+    if (!r.failure.empty()) {
+      std::cerr << "pipebench: run " << run << " failed: " << r.failure << " (logs in "
+                << log_dir.string() << ")\n";
+      return 1;
+    }
+    add_run(s, r, run);
+  }
+  nlohmann::json ref = nullptr;
+  if (a.reference) {
+    spdlog::info("pipebench: reference (helmsman-busbench, ddsperf)");
+    ref = reference(a, log_dir);
+  }
+  const nlohmann::json f = figures(s, ref);
+  print(f);
+  if (a.json) std::cout << f.dump() << "\n";
+  return s.avoid_ms.empty() || s.transport_us.empty() ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  Args a;
+  if (!parse(argc, argv, a)) {
+    std::cerr << "pipebench: bad usage\n" << kUsage;
+    return 2;
+  }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("pipebench"));
+  try {
+    return run_bench(a);
+  } catch (const std::exception& e) {
+    std::cerr << "pipebench: " << e.what() << "\n";
+    return 1;
+  }
+}
