@@ -39,7 +39,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --build-dir) [ $# -ge 2 ] || die "--build-dir needs a directory" 2; BUILD_DIR="$2"; shift ;;
-    --duration) [ $# -ge 2 ] && [[ "$2" =~ ^[0-9]+$ ]] || die "--duration needs seconds" 2
+    --duration) { [ $# -ge 2 ] && [[ "$2" =~ ^[0-9]+$ ]]; } || die "--duration needs seconds" 2
       DURATION="$2"; shift ;;
     --no-build) BUILD=0 ;;
     --json) JSON=1 ;;

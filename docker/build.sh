@@ -125,12 +125,14 @@ make_base() {
 
 # Build context of one service: the binary, config/, the entrypoint, the package list.
 stage_service() {
-  local svc="$1" exe="$2" packages="$3" ctx="$BUILD_DIR/docker/$svc"
+  local svc="$1" exe="$2" packages="$3"
+  local ctx="$BUILD_DIR/docker/$svc"
   rm -rf "$ctx" && mkdir -p "$ctx/root/usr/local/bin" "$ctx/root/opt/helmsman"
   cp "$exe" "$ctx/root/usr/local/bin/"
   strip --strip-debug "$ctx/root/usr/local/bin/helmsman-$svc"
   cp "$ROOT/docker/helmsman-entrypoint" "$ctx/root/usr/local/bin/"
   cp -r "$ROOT/config" "$ctx/root/opt/helmsman/config"
+  # shellcheck disable=SC2086 # one package a line
   printf '%s\n' $packages >"$ctx/root/opt/helmsman/runtime-packages.txt"
   cp "$ROOT/docker/Containerfile" "$ctx/Containerfile"
   printf '%s' "$ctx"
@@ -176,6 +178,7 @@ main() {
         awk '{printf "%.0f MB", $1 / 1e6}')"
     fi
     local pj=""
+    # shellcheck disable=SC2086 # one JSON string per package
     [ -z "$packages" ] || pj=$(printf '"%s",' $packages)
     json_images="${json_images:+$json_images,}{\"service\": \"$svc\", \"image\": \"$image\", \"packages\": [${pj%,}]}"
   done
