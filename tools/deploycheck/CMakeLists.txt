@@ -35,6 +35,9 @@ option(HELMSMAN_CONTAINER_SMOKE "Register deploy/smoke.sh (podman) as the ctest 
 if(HELMSMAN_TESTS AND HELMSMAN_DDS AND HELMSMAN_CONTAINER_SMOKE)
   add_test(NAME deploy_smoke COMMAND ${PROJECT_SOURCE_DIR}/deploy/smoke.sh
     --build-dir ${PROJECT_BINARY_DIR})
-  set_tests_properties(deploy_smoke PROPERTIES LABELS "deploy;integration" TIMEOUT 900
-    RUN_SERIAL TRUE)
+  add_test(NAME deploy_smoke_split COMMAND ${PROJECT_SOURCE_DIR}/deploy/smoke.sh
+    --build-dir ${PROJECT_BINARY_DIR} --no-build --split)
+  set_tests_properties(deploy_smoke deploy_smoke_split PROPERTIES LABELS "deploy;integration"
+    TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(deploy_smoke_split PROPERTIES DEPENDS deploy_smoke)
 endif()

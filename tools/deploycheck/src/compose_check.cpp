@@ -403,8 +403,9 @@ Flags parse_help_flags(const std::string& help_text) {
   return flags;
 }
 
-std::vector<Finding> check_compose(const std::string& text, const std::string& file_name,
-                                   const Context& context) {
+namespace {
+
+YAML::Node load_compose(const std::string& text, const std::string& file_name) {
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
@@ -414,6 +415,36 @@ std::vector<Finding> check_compose(const std::string& text, const std::string& f
   if (!doc.IsMap() || !doc["services"] || !doc["services"].IsMap() || doc["services"].size() == 0) {
     throw InputError(file_name + ": no 'services' map");
   }
+  return doc;
+}
+
+}  // namespace
+
+std::map<std::string, ServiceLaunch> service_launches(const std::string& text,
+                                                      const std::string& file_name,
+                                                      const Env& env) {
+  const YAML::Node doc = load_compose(text, file_name);
+  std::map<std::string, ServiceLaunch> out;
+  try {
+    for (const auto& kv : doc["services"]) {
+      std::vector<Finding> ignored;
+      const Service s = read_service(kv.first.as<std::string>(), kv.second, env, ignored);
+      ServiceLaunch l{s.image, s.command, s.environment, "", ""};
+      if (kv.second["network_mode"]) l.network_mode = scalar(kv.second["network_mode"], env);
+      if (kv.second["ipc"]) l.ipc = scalar(kv.second["ipc"], env);
+      out[s.name] = l;
+    }
+  } catch (const InputError& e) {
+    throw InputError(file_name + ": " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_name + ": " + e.what());
+  }
+  return out;
+}
+
+std::vector<Finding> check_compose(const std::string& text, const std::string& file_name,
+                                   const Context& context) {
+  const YAML::Node doc = load_compose(text, file_name);
   std::vector<Finding> findings;
   std::vector<Service> services;
   std::vector<Dds> dds;

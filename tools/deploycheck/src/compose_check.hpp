@@ -51,4 +51,17 @@ struct Finding {
 std::vector<Finding> check_compose(const std::string& text, const std::string& file_name,
                                    const Context& context);
 
+// What a compose runtime would start for each service, interpolated: for running a file's
+// services with plain `podman run` where the compose tool cannot (host networking under
+// podman-compose 1.0.3). Throws InputError like check_compose.
+struct ServiceLaunch {
+  std::string image;
+  std::vector<std::string> command;
+  Env environment;
+  std::string network_mode;  // empty: the file's networks
+  std::string ipc;           // empty: private
+};
+std::map<std::string, ServiceLaunch> service_launches(const std::string& text,
+                                                      const std::string& file_name, const Env& env);
+
 }  // namespace helmsman::deploycheck

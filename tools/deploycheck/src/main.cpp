@@ -29,6 +29,9 @@ Variables are interpolated from the environment and --env, as compose does.
   --build-dir DIR  build tree with the service binaries (default: this tool's)
   --env NAME=VALUE set a variable for interpolation (repeatable)
   --json           one JSON object on stdout: {"ok", "files": [{"file", "findings": [...]}]}
+  --launches       after the checks passed, print (JSON) what each service of the first
+                   file runs: {"services": {name: {image, command, environment,
+                   network_mode, ipc}}}, for `podman run` where compose cannot be used
 exit codes: 0 every file passed, 1 findings, 2 bad usage or a file that cannot be read
 )";
 
@@ -73,6 +76,7 @@ struct Args {
   fs::path build_dir = HELMSMAN_BINARY_DIR;
   dc::Env env = process_environment();
   bool json = false;
+  bool launches = false;
   std::vector<std::string> files;
 };
 
@@ -82,6 +86,8 @@ bool parse(int argc, char** argv, Args& a) {
     const bool has_value = i + 1 < argc;
     if (s == "--json") {
       a.json = true;
+    } else if (s == "--launches") {
+      a.launches = true;
     } else if (s == "--root" && has_value) {
       a.root = argv[++i];
     } else if (s == "--build-dir" && has_value) {
@@ -98,6 +104,27 @@ bool parse(int argc, char** argv, Args& a) {
     }
   }
   return !a.files.empty();
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int print_launches(const Args& args) {
+  nlohmann::json services = nlohmann::json::object();
+  for (const auto& [name, l] :
+       dc::service_launches(read_text(args.files.front()), args.files.front(), args.env)) {
+    services[name] = {{"image", l.image},
+                      {"command", l.command},
+                      {"environment", l.environment},
+                      {"network_mode", l.network_mode},
+                      {"ipc", l.ipc}};
+  }
+  std::cout << nlohmann::json{{"services", services}}.dump() << "\n";
+  return 0;
 }
 
 }  // namespace
@@ -141,6 +168,7 @@ int main(int argc, char** argv) {
     ok = ok && findings.empty();
     files.push_back({{"file", file}, {"findings", list}});
   }
+  if (args.launches && ok) return print_launches(args);
   if (args.json) std::cout << nlohmann::json{{"ok", ok}, {"files", files}}.dump() << "\n";
   return ok ? 0 : 1;
 }

@@ -171,3 +171,18 @@ TEST(ComposeFile, MalformedInputIsAnInputError) {
       "services:\n  a: {image: x, command: \"helmsman-a --x\"}\n", "f", context());
   EXPECT_TRUE(mentions(findings, "a", "must be a list")) << all_messages(findings);
 }
+
+TEST(Launches, SplitFileGivesEachServiceItsMachineAndIpc) {
+  const auto launches = dc::service_launches(read("deploy/compose.split.yaml"), "split", kSplitEnv);
+  ASSERT_EQ(launches.size(), 5u);
+  const auto& g = launches.at("guidance");
+  EXPECT_EQ(g.image, "localhost/helmsman-guidance:latest");
+  EXPECT_EQ(g.network_mode, "host");
+  EXPECT_EQ(g.ipc, "");
+  EXPECT_EQ(g.command.back(), "dds.interfaces=[192.168.1.20]");
+  const auto& p = launches.at("perception");
+  EXPECT_EQ(p.ipc, "host");
+  EXPECT_EQ(p.command.back(), "dds.interfaces=[192.168.1.10]");
+  EXPECT_THROW(dc::service_launches(read("deploy/compose.split.yaml"), "split", {}),
+               dc::InputError);
+}
