@@ -89,6 +89,9 @@ void AppearanceLog::on_plan(const TimedPlan& plan) {
       a.avoided_ns = plan.published_ns;
       a.clearance_m = c;
       a.avoiding_plan_samples = static_cast<int>(plan.times_ns.size());
+    } else {
+      ++a.plans_before_avoiding;
+      if (plan.hold) ++a.holds_before_avoiding;
     }
   }
 }

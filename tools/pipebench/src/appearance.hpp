@@ -45,6 +45,7 @@ bool in_view(const CameraView& view, const camera::OwnShipPose& own, const Truth
 // A published trajectory: absolute sample times and positions.
 struct TimedPlan {
   std::int64_t published_ns = 0;  // writer's clock at write
+  bool hold = false;              // the planner found nothing safe: stop and hold
   std::vector<std::int64_t> times_ns;
   std::vector<planner::Vec2> positions_m;
 };
@@ -57,6 +58,8 @@ struct Appearance {
   std::optional<std::int64_t> avoided_ns;   // first plan published after entry that clears it
   double clearance_m = 0.0;        // that plan's least (distance - safety margin) to the vessel
   int avoiding_plan_samples = 0;   // samples of that plan
+  int plans_before_avoiding = 0;   // plans published after entry that did not clear it
+  int holds_before_avoiding = 0;   // of those, hold plans
   double entry_clearance_m = 0.0;  // the same for the plan current at entry (+inf: none)
   camera::OwnShipPose own_at_entry;
   planner::Vec2 vessel_at_entry;

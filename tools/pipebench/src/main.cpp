@@ -185,6 +185,7 @@ void on_truth_obstacles(RunData& d, const msg::ObstacleList& list) {
 void on_trajectory(RunData& d, const msg::Trajectory& t, const helmsman::bus::SampleMeta& m) {
   pb::TimedPlan plan;
   plan.published_ns = m.source_timestamp_ns;
+  plan.hold = t.mode() == msg::PLAN_HOLD;
   for (const auto& p : t.points()) {
     plan.times_ns.push_back(p.time_ns());
     plan.positions_m.push_back({p.position().x(), p.position().y()});
@@ -360,6 +361,8 @@ void add_run(Summary& s, const RunResult& r, int run) {
       j["avoided_after_ms"] = s.avoid_ms.back();
       j["clearance_m"] = a.clearance_m;
       j["avoiding_plan_samples"] = a.avoiding_plan_samples;
+      j["plans_before_avoiding"] = a.plans_before_avoiding;
+      j["holds_before_avoiding"] = a.holds_before_avoiding;
     } else {
       ++s.unresolved;
     }
@@ -392,10 +395,31 @@ nlohmann::json figures(const Summary& s, const nlohmann::json& ref) {
           {"cores", m.logical_cores}};
 }
 
+void print_appearance(const nlohmann::json& a) {
+  auto ms_of = [&](const char* k) {
+    return a.contains(k) ? fmt::format("+{:.0f} ms", a[k].get<double>()) : std::string("never");
+  };
+  std::string line = fmt::format("  run {} {}: perception {}, ", a["run"].get<int>(),
+                                 a["vessel"].get<std::string>(), ms_of("detected_after_ms"));
+  if (!a["conflict_at_entry"].get<bool>()) {
+    line += "the plan of that moment already cleared it";
+  } else if (a.contains("avoided_after_ms")) {
+    line += fmt::format(
+        "avoiding plan {} (after {} plans that did not, {} of them holds; "
+        "clearance beyond the margin {:.2f} m)",
+        ms_of("avoided_after_ms"), a["plans_before_avoiding"].get<int>(),
+        a["holds_before_avoiding"].get<int>(), a["clearance_m"].get<double>());
+  } else {
+    line += "no avoiding plan before the timeout";
+  }
+  std::cerr << line << "\n";
+}
+
 void print(const nlohmann::json& f) {
   auto num = [&](const char* k) {
     return f[k].is_null() ? std::string("-") : fmt::format("{:.1f}", f[k].get<double>());
   };
+  for (const auto& a : f["per_appearance"]) print_appearance(a);
   std::cerr << fmt::format(
       "appearance -> avoiding plan: median {} ms, max {} ms over {} (of {} appearances; {} "
       "already clear, {} unresolved)\n",

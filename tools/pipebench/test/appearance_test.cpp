@@ -67,7 +67,7 @@ TEST(CameraView, SeesAheadWithinRangeOnly) {
 }
 
 TEST(AppearanceLog, PlanThroughTheVesselDoesNotCountTheSwerveDoes) {
-  pb::AppearanceLog log(view(), params(0.0));
+  pb::AppearanceLog log(view(), params(0.0, 40.0));
   log.on_plan(straight(0, 0, 0.0));
   log.on_truth(1 * kS, kEastbound, {tug(0.0, 14.0, 0.3)});  // out of range: not yet
   EXPECT_TRUE(log.appearances().empty());
@@ -77,6 +77,10 @@ TEST(AppearanceLog, PlanThroughTheVesselDoesNotCountTheSwerveDoes) {
   EXPECT_EQ(log.pending(), 1);
   log.on_plan(straight(2 * kS + kS / 2, 2 * kS, 0.3));  // still straight at it
   EXPECT_FALSE(log.appearances()[0].avoided_ns);
+  auto hold = plan(2 * kS + 3 * kS / 4, 2 * kS, {{0.0, 0.3}});
+  hold.hold = true;
+  log.on_plan(hold);  // stopping does not get out of the way of a tug coming at us
+  EXPECT_FALSE(log.appearances()[0].avoided_ns);
   log.on_perceived(3 * kS, {{5.0, 5.0}, {0.2, 9.2}});
   log.on_plan(swerve(3 * kS + kS / 4, 3 * kS, 0.45));
   const auto& a = log.appearances()[0];
@@ -85,6 +89,8 @@ TEST(AppearanceLog, PlanThroughTheVesselDoesNotCountTheSwerveDoes) {
   ASSERT_TRUE(a.detected_ns);
   EXPECT_EQ(*a.detected_ns - a.entered_ns, kS);
   EXPECT_GE(a.clearance_m, 0.0);
+  EXPECT_EQ(a.plans_before_avoiding, 2);
+  EXPECT_EQ(a.holds_before_avoiding, 1);
   EXPECT_EQ(log.pending(), 0);
 }
 
