@@ -115,6 +115,7 @@ ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, cons
   e.beam_m = b.beam_m;
   e.height_m = high_quantile_height(cloud);
   e.range_m = (b.centre_ne_m - pose.position_ned_m.head<2>()).norm();
+  e.truncated = in.low_azimuth_truncated || in.high_azimuth_truncated;
   const MeasurementNoiseParams& m = params_.measurement;
   const double sigma =
       m.position_sigma_floor_m + m.position_sigma_per_range2 * e.range_m * e.range_m;
@@ -133,13 +134,34 @@ const std::vector<ObjectEstimate>& PerceptionPipeline::estimate_objects(
   return estimates_;
 }
 
+namespace {
+
+// Whether a vessel centred at p (on the water) projects into the image within the depth
+// range: outside, a missing detection says nothing about it.
+bool in_view(const camera::Frame& frame, const Eigen::Vector2d& p, double max_depth_m) {
+  constexpr double kEdgeShare = 0.05;  // of the width: centres this near the side count as out
+  const Eigen::Vector3d q = frame.camera_pose.to_optical({p.x(), p.y(), 0.0});
+  if (q.z() < 0.3 || q.z() > max_depth_m) return false;
+  const auto& k = frame.intrinsics;
+  const double u = k.fx_px * q.x() / q.z() + k.cx_px;
+  const double edge = kEdgeShare * k.width_px;
+  return u >= edge && u <= k.width_px - edge;
+}
+
+}  // namespace
+
 const std::vector<Track>& PerceptionPipeline::track(const camera::Frame& frame) {
   measurements_.clear();
   for (const ObjectEstimate& e : estimates_) {
     measurements_.push_back({e.position_ne_m, e.position_covariance_m2, e.heading_rad,
-                             e.flip_margin, e.vessel_class, e.length_m, e.beam_m, e.height_m});
+                             e.flip_margin, e.vessel_class, e.length_m, e.beam_m, e.height_m,
+                             e.truncated});
   }
-  tracker_.update(frame.stamp_ns, measurements_);
+  const double max_depth_m = params_.depth.decimation.max_depth_m;
+  const MultiObjectTracker::Observable observable = [&](const Eigen::Vector2d& p) {
+    return in_view(frame, p, max_depth_m);
+  };
+  tracker_.update(frame.stamp_ns, measurements_, observable);
   return tracker_.tracks();
 }
 

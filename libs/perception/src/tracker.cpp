@@ -86,8 +86,12 @@ void MultiObjectTracker::correct(Track& t, const TrackMeasurement& m, std::int64
   t.heading_rad =
       wrap_angle(t.heading_rad + params_.heading_gain * wrap_angle(heading - t.heading_rad));
   const double g = params_.size_gain;
-  t.length_m += g * (m.length_m - t.length_m);
-  t.beam_m += g * (m.beam_m - t.beam_m);
+  auto blend = [&](double track, double measured) {
+    const double change = measured - track;
+    return track + g * (m.truncated ? std::max(0.0, change) : change);
+  };
+  t.length_m = blend(t.length_m, m.length_m);
+  t.beam_m = blend(t.beam_m, m.beam_m);
   t.height_m += g * (m.height_m - t.height_m);
   ++t.class_votes[std::size_t(m.vessel_class)];
   t.vessel_class = VesselClass(std::max_element(t.class_votes.begin(), t.class_votes.end()) -
@@ -95,6 +99,7 @@ void MultiObjectTracker::correct(Track& t, const TrackMeasurement& m, std::int64
   ++t.hits;
   t.misses = 0;
   t.last_update_ns = stamp_ns;
+  t.accountable_ns = stamp_ns;
   if (t.hits >= params_.confirm_hits) t.confirmed = true;
 }
 
@@ -114,16 +119,26 @@ Track MultiObjectTracker::start_track(const TrackMeasurement& m, std::int64_t st
   ++t.class_votes[std::size_t(m.vessel_class)];
   t.hits = 1;
   t.last_update_ns = stamp_ns;
+  t.accountable_ns = stamp_ns;
   t.confirmed = params_.confirm_hits <= 1;
   return t;
 }
 
-void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMeasurement>& ms) {
+void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMeasurement>& ms,
+                                const Observable& observable) {
   const double dt =
       started_ ? std::max<double>(0.0, double(stamp_ns - last_stamp_ns_) * 1e-9) : 0.0;
   if (!started_ || stamp_ns > last_stamp_ns_) last_stamp_ns_ = stamp_ns;
   started_ = true;
-  for (Track& t : tracks_) predict(t, dt);
+  for (Track& t : tracks_) {
+    const bool slow = t.state.tail<2>().norm() < params_.min_speed_for_course_m_s;
+    t.unobservable = observable && t.confirmed && slow && !observable(t.state.head<2>());
+    if (t.unobservable) {
+      t.accountable_ns = stamp_ns;  // held: a moored vessel stays where it was seen
+    } else {
+      predict(t, dt);
+    }
+  }
   Eigen::MatrixXd cost(Eigen::Index(tracks_.size()), Eigen::Index(ms.size()));
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     for (std::size_t j = 0; j < ms.size(); ++j) {
@@ -137,13 +152,14 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
     if (j >= 0) {
       correct(tracks_[i], ms[std::size_t(j)], stamp_ns);
       used[std::size_t(j)] = 1;
-    } else {
+    } else if (!tracks_[i].unobservable) {
       ++tracks_[i].misses;
     }
   }
   std::erase_if(tracks_, [&](const Track& t) {
     if (!t.confirmed) return t.misses > params_.max_tentative_misses;
-    return double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_coast_s;
+    if (double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_unseen_coast_s) return true;
+    return double(stamp_ns - t.accountable_ns) * 1e-9 > params_.max_coast_s;
   });
   for (std::size_t j = 0; j < ms.size(); ++j) {
     if (!used[j]) tracks_.push_back(start_track(ms[j], stamp_ns));

@@ -124,5 +124,46 @@ TEST(Tracker, CourseResolvesAnUnsureBowStern) {
   EXPECT_LT(std::abs(tracker.tracks()[0].heading_rad), 0.1);
 }
 
+MultiObjectTracker confirmed_at(double x, double y) {
+  MultiObjectTracker tracker;
+  for (int i = 0; i < 5; ++i) tracker.update(i * kPeriodNs, {at(x, y)});
+  return tracker;
+}
+
+TEST(Tracker, AMooredVesselOutOfViewIsHeldNotDropped) {
+  MultiObjectTracker tracker = confirmed_at(3, 0);
+  const Eigen::Vector2d seen = tracker.tracks()[0].state.head<2>();
+  const auto nowhere = [](const Eigen::Vector2d&) { return false; };
+  // 60 s unseen (the ship passed it): still there, where it was, not spread out.
+  for (int s = 1; s <= 60; ++s) tracker.update(s * 1'000'000'000LL, {}, nowhere);
+  ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
+  EXPECT_LT((tracker.tracks()[0].state.head<2>() - seen).norm(), 1e-9);
+  // Back in view and not detected: dropped after the ordinary 1 s coast.
+  const auto everywhere = [](const Eigen::Vector2d&) { return true; };
+  tracker.update(60'500'000'000LL, {}, everywhere);
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(61'100'000'000LL, {}, everywhere);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(Tracker, InViewMissesStillDropATrack) {
+  MultiObjectTracker tracker = confirmed_at(3, 0);
+  const auto everywhere = [](const Eigen::Vector2d&) { return true; };
+  tracker.update(1'500'000'000LL, {}, everywhere);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(Tracker, ATruncatedDetectionOnlyGrowsTheSize) {
+  MultiObjectTracker tracker = confirmed_at(3, 0);
+  const double length = tracker.tracks()[0].length_m;
+  TrackMeasurement cut = at(3, 0);
+  cut.length_m = 0.2, cut.truncated = true;
+  for (int i = 5; i < 30; ++i) tracker.update(i * kPeriodNs, {cut});
+  EXPECT_NEAR(tracker.tracks()[0].length_m, length, 1e-12);
+  cut.length_m = 1.6;
+  tracker.update(30 * kPeriodNs, {cut});
+  EXPECT_GT(tracker.tracks()[0].length_m, length);
+}
+
 }  // namespace
 }  // namespace helmsman::perception

@@ -52,7 +52,8 @@ struct ObjectEstimate {
   double flip_margin = 0.0;                             // BearingEstimate::flip_margin
   double length_m = 0.0, beam_m = 0.0, height_m = 0.0;  // m
   double range_m = 0.0;                                 // horizontal, camera to centre, m
-  int points = 0;                                       // cluster size, count
+  bool truncated = false;  // the detection touches the image side (size is a lower bound)
+  int points = 0;          // cluster size, count
 };
 
 class PerceptionPipeline {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "helmsman/perception/types.hpp"
@@ -21,6 +22,9 @@ struct TrackMeasurement {
   double flip_margin = 0.0;
   VesselClass vessel_class = VesselClass::kUnknown;
   double length_m = 0.0, beam_m = 0.0, height_m = 0.0;  // m
+  // The detection touches the image side: the size is a lower bound, so it may only grow
+  // the track's size (passing alongside, a moored vessel fills the view and is cut).
+  bool truncated = false;
 };
 
 struct Track {
@@ -34,6 +38,10 @@ struct Track {
   int hits = 0;    // measurements associated, count
   int misses = 0;  // consecutive frames without one, count
   std::int64_t last_update_ns = 0;
+  // Last time the track was hit or could not be seen (outside the camera's view): misses
+  // count only from here, so a moored vessel the ship passes is not forgotten.
+  std::int64_t accountable_ns = 0;
+  bool unobservable = false;         // this cycle: slow and outside the view, held where it was
   std::array<int, 3> class_votes{};  // per VesselClass value, count
 };
 
@@ -44,8 +52,11 @@ struct TrackerParams {
   int confirm_hits = 3;                  // hits that confirm a tentative track, count
   int max_tentative_misses = 1;          // a tentative track missed this often is dropped, count
   double max_coast_s = 1.0;              // a confirmed track without a hit this long is dropped, s
-  double heading_gain = 0.4;             // weight of a new heading measurement, 0..1
-  double size_gain = 0.2;                // weight of a new size measurement, 0..1
+  // A slow confirmed track outside the camera's view is held (no prediction) and dropped
+  // only after this long without a hit, s.
+  double max_unseen_coast_s = 120.0;
+  double heading_gain = 0.4;               // weight of a new heading measurement, 0..1
+  double size_gain = 0.2;                  // weight of a new size measurement, 0..1
   double min_speed_for_course_m_s = 0.08;  // faster tracks resolve bow/stern by course, m/s
   double sure_flip_margin = 4.0;           // hull-shape bow/stern choices above this are kept
 };
@@ -56,7 +67,11 @@ class MultiObjectTracker {
 
   // Predicts every track to stamp_ns, associates, updates, creates and deletes tracks.
   // A stamp earlier than the last one is treated as the same time (no prediction back).
-  void update(std::int64_t stamp_ns, const std::vector<TrackMeasurement>& measurements);
+  // observable(position): whether a vessel there would be in the camera's view; empty:
+  // everywhere.
+  using Observable = std::function<bool(const Eigen::Vector2d& position_ne_m)>;
+  void update(std::int64_t stamp_ns, const std::vector<TrackMeasurement>& measurements,
+              const Observable& observable = {});
 
   const std::vector<Track>& tracks() const { return tracks_; }  // tentative and confirmed
   std::vector<Track> confirmed_tracks() const;
