@@ -8,12 +8,14 @@ namespace {
 bool finite(double v) { return std::isfinite(v); }
 
 std::optional<planner::Obstacle> convert(const msg::Obstacle& o, int id, double age_s,
-                                         double margin_growth_mps) {
+                                         double margin_growth_mps, double static_speed_mps) {
   const auto& p = o.pose();
-  const planner::Vec2 v{o.velocity().vx(), o.velocity().vy()};
+  planner::Vec2 v{o.velocity().vx(), o.velocity().vy()};
   if (!finite(p.x()) || !finite(p.y()) || !finite(p.psi()) || !planner::is_finite(v)) {
     return std::nullopt;
   }
+  const bool moored = planner::norm(v) < static_speed_mps;
+  if (moored) v = {};
   planner::Obstacle out;
   if (!o.polygon().empty()) {
     out.id = id;
@@ -33,7 +35,8 @@ std::optional<planner::Obstacle> convert(const msg::Obstacle& o, int id, double 
   out.shape = planner::translated(out.shape, age_s * v);
   const auto& c = o.covariance();  // [x, y, vx, vy] row-major 4x4
   const double speed_sigma = std::sqrt(std::max(0.0, c[10]) + std::max(0.0, c[15]));
-  out.margin_growth_mps = margin_growth_mps + (finite(speed_sigma) ? speed_sigma : 0.0);
+  out.margin_growth_mps =
+      moored ? 0.0 : margin_growth_mps + (finite(speed_sigma) ? speed_sigma : 0.0);
   return out;
 }
 
@@ -53,11 +56,11 @@ std::optional<OwnShip> own_ship(const msg::VesselState& s) {
 }
 
 ObstacleConversion obstacles_now(const msg::ObstacleList& list, double age_s,
-                                 double margin_growth_mps) {
+                                 double margin_growth_mps, double static_speed_mps) {
   ObstacleConversion out;
   int id = 0;
   for (const auto& o : list.obstacles()) {
-    if (auto ob = convert(o, id++, std::max(0.0, age_s), margin_growth_mps)) {
+    if (auto ob = convert(o, id++, std::max(0.0, age_s), margin_growth_mps, static_speed_mps)) {
       out.obstacles.push_back(std::move(*ob));
     } else {
       ++out.rejected;

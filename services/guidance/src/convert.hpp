@@ -26,8 +26,11 @@ struct ObstacleConversion {
 
 // Obstacles observed age_s ago, moved forward along their velocity to now. The
 // uncertainty growth is margin_growth_mps plus the velocity's 1-sigma from the covariance.
+// One estimated slower than static_speed_mps is taken as moored: no velocity, no growth
+// (its position error is within the safety margin; a growing margin on every moored
+// vessel would close the gaps the route runs through within one horizon).
 ObstacleConversion obstacles_now(const msg::ObstacleList& list, double age_s,
-                                 double margin_growth_mps);
+                                 double margin_growth_mps, double static_speed_mps = 0.0);
 
 // Timed trajectory message: plan times are seconds after start_ns.
 msg::Trajectory to_trajectory(const planner::Plan& plan, const std::string& vessel_id,

@@ -67,6 +67,18 @@ TEST(GuidanceConvert, ObstaclesMovedToNowAndBadOnesRejected) {
   EXPECT_NEAR(conv.obstacles[0].margin_growth_mps, 0.05, 1e-12);
 }
 
+TEST(GuidanceConvert, SlowObstaclesArePlannedAsMoored) {
+  msg::ObstacleList l;
+  l.obstacles().push_back(box(5, 0, 0.03));  // a moored tug's estimate jitters
+  l.obstacles().push_back(box(5, 0, 0.2));
+  auto conv = obstacles_now(l, 2.0, 0.05, 0.05);
+  ASSERT_EQ(conv.obstacles.size(), 2u);
+  EXPECT_FALSE(conv.obstacles[0].is_moving());
+  EXPECT_NEAR(conv.obstacles[0].margin_growth_mps, 0.0, 1e-12);
+  EXPECT_TRUE(conv.obstacles[1].is_moving());
+  EXPECT_NEAR(conv.obstacles[1].margin_growth_mps, 0.05, 1e-12);
+}
+
 TEST(GuidanceConvert, TrajectoryTimesHeadingsAndHoldMode) {
   planner::Plan plan;
   plan.status = planner::PlanStatus::optimal;
