@@ -75,6 +75,15 @@ double MultiObjectTracker::gate_distance(const Track& t, const TrackMeasurement&
 }
 
 void MultiObjectTracker::correct(Track& t, const TrackMeasurement& m, std::int64_t stamp_ns) const {
+  // A cut-off view of an established moored vessel (passing alongside it) says it is still
+  // there, but its centre and heading are biased towards the visible part: keep the pose.
+  const bool slow = t.state.tail<2>().norm() < params_.min_speed_for_course_m_s;
+  if (m.truncated && t.confirmed && slow && t.hits >= params_.established_hits) {
+    ++t.hits;
+    t.misses = 0;
+    t.last_update_ns = t.accountable_ns = stamp_ns;
+    return;
+  }
   const auto h = measurement_matrix();
   const Eigen::Matrix2d s = h * t.covariance * h.transpose() + m.covariance_m2;
   const Eigen::Matrix<double, 4, 2> gain = t.covariance * h.transpose() * s.inverse();

@@ -153,8 +153,25 @@ TEST(Tracker, InViewMissesStillDropATrack) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
-TEST(Tracker, ATruncatedDetectionOnlyGrowsTheSize) {
+TEST(Tracker, ATruncatedViewOfAnEstablishedMooredVesselKeepsItsPose) {
   MultiObjectTracker tracker = confirmed_at(3, 0);
+  for (int i = 5; i < 30; ++i) tracker.update(i * kPeriodNs, {at(3, 0)});
+  const Track before = tracker.tracks()[0];
+  TrackMeasurement cut = at(3.06, 0.04);  // the visible part's centre, inside the gate
+  cut.heading_rad = 1.5, cut.truncated = true;
+  for (int i = 30; i < 60; ++i) tracker.update(i * kPeriodNs, {cut});
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const Track& after = tracker.tracks()[0];
+  EXPECT_LT((after.state.head<2>() - before.state.head<2>()).norm(), 0.01);
+  EXPECT_NEAR(after.heading_rad, before.heading_rad, 1e-9);
+  EXPECT_EQ(after.last_update_ns, 59 * kPeriodNs);  // kept alive
+}
+
+TEST(Tracker, ATruncatedDetectionOnlyGrowsTheSize) {
+  TrackerParams params;
+  params.established_hits = 1000;  // the size rule alone
+  MultiObjectTracker tracker(params);
+  for (int i = 0; i < 5; ++i) tracker.update(i * kPeriodNs, {at(3, 0)});
   const double length = tracker.tracks()[0].length_m;
   TrackMeasurement cut = at(3, 0);
   cut.length_m = 0.2, cut.truncated = true;

@@ -70,8 +70,35 @@ std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p) 
   return out;
 }
 
+bool has_traffic(const PlanningProblem& p) {
+  return std::any_of(p.obstacles.begin(), p.obstacles.end(), [](const Obstacle& o) {
+    return o.velocity_mps.x != 0.0 || o.velocity_mps.y != 0.0;
+  });
+}
+
+// The reference shifted sideways (left or right of the route), reached at a walking
+// lateral speed: a seed in the other homotopy of a vessel ahead (overtaking, passing a
+// meeting vessel) that the warm start, which keeps following, never offers.
+std::vector<Vec2> sidestep(const PlanningProblem& p, double side) {
+  const Vec2 along = p.goal_m - p.start_m;
+  const double length = norm(along);
+  const Vec2 d = length > 1e-9 ? (1.0 / length) * along : Vec2{1.0, 0.0};
+  const Vec2 left{-d.y, d.x};
+  double widest = 0.0;
+  for (const Obstacle& o : p.obstacles) {
+    for (const Vec2& v : o.shape.vertices) widest = std::max(widest, norm(v - o.shape.vertices[0]));
+  }
+  const double offset = p.safety_margin_m + 0.5 * widest + 0.3;
+  const double lateral_step = 0.5 * p.max_speed_mps * p.dt_s;
+  std::vector<Vec2> path;
+  for (int k = 0; k <= p.steps; ++k) {
+    path.push_back(p.reference_at(k) + (side * std::min(offset, lateral_step * k)) * left);
+  }
+  return path;
+}
+
 // Seed paths: the warm start, the free visibility-graph path and the cheapest few forced
-// homotopies (ranked by the walked path's own cost, no LP).
+// homotopies (ranked by the walked path's own cost, no LP); with traffic, side steps.
 std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const PlannerParams& params,
                                           const std::optional<std::vector<Vec2>>& warm_start) {
   constexpr std::size_t kDescended = 3;
@@ -81,6 +108,10 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
   // Chords between samples may cut the graph's corners by up to half a step.
   const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
   if (auto path = detail::geometric_seed(p, extra)) seeds.push_back(std::move(*path));
+  if (has_traffic(p)) {
+    seeds.push_back(sidestep(p, 1.0));
+    seeds.push_back(sidestep(p, -1.0));
+  }
   if (!params.homotopy_seeds) return seeds;
   std::vector<std::pair<double, std::vector<Vec2>>> ranked;
   for (const auto& sides : homotopies(p)) {

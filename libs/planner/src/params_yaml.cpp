@@ -43,6 +43,8 @@ void read_receding(config::Reader& r, RecedingParams& p) {
   p.margin_recovery_mps = r.number_or("margin_recovery_mps", p.margin_recovery_mps, kNonNegative);
   p.route_extra_margin_m =
       r.number_or("route_extra_margin_m", p.route_extra_margin_m, {-1.0, 10.0});
+  p.max_reference_lead_m =
+      r.number_or("max_reference_lead_m", p.max_reference_lead_m, kNonNegative);
   r.finish();
 }
 

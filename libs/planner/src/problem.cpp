@@ -23,7 +23,7 @@ bool Obstacle::is_moving() const {
 }
 
 Vec2 PlanningProblem::reference_at(int k) const {
-  double remaining = nominal_speed_mps * dt_s * k;
+  double remaining = reference_lead_m + nominal_speed_mps * dt_s * k;
   Vec2 from = start_m;
   auto advance = [&](Vec2 to) {
     const double length = norm(to - from);

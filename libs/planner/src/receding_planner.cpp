@@ -67,6 +67,7 @@ PlanningProblem RecedingHorizonPlanner::problem_for(const ReplanInput& input) co
   p.max_accel_mps2 = limits_.max_accel_mps2;
   p.safety_margin_m = limits_.safety_margin_m;
   p.obstacles = input.obstacles;
+  p.reference_lead_m = lead_m_;
   if (receding_.route_extra_margin_m >= 0.0) {
     p.waypoints_m = detail::route_corners(p, receding_.route_extra_margin_m);
   }
@@ -85,8 +86,22 @@ std::optional<std::vector<Vec2>> RecedingHorizonPlanner::shifted_previous(double
   return out;
 }
 
+void RecedingHorizonPlanner::advance_lead(const ReplanInput& input, const PlanningProblem& p) {
+  const double dt =
+      lead_at_s_ ? std::clamp(input.now_s - *lead_at_s_, 0.0, 2.0 * receding_.replan_period_s)
+                 : 0.0;
+  lead_at_s_ = input.now_s;
+  const Vec2 towards = (p.waypoints_m.empty() ? p.goal_m : p.waypoints_m.front()) - p.start_m;
+  const double length = norm(towards);
+  double along = 0.0;
+  if (input.velocity_mps && length > 1e-6) along = dot(*input.velocity_mps, towards) / length;
+  lead_m_ =
+      std::clamp(lead_m_ + (p.nominal_speed_mps - along) * dt, 0.0, receding_.max_reference_lead_m);
+}
+
 Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
   const double t0 = clock_ ? clock_() : 0.0;
+  advance_lead(input, problem_for(input));
   const PlanningProblem problem = problem_for(input);
   const auto warm = shifted_previous(input.now_s, problem.steps);
   Plan plan = planner_.plan(problem, warm);

@@ -21,6 +21,9 @@ std::optional<std::string> invalid_limits(const PlanningProblem& p) {
   if (p.steps < 1 || p.steps > kMaxSteps) return "steps must be in [1, 2000]";
   if (!positive(p.max_speed_mps)) return "max_speed_mps must be positive";
   if (!positive(p.nominal_speed_mps)) return "nominal_speed_mps must be positive";
+  if (!std::isfinite(p.reference_lead_m) || p.reference_lead_m < 0.0) {
+    return "reference_lead_m must be finite and >= 0";
+  }
   if (p.max_accel_mps2 && !positive(*p.max_accel_mps2)) return "max_accel_mps2 must be positive";
   if (!std::isfinite(p.safety_margin_m) || p.safety_margin_m < 0.0) {
     return "safety_margin_m must be finite and >= 0";

@@ -72,7 +72,6 @@ TEST(RecedingHorizonPlanner, ReferenceRunsRoundStaticObstacles) {
   const RecedingHorizonPlanner planner(PlannerParams{}, short_horizon(), one_metre_margin());
   const PlanningProblem p = planner.problem_for(wall_ahead({0.0, 0.0}));
   ASSERT_FALSE(p.waypoints_m.empty());
-  const PathChecker checker = PathChecker::for_problem(p);
   // Every reference point keeps the margin (the route is inflated by margin + 0.3 m).
   std::vector<PlanPoint> reference;
   for (int k = 0; k <= 200; ++k) reference.push_back({0.5 * k, p.reference_at(k), {}});
@@ -98,7 +97,9 @@ TEST(RecedingHorizonPlanner, StartInsideTheMarginPlansAWayOut) {
   for (const PlanPoint& pt : plan.points) {
     const double clearance = distance(pt.position_m, in.obstacles[0].shape);
     EXPECT_GE(clearance, 0.79 - 1e-6) << pt.t_s;  // never deeper than it started
-    if (pt.t_s >= t_back) EXPECT_GE(clearance, 1.0 - 1e-3) << pt.t_s;
+    if (pt.t_s >= t_back) {
+      EXPECT_GE(clearance, 1.0 - 1e-3) << pt.t_s;
+    }
   }
 }
 
@@ -117,6 +118,29 @@ TEST(Obstacle, MarginDeficitIsPaidBackAtTheRecoveryRate) {
   EXPECT_NEAR(o.margin_at(2.0, 0.0), 1.6, 1e-12);
   EXPECT_NEAR(o.margin_at(2.0, 2.0), 1.8, 1e-12);
   EXPECT_NEAR(o.margin_at(2.0, 10.0), 2.0, 1e-12);
+}
+
+TEST(RecedingHorizonPlanner, ReferenceKeepsTheScheduleWhenTheVesselFallsBehind) {
+  RecedingParams rp = short_horizon();
+  rp.solver_time_limit_s = 0.05;
+  RecedingHorizonPlanner planner(PlannerParams{}, rp, one_metre_margin());
+  ReplanInput in = wall_ahead({0.0, 0.0});
+  in.obstacles.clear();
+  // Stopped for 5 s: the reference runs ahead at the nominal speed, 4 m at most.
+  for (int i = 0; i <= 10; ++i) {
+    in.now_s = 0.5 * i;
+    (void)planner.replan(in);
+  }
+  const double nominal = VesselLimits{}.nominal_speed_mps;
+  EXPECT_NEAR(planner.problem_for(in).reference_lead_m, std::min(4.0, 5.0 * nominal), 1e-9);
+  EXPECT_NEAR(planner.problem_for(in).reference_at(0).x, std::min(4.0, 5.0 * nominal), 1e-9);
+  // Sailing at twice the nominal speed towards the goal pays the lead back.
+  in.velocity_mps = Vec2{2.0 * nominal, 0.0};
+  for (int i = 11; i <= 40; ++i) {
+    in.now_s = 0.5 * i;
+    (void)planner.replan(in);
+  }
+  EXPECT_NEAR(planner.problem_for(in).reference_lead_m, 0.0, 1e-9);
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ struct TrackerParams {
   // A slow confirmed track outside the camera's view is held (no prediction) and dropped
   // only after this long without a hit, s.
   double max_unseen_coast_s = 120.0;
+  // From this many hits a slow track's pose is no longer updated from truncated detections.
+  int established_hits = 20;
   double heading_gain = 0.4;               // weight of a new heading measurement, 0..1
   double size_gain = 0.2;                  // weight of a new size measurement, 0..1
   double min_speed_for_course_m_s = 0.08;  // faster tracks resolve bow/stern by course, m/s

@@ -40,6 +40,9 @@ struct PlanningProblem {
   // goal once reached. Empty waypoints: the straight line.
   std::vector<Vec2> waypoints_m;
   double nominal_speed_mps = 0.5;
+  // The reference starts this far along the path ahead of the start (receding horizon:
+  // how far the vessel has fallen behind its schedule) [m].
+  double reference_lead_m = 0.0;
   double dt_s = 0.5;
   int steps = 60;  // N: plan has N + 1 samples, k = 0..N
   double max_speed_mps = 0.6;

@@ -25,6 +25,11 @@ struct RecedingParams {
   // the margin plus this) instead of straight at the goal, so the horizon is not trapped
   // in front of an obstacle wider than it can see round; negative: straight line [m].
   double route_extra_margin_m = 0.3;
+  // The reference keeps the mission's schedule: when the vessel makes less than the
+  // nominal speed along its route (giving way, stuck behind a slower vessel) the reference
+  // runs ahead of it, up to this far, so falling behind costs in the MILP too and an
+  // overtake can pay off; each replan otherwise restarts the reference at the vessel [m].
+  double max_reference_lead_m = 4.0;
 };
 
 struct VesselLimits {
@@ -52,11 +57,16 @@ class RecedingHorizonPlanner {
   Plan replan(const ReplanInput& input);
   // The problem replan() would solve for this input (for tools and tests).
   PlanningProblem problem_for(const ReplanInput& input) const;
-  void reset() { previous_.reset(); }
+  void reset() {
+    previous_.reset();
+    lead_m_ = 0.0;
+    lead_at_s_.reset();
+  }
 
  private:
   std::optional<std::vector<Vec2>> shifted_previous(double now_s, int steps) const;
   void forgive_start_deficits(PlanningProblem& p) const;
+  void advance_lead(const ReplanInput& input, const PlanningProblem& p);
   Plan fallback(const PlanningProblem& problem, const ReplanInput& input, Plan failed) const;
 
   MilpPlanner planner_;
@@ -68,6 +78,8 @@ class RecedingHorizonPlanner {
     std::vector<PlanPoint> points;
   };
   std::optional<Previous> previous_;
+  double lead_m_ = 0.0;              // reference ahead of the vessel [m]
+  std::optional<double> lead_at_s_;  // when lead_m_ was last advanced
 };
 
 }  // namespace helmsman::planner
