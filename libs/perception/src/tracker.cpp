@@ -141,7 +141,9 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
   started_ = true;
   for (Track& t : tracks_) {
     const bool slow = t.state.tail<2>().norm() < params_.min_speed_for_course_m_s;
-    t.unobservable = observable && t.confirmed && slow && !observable(t.state.head<2>());
+    // Only established tracks: a fragment confirmed from a few hits is not remembered.
+    const bool established = t.confirmed && t.hits >= params_.established_hits;
+    t.unobservable = observable && established && slow && !observable(t.state.head<2>());
     if (t.unobservable) {
       t.accountable_ns = stamp_ns;  // held: a moored vessel stays where it was seen
     } else {

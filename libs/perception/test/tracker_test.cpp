@@ -124,10 +124,18 @@ TEST(Tracker, CourseResolvesAnUnsureBowStern) {
   EXPECT_LT(std::abs(tracker.tracks()[0].heading_rad), 0.1);
 }
 
-MultiObjectTracker confirmed_at(double x, double y) {
+MultiObjectTracker confirmed_at(double x, double y, int hits = 25) {
   MultiObjectTracker tracker;
-  for (int i = 0; i < 5; ++i) tracker.update(i * kPeriodNs, {at(x, y)});
+  for (int i = 0; i < hits; ++i) tracker.update(i * kPeriodNs, {at(x, y)});
   return tracker;
+}
+
+TEST(Tracker, AFragmentOutOfViewIsNotRemembered) {
+  MultiObjectTracker tracker = confirmed_at(3, 0, 5);  // confirmed, not established
+  ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
+  const auto nowhere = [](const Eigen::Vector2d&) { return false; };
+  tracker.update(2'000'000'000LL, {}, nowhere);
+  EXPECT_TRUE(tracker.tracks().empty());
 }
 
 TEST(Tracker, AMooredVesselOutOfViewIsHeldNotDropped) {
@@ -149,13 +157,13 @@ TEST(Tracker, AMooredVesselOutOfViewIsHeldNotDropped) {
 TEST(Tracker, InViewMissesStillDropATrack) {
   MultiObjectTracker tracker = confirmed_at(3, 0);
   const auto everywhere = [](const Eigen::Vector2d&) { return true; };
-  tracker.update(1'500'000'000LL, {}, everywhere);
+  tracker.update(2'000'000'000LL, {}, everywhere);
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
 TEST(Tracker, ATruncatedViewOfAnEstablishedMooredVesselKeepsItsPose) {
   MultiObjectTracker tracker = confirmed_at(3, 0);
-  for (int i = 5; i < 30; ++i) tracker.update(i * kPeriodNs, {at(3, 0)});
+  for (int i = 25; i < 30; ++i) tracker.update(i * kPeriodNs, {at(3, 0)});
   const Track before = tracker.tracks()[0];
   TrackMeasurement cut = at(3.06, 0.04);  // the visible part's centre, inside the gate
   cut.heading_rad = 1.5, cut.truncated = true;

@@ -114,7 +114,13 @@ Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
 Plan RecedingHorizonPlanner::fallback(const PlanningProblem& problem, const ReplanInput& input,
                                       Plan failed) const {
   const PathChecker checker = PathChecker::for_problem(problem);
-  if (auto shifted = shifted_previous(input.now_s, problem.steps)) {
+  auto shifted = shifted_previous(input.now_s, problem.steps);
+  // A previous plan the vessel has drifted away from would be steered to straight across
+  // whatever lies between: only one that still starts at the vessel is a fallback.
+  if (shifted && norm(shifted->front() - input.position_m) > receding_.max_fallback_offset_m) {
+    shifted.reset();
+  }
+  if (shifted) {
     Plan previous = failed;
     previous.status = PlanStatus::fallback_previous;
     previous.reason = "replan " + std::string(to_string(failed.status)) + " (" + failed.reason +

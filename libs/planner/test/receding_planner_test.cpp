@@ -143,5 +143,18 @@ TEST(RecedingHorizonPlanner, ReferenceKeepsTheScheduleWhenTheVesselFallsBehind) 
   EXPECT_NEAR(planner.problem_for(in).reference_lead_m, 0.0, 1e-9);
 }
 
+TEST(RecedingHorizonPlanner, APreviousPlanTheVesselLeftIsNoFallback) {
+  RecedingParams rp = short_horizon();
+  RecedingHorizonPlanner planner(PlannerParams{}, rp, one_metre_margin());
+  ReplanInput in = wall_ahead({0.0, 0.0});
+  ASSERT_TRUE(is_usable(planner.replan(in).status));
+  // 1 s later, 2 m off the plan, and the start now blocked (inside the margin, too deep to
+  // recover): the shifted plan would start 2 m away, so the vessel holds.
+  in.now_s = 1.0;
+  in.position_m = {9.8 - 0.4, 2.0};
+  const Plan plan = planner.replan(in);
+  EXPECT_EQ(plan.status, PlanStatus::hold) << plan.reason;
+}
+
 }  // namespace
 }  // namespace helmsman::planner

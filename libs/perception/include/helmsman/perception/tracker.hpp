@@ -52,10 +52,11 @@ struct TrackerParams {
   int confirm_hits = 3;                  // hits that confirm a tentative track, count
   int max_tentative_misses = 1;          // a tentative track missed this often is dropped, count
   double max_coast_s = 1.0;              // a confirmed track without a hit this long is dropped, s
-  // A slow confirmed track outside the camera's view is held (no prediction) and dropped
+  // A slow established track outside the camera's view is held (no prediction) and dropped
   // only after this long without a hit, s.
   double max_unseen_coast_s = 120.0;
-  // From this many hits a slow track's pose is no longer updated from truncated detections.
+  // From this many hits a slow track is established: out of view it is held, and its pose
+  // is no longer updated from truncated detections.
   int established_hits = 20;
   double heading_gain = 0.4;               // weight of a new heading measurement, 0..1
   double size_gain = 0.2;                  // weight of a new size measurement, 0..1

@@ -30,6 +30,9 @@ struct RecedingParams {
   // runs ahead of it, up to this far, so falling behind costs in the MILP too and an
   // overtake can pay off; each replan otherwise restarts the reference at the vessel [m].
   double max_reference_lead_m = 4.0;
+  // The previous plan, shifted in time, is a fallback only while the vessel is within this
+  // of where that plan puts it now [m].
+  double max_fallback_offset_m = 0.5;
 };
 
 struct VesselLimits {
