@@ -133,6 +133,20 @@ Track MultiObjectTracker::start_track(const TrackMeasurement& m, std::int64_t st
   return t;
 }
 
+bool MultiObjectTracker::inside_known_vessel(const TrackMeasurement& m) const {
+  for (const Track& t : tracks_) {
+    if (!t.confirmed || t.hits < params_.established_hits) continue;
+    const Eigen::Vector2d d = m.position_ne_m - t.state.head<2>();
+    const double c = std::cos(t.heading_rad), s = std::sin(t.heading_rad);
+    const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+    const double pad = params_.fragment_pad_m;
+    if (std::abs(along) <= 0.5 * t.length_m + pad && std::abs(across) <= 0.5 * t.beam_m + pad) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMeasurement>& ms,
                                 const Observable& observable) {
   const double dt =
@@ -173,7 +187,7 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
     return double(stamp_ns - t.accountable_ns) * 1e-9 > params_.max_coast_s;
   });
   for (std::size_t j = 0; j < ms.size(); ++j) {
-    if (!used[j]) tracks_.push_back(start_track(ms[j], stamp_ns));
+    if (!used[j] && !inside_known_vessel(ms[j])) tracks_.push_back(start_track(ms[j], stamp_ns));
   }
 }
 

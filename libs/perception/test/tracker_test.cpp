@@ -130,6 +130,17 @@ MultiObjectTracker confirmed_at(double x, double y, int hits = 25) {
   return tracker;
 }
 
+TEST(Tracker, AFragmentOfAKnownVesselStartsNoTrack) {
+  MultiObjectTracker tracker = confirmed_at(3, 0);  // 1 m long, heading north
+  TrackMeasurement part = at(3.45, 0.1);            // its bow, seen up close
+  part.length_m = 0.1;
+  tracker.update(25 * kPeriodNs, {at(3, 0), part});
+  tracker.update(26 * kPeriodNs, {at(3, 0), part});
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  tracker.update(27 * kPeriodNs, {at(3, 0), at(6, 0)});  // a vessel beyond it does start one
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+}
+
 TEST(Tracker, AFragmentOutOfViewIsNotRemembered) {
   MultiObjectTracker tracker = confirmed_at(3, 0, 5);  // confirmed, not established
   ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);

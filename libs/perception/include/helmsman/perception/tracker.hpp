@@ -58,6 +58,10 @@ struct TrackerParams {
   // From this many hits a slow track is established: out of view it is held, and its pose
   // is no longer updated from truncated detections.
   int established_hits = 20;
+  // A detection centred within an established track's footprint (grown by this) that the
+  // gate did not give it is a fragment of that vessel (a part seen up close), not a new
+  // one: it starts no track, m.
+  double fragment_pad_m = 0.3;
   double heading_gain = 0.4;               // weight of a new heading measurement, 0..1
   double size_gain = 0.2;                  // weight of a new size measurement, 0..1
   double min_speed_for_course_m_s = 0.08;  // faster tracks resolve bow/stern by course, m/s
@@ -85,6 +89,7 @@ class MultiObjectTracker {
   void correct(Track& t, const TrackMeasurement& m, std::int64_t stamp_ns) const;
   Track start_track(const TrackMeasurement& m, std::int64_t stamp_ns);
   double gate_distance(const Track& t, const TrackMeasurement& m) const;
+  bool inside_known_vessel(const TrackMeasurement& m) const;
 
   TrackerParams params_;
   std::vector<Track> tracks_;
