@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "geometric_seed.hpp"
@@ -10,6 +11,8 @@
 namespace helmsman::planner {
 
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 PlannerParams with_time_limit(PlannerParams p, double limit_s) {
   p.time_limit_s = limit_s;
@@ -35,14 +38,22 @@ Vec2 position_at(const std::vector<PlanPoint>& points, double t) {
 void RecedingHorizonPlanner::forgive_start_deficits(PlanningProblem& p) const {
   constexpr double kOutside = 0.01;  // the start ends this far outside the eased margin [m]
   for (Obstacle& o : p.obstacles) {
-    const double clearance = distance(p.start_m, o.shape);
+    if (distance(p.start_m, o.shape) < receding_.min_recovery_clearance_m) continue;
+    // The MILP inflates by offsetting the faces (sharp corners): measure the clearance the
+    // same way, which near a corner is less than the Euclidean distance.
+    double clearance = -kInfinity;
+    for (const HalfPlane& f : outward_faces(o.shape, 0.0)) {
+      clearance = std::max(clearance, dot(f.normal, p.start_m) - f.offset);
+    }
     const double lacking = o.margin_at(p.safety_margin_m, 0.0) + kOutside - clearance;
-    if (lacking <= kOutside || clearance < receding_.min_recovery_clearance_m) continue;
+    if (lacking <= kOutside) continue;
     o.margin_deficit_m = std::min(p.safety_margin_m, o.margin_deficit_m + lacking);
     // Paid off exactly at a sample time: the demanded clearance then bends only at
     // samples, where the MILP's per-sample faces bound it exactly (a bend inside a
     // segment would demand more there than the ends promise).
-    const double rate = std::max(receding_.margin_recovery_mps, 1e-6);
+    // No faster than the vessel can open the distance from rest in the first step.
+    double rate = std::max(receding_.margin_recovery_mps, 1e-6);
+    if (p.max_accel_mps2) rate = std::min(rate, *p.max_accel_mps2 * p.dt_s);
     const double steps = std::ceil(o.margin_deficit_m / (rate * p.dt_s));
     o.margin_recovery_mps = o.margin_deficit_m / (steps * p.dt_s);
   }

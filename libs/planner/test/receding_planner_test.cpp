@@ -156,5 +156,23 @@ TEST(RecedingHorizonPlanner, APreviousPlanTheVesselLeftIsNoFallback) {
   EXPECT_EQ(plan.status, PlanStatus::hold) << plan.reason;
 }
 
+TEST(RecedingHorizonPlanner, AStartInsideTheSharpCornerOfAMarginPlansAWayOut) {
+  // As in a DDS run: 1.316 m from a thin box's corner, 2 m margin; the MILP's inflation
+  // has sharp corners, so the clearance it sees there is 1.30 m, not 1.316 m.
+  VesselLimits limits;
+  limits.max_speed_mps = 0.5, limits.max_accel_mps2 = 0.1, limits.safety_margin_m = 2.0;
+  limits.nominal_speed_mps = 0.3;
+  RecedingParams rp;
+  rp.solver_time_limit_s = 2.0;  // feasibility, not speed, is under test
+  RecedingHorizonPlanner planner(PlannerParams{}, rp, limits);
+  ReplanInput in;
+  in.position_m = {1.5, 1.96};
+  in.velocity_mps = Vec2{0.0, 0.0};
+  in.goal_m = {2.2, 17.5};
+  in.obstacles = {Obstacle::rectangle(0, {0.49, 3.27}, 0.0, 1.61, 0.02)};
+  const Plan plan = planner.replan(in);
+  EXPECT_TRUE(is_usable(plan.status) && plan.verified) << to_string(plan.status) << plan.reason;
+}
+
 }  // namespace
 }  // namespace helmsman::planner
