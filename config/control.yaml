@@ -2,7 +2,7 @@
 # file. Every key is optional (the values below are the defaults); an unknown key, wrong
 # type or out-of-range value exits with code 2 naming file, key and reason.
 
-controller: pid             # pid (LOS + analytical Nomoto autopilot + surge loop) | mpc
+controller: mpc             # mpc (3-DOF model, ADMM QP) | pid (LOS + analytical Nomoto autopilot + surge loop)
 rate_hz: 20.0               # control and command rate [Hz], 1..200
 vessel_id: own              # whose state and trajectory are tracked
 # Vessel model (allocation, MPC model, PID defaults). Relative: working directory, next to

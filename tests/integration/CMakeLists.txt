@@ -37,7 +37,13 @@ service_test(evaluation_integration_test SOURCE evaluation_test.cpp TIMEOUT 120
 target_link_libraries(evaluation_integration_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The paper scenario and one moving-vessel encounter over the real services at real time.
-foreach(_scenario paper crossing_starboard)
+# Only in optimised builds: at real time the outcome depends on the services keeping their
+# rates, which a sanitizer build does not (its other integration tests cover the services).
+set(_dds_scenarios paper crossing_starboard)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(_dds_scenarios)
+endif()
+foreach(_scenario ${_dds_scenarios})
   add_test(NAME dds_scenario_${_scenario} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_scenario.sh
     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR}/config/scenarios/${_scenario}.yaml)

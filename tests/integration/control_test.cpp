@@ -111,7 +111,7 @@ TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
   EXPECT_GT(distance(first, now), 0.5) << "the vessel did not move under control";
   EXPECT_LT(cross, 0.5) << "cross-track error while tracking";
   EXPECT_GT(status.plan_id(), 0u);
-  EXPECT_EQ(status.controller(), "pid");
+  EXPECT_EQ(status.controller(), "mpc");  // the default
   {
     const auto c = watch.with([](auto& w) { return *w.command_msg_; });
     EXPECT_FALSE(c.hold());

@@ -102,7 +102,7 @@ void read_estimator(config::Reader& r, control::StateEstimatorParams& e) {
 ControlConfig read_control_config(config::Reader& r, const vessel::VesselParams& vessel) {
   ControlConfig c;
   c.loop = default_loop_params(vessel);
-  c.loop.controller = r.choice_or("controller", "pid", {"pid", "mpc"});
+  c.loop.controller = r.choice_or("controller", "mpc", {"pid", "mpc"});
   c.rate_hz = r.number_or("rate_hz", c.rate_hz, {1.0, 200.0});
   c.vessel_id = r.text_or("vessel_id", c.vessel_id);
   c.loop.arrive_radius_m = r.number_or("arrive_radius_m", c.loop.arrive_radius_m, {0.0, 10.0});

@@ -19,7 +19,7 @@
 namespace helmsman::lockstep {
 
 struct ControlLoopParams {
-  std::string controller = "pid";  // pid | mpc
+  std::string controller = "mpc";  // mpc | pid
   control::FailsafeParams failsafe;
   control::StationKeepingParams station_keeping;
   control::PidTrackerParams pid;
