@@ -289,7 +289,9 @@ TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
     frames.write(f);
     std::this_thread::sleep_for(70ms);
   }
-  EXPECT_GE(watch.obstacles.count() - lists_before, 10) << "publishing stopped";
+  // Stopped would be none or one; an ASan build under a parallel ctest managed 7 in the 3 s
+  // (the real frames come at 10 Hz, each taking tens of ms there), so only ask for a few.
+  EXPECT_GE(watch.obstacles.count() - lists_before, 3) << "publishing stopped";
   EXPECT_TRUE(watch.sees_an_obstacle()) << "the tug was lost among bad frames";
   std::this_thread::sleep_for(1s);  // a heartbeat with the counts
   {
