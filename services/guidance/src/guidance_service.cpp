@@ -24,7 +24,7 @@ void GuidanceService::configure(config::Reader& c) {
   settings_.state_timeout_s = c.number_or("state_timeout_s", 1.0, {0.05, 60.0});
   settings_.obstacle_timeout_s = c.number_or("obstacle_timeout_s", 3.0, {0.05, 600.0});
   settings_.margin_growth_mps = c.number_or("margin_growth_mps", 0.05, {0.0, 5.0});
-  settings_.static_speed_mps = c.number_or("static_speed_mps", 0.05, {0.0, 1.0});
+  settings_.static_speed_mps = c.number_or("static_speed_mps", 0.08, {0.0, 1.0});
   settings_.global_max_steps = static_cast<int>(c.integer_or("global_max_steps", 240, 10, 2000));
 }
 

@@ -19,7 +19,7 @@ struct GuidanceSettings {
   double state_timeout_s = 1.0;     // older vessel state is not planned from [s]
   double obstacle_timeout_s = 3.0;  // older obstacle lists are reported stale [s]
   double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
-  double static_speed_mps = 0.05;   // slower obstacles are planned as moored [m/s]
+  double static_speed_mps = 0.08;   // slower obstacles are planned as moored [m/s]
   int global_max_steps = 240;       // cap on N for a global plan [-]
 };
 
