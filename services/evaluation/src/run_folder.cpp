@@ -11,16 +11,13 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "helmsman/lockstep/result_json.hpp"
+
 namespace helmsman::evaluation {
 namespace {
 
 std::runtime_error io_error(const std::string& what, const std::string& path) {
   return std::runtime_error(what + " " + path + ": " + std::strerror(errno));
-}
-
-// JSON has no NaN or infinity: unknown or unbounded values are null.
-nlohmann::json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
 }  // namespace
@@ -87,45 +84,11 @@ void write_json_file(const std::string& dir, const std::string& name, const nloh
 
 nlohmann::json kpis_json(const lockstep::ScenarioResult& r, const std::string& controller,
                          bool complete, const nlohmann::json& rejected) {
-  const auto& k = r.kpis;
-  nlohmann::json j{
-      {"name", r.name},
-      {"source", "dds"},
-      {"complete", complete},
-      {"controller", controller.empty() ? nlohmann::json(nullptr) : nlohmann::json(controller)},
-      {"success", r.success},
-      {"failure", r.failure},
-      {"goal_reached", r.goal_reached},
-      {"collisions", r.collisions},
-      {"min_clearance_m", finite_or_null(r.min_clearance_m)},
-      {"safety_margin_m", r.safety_margin_m},
-      {"max_path_deviation_m", r.max_path_deviation_m},
-      {"mean_path_deviation_m", k.mean_path_deviation_m},
-      {"steady_state_error_m", k.steady_state_error_m},
-      {"final_goal_error_m", finite_or_null(r.final_goal_error_m)},
-      {"heading_overshoot_pct", k.heading_overshoot_pct},
-      {"arrival_time_s",
-       r.goal_reached ? nlohmann::json(r.arrival_time_s) : nlohmann::json(nullptr)},
-      {"hold_steps", r.hold_steps},
-      {"safe_outputs", nullptr},  // the controller's own count; not on any topic
-      {"planner",
-       {{"mode", r.planner.mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.planner.mode)},
-        {"replans", r.planner.replans},
-        {"holds", r.planner.holds},
-        {"fallbacks", r.planner.fallbacks},
-        {"p50_ms", r.planner.p50_ms},
-        {"p99_ms", r.planner.p99_ms},
-        {"max_ms", r.planner.max_ms}}},
-      {"planner_p99_ms", r.planner.p99_ms},
-      {"simulated_s", r.simulated_s},
-      {"wall_s", r.wall_s},
-      {"rejected_samples", rejected}};
-  j["actuator_total_variation"] = nlohmann::json::object();
-  j["actuator_dominant_frequency_hz"] = nlohmann::json::object();
-  for (const auto& a : k.actuators) {
-    j["actuator_total_variation"][a.name] = a.total_variation;
-    j["actuator_dominant_frequency_hz"][a.name] = a.dominant_frequency_hz;
-  }
+  nlohmann::json j = lockstep::result_json(r, controller);
+  j["source"] = "dds";
+  j["complete"] = complete;
+  j["safe_outputs"] = nullptr;  // the controller's own count; not on any topic
+  j["rejected_samples"] = rejected;
   return j;
 }
 

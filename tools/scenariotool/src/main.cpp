@@ -13,9 +13,11 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "helmsman/lockstep/control_config.hpp"
+#include "helmsman/lockstep/result_json.hpp"
 #include "helmsman/lockstep/runner.hpp"
 #include "helmsman/vessel/params.hpp"
 #include "report.hpp"
@@ -145,9 +147,8 @@ lockstep::RunSettings settings_for(const scenario::Scenario& s, const Args& a) {
 
 // The run folder and its report; what was written goes to stderr.
 void write_run_dir(const std::string& dir, const lockstep::ScenarioResult& r,
-                   const scenario::Scenario& s, const lockstep::RunSettings& rs,
-                   const std::string& started_utc) {
-  const auto kpis = scenariotool::to_json(r, rs.control.controller);
+                   const nlohmann::json& kpis, const scenario::Scenario& s,
+                   const lockstep::RunSettings& rs, const std::string& started_utc) {
   const auto w =
       scenariotool::write_run(scenariotool::to_run_folder(r, s, rs, kpis, started_utc), dir);
   std::string files;
@@ -172,8 +173,9 @@ int run_one(const Args& a) {
   const auto r = lockstep::run_scenario(s, rs, wall_s);
   scenariotool::print_kpi_table(r, rs.control.controller);
   if (!a.csv.empty()) scenariotool::write_trace_csv(a.csv, r);
-  if (!a.run_dir.empty()) write_run_dir(a.run_dir, r, s, rs, started);
-  if (a.json) std::cout << scenariotool::to_json(r, rs.control.controller).dump() << std::endl;
+  const nlohmann::json kpis = lockstep::result_json(r, rs.control.controller);
+  if (!a.run_dir.empty()) write_run_dir(a.run_dir, r, kpis, s, rs, started);
+  if (a.json) std::cout << kpis.dump() << std::endl;
   return r.success ? kOk : kFailed;
 }
 
@@ -196,10 +198,12 @@ int run_suite(const Args& a) {
     const std::string started = scenariotool::utc_now();
     const auto r = lockstep::run_scenario(s, rs, wall_s);
     scenariotool::print_suite_line(r);
-    if (!a.run_dir.empty())
-      write_run_dir((fs::path(a.run_dir) / s.name).string(), r, s, rs, started);
+    nlohmann::json kpis = lockstep::result_json(r, controller);
+    if (!a.run_dir.empty()) {
+      write_run_dir((fs::path(a.run_dir) / s.name).string(), r, kpis, s, rs, started);
+    }
     passed += r.success ? 1 : 0;
-    list.push_back(scenariotool::to_json(r, controller));
+    list.push_back(std::move(kpis));
   }
   const bool all = passed == static_cast<int>(files.size());
   std::fprintf(stderr, "suite (%s): %d of %zu scenarios succeeded\n", controller.c_str(), passed,

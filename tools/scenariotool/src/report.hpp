@@ -1,5 +1,5 @@
 #pragma once
-// KPI table (text, stderr) and JSON for lockstep results.
+// KPI table (text, stderr) of lockstep results; their JSON is lockstep::result_json.
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -7,7 +7,6 @@
 
 namespace helmsman::scenariotool {
 
-nlohmann::json to_json(const lockstep::ScenarioResult& r, const std::string& controller);
 void print_kpi_table(const lockstep::ScenarioResult& r, const std::string& controller);
 void print_suite_line(const lockstep::ScenarioResult& r);
 void print_suite_header();

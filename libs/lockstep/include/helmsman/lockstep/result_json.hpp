@@ -1,0 +1,14 @@
+#pragma once
+// The KPI object of a scored run, one key list for every writer: `helmsman-scenario run
+// --json` (lockstep) and kpis.json of the evaluation service (over DDS).
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "helmsman/lockstep/runner.hpp"
+
+namespace helmsman::lockstep {
+
+// Non-finite numbers (no obstacle at all) and empty names are null.
+nlohmann::json result_json(const ScenarioResult& r, const std::string& controller);
+
+}  // namespace helmsman::lockstep
