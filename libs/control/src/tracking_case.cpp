@@ -13,19 +13,6 @@ Polygon box(double x0, double x1, double y0, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
-RunSample sample_of(const vessel::VesselSimulator& sim, double t_s) {
-  RunSample s;
-  s.t_s = t_s;
-  const auto& x = sim.truth();
-  s.x_m = x.x_m, s.y_m = x.y_m, s.psi_rad = x.psi_rad;
-  for (const auto& a : sim.thrusters().azimuths()) {
-    s.actuators.push_back(a.speed_rps());
-    s.actuators.push_back(a.angle_rad());
-  }
-  s.actuators.push_back(sim.thrusters().bow().pwm());
-  return s;
-}
-
 }  // namespace
 
 TrackingCase paper_like_case() {
@@ -57,11 +44,7 @@ TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams&
       spec.start_x_m, spec.start_y_m, spec.start_course_rad, spec.speed_mps, 0.0, 0.0};
   vessel::VesselSimulator sim(vp, c.environment, init, c.seed);
   TrackingRun run;
-  for (const auto& a : vp.azimuths) {
-    run.log.actuator_names.push_back(a.id + "_speed_rps");
-    run.log.actuator_names.push_back(a.id + "_angle_rad");
-  }
-  run.log.actuator_names.push_back("bow_pwm");
+  run.log.actuator_names = actuator_names(vp);
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / c.control_rate_hz));
   const double dt = static_cast<double>(period_ns) * 1e-9;
   const auto end_ns = static_cast<std::int64_t>(std::llround(traj.duration_s() * 1e9));
@@ -87,7 +70,7 @@ TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams&
     run.max_residual_norm = std::max(run.max_residual_norm, out.tau_residual.norm());
     run.solver_not_converged += out.solver_converged ? 0 : 1;
     ++run.steps;
-    run.log.samples.push_back(sample_of(sim, static_cast<double>(t) * 1e-9));
+    run.log.samples.push_back(run_sample(sim, static_cast<double>(t) * 1e-9));
   }
   const double n = std::max(run.steps, 1);
   run.seen_position_rms_m = std::sqrt(sq_pos / n);
@@ -96,6 +79,29 @@ TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams&
   run.seen_yaw_rate_rms_radps = std::sqrt(sq_r / n);
   run.kpis = compute_kpis(run.log, traj, c.obstacles, {5.0, c.vessel_radius_m});
   return run;
+}
+
+std::vector<std::string> actuator_names(const vessel::VesselParams& vessel) {
+  std::vector<std::string> names;
+  for (const auto& a : vessel.azimuths) {
+    names.push_back(a.id + "_speed_rps");
+    names.push_back(a.id + "_angle_rad");
+  }
+  names.push_back("bow_pwm");
+  return names;
+}
+
+RunSample run_sample(const vessel::VesselSimulator& sim, double t_s) {
+  RunSample s;
+  s.t_s = t_s;
+  const auto& x = sim.truth();
+  s.x_m = x.x_m, s.y_m = x.y_m, s.psi_rad = x.psi_rad;
+  for (const auto& a : sim.thrusters().azimuths()) {
+    s.actuators.push_back(a.speed_rps());
+    s.actuators.push_back(a.angle_rad());
+  }
+  s.actuators.push_back(sim.thrusters().bow().pwm());
+  return s;
 }
 
 }  // namespace helmsman::control

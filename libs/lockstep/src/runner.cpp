@@ -130,19 +130,6 @@ class ScenarioPlanner {
   std::vector<PlanRecord> plans_;
 };
 
-control::RunSample sample_of(const vessel::VesselSimulator& sim, double t_s) {
-  control::RunSample s;
-  s.t_s = t_s;
-  const auto& x = sim.truth();
-  s.x_m = x.x_m, s.y_m = x.y_m, s.psi_rad = x.psi_rad;
-  for (const auto& a : sim.thrusters().azimuths()) {
-    s.actuators.push_back(a.speed_rps());
-    s.actuators.push_back(a.angle_rad());
-  }
-  s.actuators.push_back(sim.thrusters().bow().pwm());
-  return s;
-}
-
 // What the controller and planner see: the sensor model once it has a fix and a heading.
 std::optional<vessel::VesselState> observe(const vessel::VesselSimulator& sim, bool measured) {
   if (!measured) return sim.truth();
@@ -211,16 +198,6 @@ void judge(const scenario::Scenario& s, const RunSettings& rs, ScenarioResult& r
   r.success = r.failure.empty();
 }
 
-std::vector<std::string> actuator_names(const vessel::VesselParams& vp) {
-  std::vector<std::string> names;
-  for (const auto& a : vp.azimuths) {
-    names.push_back(a.id + "_speed_rps");
-    names.push_back(a.id + "_angle_rad");
-  }
-  names.push_back("bow_pwm");
-  return names;
-}
-
 }  // namespace
 
 ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
@@ -236,7 +213,7 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
   const std::int64_t period_ns = to_ns(1.0 / rs.control_rate_hz);
   const double dt = to_s(period_ns);
   Score sc;
-  sc.log.actuator_names = actuator_names(vp);
+  sc.log.actuator_names = control::actuator_names(vp);
   CurrentPlan plan;
   std::vector<ObstacleTruthRow> truth = world.static_truth();
   const std::int64_t truth_period_ns = to_ns(rs.truth_period_s);
@@ -256,7 +233,7 @@ ScenarioResult run_scenario(const scenario::Scenario& s, const RunSettings& rs,
     const ControlStep step = loop.step(t, in, dt);
     sim.command(step.output.command);
     const double t_s = to_s(t);
-    sc.log.samples.push_back(sample_of(sim, t_s));
+    sc.log.samples.push_back(control::run_sample(sim, t_s));
     score_step(world, vp, t_s, sim.truth(), plan, step, t, sc);
     if (t >= next_truth_ns) {
       for (auto& row : world.traffic_truth(t_s)) truth.push_back(std::move(row));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "helmsman/control/kpi.hpp"
@@ -14,6 +15,10 @@
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/params.hpp"
 #include "helmsman/vessel/sensors.hpp"
+
+namespace helmsman::vessel {
+class VesselSimulator;
+}
 
 namespace helmsman::control {
 
@@ -55,5 +60,10 @@ TrackingRun run_tracking_case(const TrackingCase& c, const vessel::VesselParams&
 // Vessel state as the controller sees it from the sensor model (body velocity from the
 // GNSS velocity over ground rotated by the heading).
 vessel::VesselState from_measured(const vessel::MeasuredState& m);
+
+// The actuator columns of a run log of this vessel (per azimuth speed and angle, bow PWM)
+// and one sample of the simulator in that order.
+std::vector<std::string> actuator_names(const vessel::VesselParams& vessel);
+RunSample run_sample(const vessel::VesselSimulator& sim, double t_s);
 
 }  // namespace helmsman::control
