@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "helmsman/control/tracking_case.hpp"
+
 namespace helmsman::evaluation {
 namespace {
 
@@ -122,13 +124,7 @@ ControlMode to_mode(msg::ControlMode m) {
 
 std::optional<std::vector<std::string>> actuator_names(const vessel::VesselParams& p) {
   if (!twin_azimuth(p)) return std::nullopt;
-  std::vector<std::string> names;
-  for (const auto& a : p.azimuths) {
-    names.push_back(a.id + "_speed_rps");
-    names.push_back(a.id + "_angle_rad");
-  }
-  names.push_back("bow_pwm");
-  return names;
+  return control::actuator_names(p);
 }
 
 std::optional<std::vector<double>> actuator_values(const msg::ThrusterCommand& c,
