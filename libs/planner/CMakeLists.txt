@@ -21,6 +21,7 @@ add_library(helmsman_planner
   src/problem.cpp
   src/reference_problems.cpp
   src/receding_planner.cpp
+  src/refine.cpp
   src/validation.cpp)
 add_library(helmsman::planner ALIAS helmsman_planner)
 target_include_directories(helmsman_planner PUBLIC include)
@@ -36,6 +37,7 @@ if(HELMSMAN_TESTS)
   helmsman_test(planner_test
     SOURCES test/geometry_test.cpp test/path_checker_test.cpp test/milp_planner_test.cpp
             test/receding_planner_test.cpp test/params_yaml_test.cpp
+            test/refine_test.cpp
     LIBS helmsman::planner
     LABEL unit)
   if(GLPK_INCLUDE_DIR AND GLPK_LIBRARY)

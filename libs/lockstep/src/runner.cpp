@@ -6,6 +6,7 @@
 
 #include "helmsman/control/tracking_case.hpp"
 #include "helmsman/planner/milp_planner.hpp"
+#include "helmsman/planner/refine.hpp"
 #include "helmsman/vessel/simulator.hpp"
 #include "world.hpp"
 
@@ -55,7 +56,7 @@ class ScenarioPlanner {
     in.velocity_mps = planner::Vec2{c * x.u_mps - sn * x.v_mps, sn * x.u_mps + c * x.v_mps};
     in.goal_m = {s_.goal.x_m, s_.goal.y_m};
     in.obstacles = world_.obstacles_at(in.now_s);
-    const planner::Plan p = global_ ? global_plan(in) : receding_.replan(in);
+    const planner::Plan p = global_ ? global_plan(in, x.psi_rad) : receding_.replan(in);
     next_ns_ = t_ns + to_ns(rs_.planner.receding.replan_period_s);
     record(p, in.now_s);
     current.hold = !planner::is_usable(p.status);
@@ -89,7 +90,7 @@ class ScenarioPlanner {
   }
 
   // One MILP over the whole route (the paper's way).
-  planner::Plan global_plan(const planner::ReplanInput& in) const {
+  planner::Plan global_plan(const planner::ReplanInput& in, double heading_rad) const {
     planner::PlanningProblem p = receding_.problem_for(in);
     p.waypoints_m.clear();
     double length = 0.0;
@@ -102,7 +103,9 @@ class ScenarioPlanner {
     length += planner::norm(in.goal_m - last);
     p.steps = rs_.global_steps;
     p.dt_s = 2.0 * length / p.nominal_speed_mps / p.steps;
-    return planner::MilpPlanner(rs_.planner.milp, clock_).plan(p);
+    const planner::Plan coarse = planner::MilpPlanner(rs_.planner.milp, clock_).plan(p);
+    // The MILP's seconds-apart samples as a trajectory a hull can follow.
+    return planner::refine_plan(p, coarse, rs_.planner.milp, rs_.planner.refine, heading_rad).plan;
   }
 
   void record(const planner::Plan& p, double now_s) {

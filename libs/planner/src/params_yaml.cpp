@@ -62,6 +62,16 @@ void read_limits(config::Reader& r, VesselLimits& p) {
   r.finish();
 }
 
+void read_refine(config::Reader& r, RefineParams& p) {
+  p.enabled = r.boolean_or("enabled", p.enabled);
+  p.fine_step_s = r.number_or("fine_step_s", p.fine_step_s, Range{0.01, 60.0});
+  p.jerk_weight = r.number_or("jerk_weight", p.jerk_weight, kNonNegative);
+  p.corridor_m = r.number_or("corridor_m", p.corridor_m, Range{0.0, 10.0});
+  p.start_align_s = r.number_or("start_align_s", p.start_align_s, kNonNegative);
+  p.start_cone_rad = r.number_or("start_cone_rad", p.start_cone_rad, Range{0.0, 1.5});
+  r.finish();
+}
+
 }  // namespace
 
 PlannerConfig read_planner_config(config::Reader& reader) {
@@ -69,6 +79,7 @@ PlannerConfig read_planner_config(config::Reader& reader) {
   if (auto r = reader.child_if("milp")) read_milp(*r, c.milp);
   if (auto r = reader.child_if("receding")) read_receding(*r, c.receding);
   if (auto r = reader.child_if("limits")) read_limits(*r, c.limits);
+  if (auto r = reader.child_if("refine")) read_refine(*r, c.refine);
   if (c.receding.solver_time_limit_s > c.receding.replan_period_s) {
     reader.fail("receding", "solver_time_limit_s must not exceed replan_period_s");
   }

@@ -46,7 +46,10 @@ std::optional<OwnShip> own_ship(const msg::VesselState& s) {
   if ((s.valid_mask() & msg::STATE_POSITION_VALID) == 0) return std::nullopt;
   const planner::Vec2 pos{s.pose().x(), s.pose().y()};
   if (!planner::is_finite(pos)) return std::nullopt;
-  OwnShip out{pos, std::nullopt};
+  OwnShip out{pos, std::nullopt, std::nullopt};
+  if ((s.valid_mask() & msg::STATE_HEADING_VALID) != 0 && std::isfinite(s.pose().psi())) {
+    out.heading_rad = s.pose().psi();
+  }
   const bool vel_valid = (s.valid_mask() & msg::STATE_VELOCITY_VALID) != 0 &&
                          (s.valid_mask() & msg::STATE_HEADING_VALID) != 0;
   const double c = std::cos(s.pose().psi()), sn = std::sin(s.pose().psi());

@@ -13,6 +13,7 @@ namespace helmsman::guidance {
 struct OwnShip {
   planner::Vec2 position_m;
   std::optional<planner::Vec2> velocity_mps;  // NED, when the state says it is valid
+  std::optional<double> heading_rad;          // when valid and finite
 };
 
 // Own-ship position/velocity from a state sample; nullopt when the position is not valid

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "convert.hpp"
+#include "helmsman/planner/refine.hpp"
 
 namespace helmsman::guidance {
 namespace {
@@ -150,7 +151,12 @@ void GuidanceService::step(std::int64_t now_ns) {
     return;
   }
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
-  const planner::Plan plan = global.plan(global_problem(*input, *in.mission));
+  const planner::PlanningProblem problem = global_problem(*input, *in.mission);
+  const auto refined =
+      planner::refine_plan(problem, global.plan(problem), settings_.planner.milp,
+                           settings_.planner.refine, own_ship(*in.state)->heading_rad);
+  if (!refined.refined) spdlog::info("global plan not refined: {}", refined.reason);
+  const planner::Plan& plan = refined.plan;
   publish(plan, now_ns);
   // One plan per mission, once it is usable; an unusable one (e.g. made from the first
   // few obstacle tracks) is retried on the next step.

@@ -7,6 +7,7 @@
 #include "helmsman/config/reader.hpp"
 #include "helmsman/planner/params.hpp"
 #include "helmsman/planner/receding_planner.hpp"
+#include "helmsman/planner/refine.hpp"
 
 namespace helmsman::planner {
 
@@ -14,9 +15,10 @@ struct PlannerConfig {
   PlannerParams milp;
   RecedingParams receding;
   VesselLimits limits;  // used by receding mode
+  RefineParams refine;  // global plans
 };
 
-// Reads the map at `reader` (keys: milp, receding, limits; each optional) and calls finish().
+// Reads the map at `reader` (keys: milp, receding, limits, refine; each optional) and calls finish().
 PlannerConfig read_planner_config(config::Reader& reader);
 PlannerConfig load_planner_config(const std::string& path);
 

@@ -1,0 +1,44 @@
+#pragma once
+// Refinement of a verified MILP plan into a trajectory a vessel can follow closely. The
+// MILP samples are seconds apart and its velocity jumps at every sample by up to
+// a_max * dt: a polyline whose corners no hull follows. With the MILP's choices kept (for
+// each segment and obstacle, the face of the inflated obstacle the segment stays beyond)
+// the rest is convex: one LP on a grid of about fine_step_s, same reference cost, same
+// speed and acceleration polygons, plus an L1 jerk penalty, every fine segment beyond the
+// same faces. The coarse plan, linearly interpolated, is feasible for every row but the
+// acceleration ones; the result is checked by the PathChecker like any plan.
+
+#include <optional>
+#include <string>
+
+#include "helmsman/planner/params.hpp"
+#include "helmsman/planner/problem.hpp"
+
+namespace helmsman::planner {
+
+struct RefineParams {
+  bool enabled = true;
+  // Fine step: each plan step is cut into round(dt / fine_step_s) pieces; plans whose
+  // steps that leaves uncut (the receding planner's 0.5 s) are returned as they are [s].
+  double fine_step_s = 0.5;
+  double jerk_weight = 20.0;  // cost per m of third difference of position, per axis [1/m]
+  double corridor_m = 1.5;    // fine samples stay this near the coarse path, per axis [m]
+  // With the vessel's heading given: for the first start_align_s the plan moves within
+  // +-start_cone_rad of it (a hull at rest cannot set off sideways, the MILP's point can).
+  double start_align_s = 1.0;    // [s], 0 = off
+  double start_cone_rad = 0.35;  // [rad], < pi/2
+};
+
+struct RefineResult {
+  Plan plan;             // the refined plan, or the input unchanged
+  bool refined = false;  // false: the input is returned, `reason` says why
+  std::string reason;
+  int variables = 0, constraints = 0;
+};
+
+// Refines a usable, verified plan of `problem`; anything else is returned unchanged.
+RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
+                         const PlannerParams& milp, const RefineParams& params,
+                         std::optional<double> start_heading_rad = std::nullopt);
+
+}  // namespace helmsman::planner

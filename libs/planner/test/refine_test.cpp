@@ -1,0 +1,141 @@
+#include "helmsman/planner/refine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "helmsman/planner/milp_planner.hpp"
+#include "helmsman/planner/path_checker.hpp"
+
+namespace helmsman::planner {
+namespace {
+
+// North along y = 0 past one box on the line, in 2 s steps (the global planner's coarse
+// grid): the MILP's velocity may jump by a * dt = 0.2 m/s at each sample.
+PlanningProblem coarse_problem() {
+  PlanningProblem p;
+  p.start_m = {0.0, 0.0};
+  p.start_velocity_mps = Vec2{0.0, 0.0};
+  p.goal_m = {12.0, 0.0};
+  p.nominal_speed_mps = 0.3;
+  p.max_speed_mps = 0.5;
+  p.max_accel_mps2 = 0.1;
+  p.dt_s = 2.0;
+  p.steps = 30;
+  p.safety_margin_m = 1.0;
+  p.obstacles = {Obstacle::rectangle(1, {6.0, 0.2}, 0.0, 1.0, 0.5)};
+  return p;
+}
+
+Plan milp_plan(const PlanningProblem& p) {
+  PlannerParams params;
+  params.time_limit_s = 20.0;
+  return MilpPlanner(params).plan(p);
+}
+
+// Largest velocity change between consecutive samples divided by the later step [m/s^2].
+double max_accel(const std::vector<PlanPoint>& pts) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 2 < pts.size(); ++k) {
+    const double h0 = pts[k + 1].t_s - pts[k].t_s, h1 = pts[k + 2].t_s - pts[k + 1].t_s;
+    const Vec2 v0 = (1.0 / h0) * (pts[k + 1].position_m - pts[k].position_m);
+    const Vec2 v1 = (1.0 / h1) * (pts[k + 2].position_m - pts[k + 1].position_m);
+    worst = std::max(worst, norm(v1 - v0) / h1);
+  }
+  return worst;
+}
+
+// The coarse plan sampled on the fine plan's times: how abrupt its corners are there.
+std::vector<PlanPoint> resampled(const std::vector<PlanPoint>& coarse, double h) {
+  std::vector<PlanPoint> out;
+  for (double t = 0.0; t <= coarse.back().t_s + 1e-9; t += h) {
+    std::size_t k = 0;
+    while (k + 2 < coarse.size() && coarse[k + 1].t_s < t) ++k;
+    const double s = (t - coarse[k].t_s) / (coarse[k + 1].t_s - coarse[k].t_s);
+    out.push_back(
+        {t, coarse[k].position_m + s * (coarse[k + 1].position_m - coarse[k].position_m), {}});
+  }
+  return out;
+}
+
+TEST(RefinePlan, SmoothsTheCornersWithinTheLimitsAndStaysSafe) {
+  const PlanningProblem p = coarse_problem();
+  const Plan coarse = milp_plan(p);
+  ASSERT_EQ(coarse.status, PlanStatus::optimal) << coarse.reason;
+  const RefineResult r = refine_plan(p, coarse, PlannerParams{}, RefineParams{});
+  ASSERT_TRUE(r.refined) << r.reason;
+  const auto& fine = r.plan.points;
+  const double h = fine[1].t_s - fine[0].t_s;
+  EXPECT_NEAR(h, 0.5, 1e-12);  // 2 s / round(2 / 0.5)
+  // 4 per step plus the half-step lag behind the MILP's schedule.
+  EXPECT_EQ(fine.size(), coarse.points.size() + 30 * 3 + 2);
+  EXPECT_TRUE(PathChecker::for_problem(p).check(fine, p.obstacles).ok);
+  EXPECT_GT(r.plan.min_clearance_m, -1e-6);
+  // The coarse polyline on the same grid needs 4x the limit at its corners; the refined one
+  // keeps it.
+  EXPECT_GT(max_accel(resampled(coarse.points, h)), 2.0 * *p.max_accel_mps2);
+  EXPECT_LE(max_accel(fine), *p.max_accel_mps2 + 1e-6);
+  EXPECT_NEAR(fine.front().position_m.x, p.start_m.x, 1e-9);
+  EXPECT_NEAR(norm(fine.back().position_m - p.goal_m), 0.0, 1e-6);
+  EXPECT_NEAR(norm(fine.back().position_m - fine[fine.size() - 2].position_m), 0.0, 1e-9);
+  EXPECT_EQ(r.plan.status, coarse.status);
+}
+
+TEST(RefinePlan, SetsOffAlongTheVesselsHeading) {
+  const PlanningProblem p = coarse_problem();
+  const Plan coarse = milp_plan(p);
+  ASSERT_TRUE(coarse.verified);
+  const double heading = 0.6;  // 34 degrees east of the route's north
+  RefineParams rp;
+  rp.start_align_s = 1.0;
+  rp.start_cone_rad = 0.2;
+  const RefineResult r = refine_plan(p, coarse, PlannerParams{}, rp, heading);
+  ASSERT_TRUE(r.refined) << r.reason;
+  const auto& fine = r.plan.points;
+  for (std::size_t j = 0; fine[j].t_s < rp.start_align_s; ++j) {
+    const Vec2 step = fine[j + 1].position_m - fine[j].position_m;
+    if (norm(step) < 1e-9) continue;
+    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - heading), rp.start_cone_rad + 1e-6) << j;
+  }
+  // Without the heading the plan sets off straight north, outside that cone.
+  const RefineResult free = refine_plan(p, coarse, PlannerParams{}, rp);
+  ASSERT_TRUE(free.refined);
+  const Vec2 first = free.plan.points[2].position_m - free.plan.points[1].position_m;
+  EXPECT_GT(std::abs(std::atan2(first.y, first.x) - heading), rp.start_cone_rad);
+}
+
+TEST(RefinePlan, LeavesUnusableFineOrForeignPlansAlone) {
+  const PlanningProblem p = coarse_problem();
+  const Plan held = hold_plan(p, p.start_m, PlanStatus::infeasible, "test");
+  EXPECT_FALSE(refine_plan(p, held, PlannerParams{}, RefineParams{}).refined);
+
+  const Plan coarse = milp_plan(p);
+  RefineParams off;
+  off.enabled = false;
+  EXPECT_FALSE(refine_plan(p, coarse, PlannerParams{}, off).refined);
+  PlanningProblem fine_grid = p;
+  fine_grid.dt_s = 0.5;
+  EXPECT_EQ(refine_plan(fine_grid, coarse, PlannerParams{}, RefineParams{}).reason,
+            "plan steps already fine");
+
+  // Round the north-east corner of the inflated box diagonally, 1.05 m from the footprint's
+  // corner (6.5, 0.45): clear of the rounded margin (the checker accepts it) but beyond no
+  // single face of the sharp inflation, which the MILP never produces.
+  Plan foreign = coarse;
+  foreign.points = timed_points({{0.0, 2.0}, {6.64, 1.79}, {7.84, 0.59}}, 5.0);
+  PlanningProblem short_p = p;
+  short_p.steps = 2;
+  short_p.dt_s = 5.0;
+  short_p.max_speed_mps = 2.0;
+  short_p.max_accel_mps2.reset();
+  ASSERT_TRUE(PathChecker::for_problem(short_p).check(foreign.points, p.obstacles).ok);
+  const RefineResult r = refine_plan(short_p, foreign, PlannerParams{}, RefineParams{});
+  EXPECT_FALSE(r.refined);
+  EXPECT_NE(r.reason.find("no single face"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.plan.points.size(), foreign.points.size());
+}
+
+}  // namespace
+}  // namespace helmsman::planner
