@@ -35,7 +35,6 @@ limits:
 refine:                       # global plans: the MILP's coarse samples -> a trajectory a hull can follow
   enabled: true               # LP on the fine grid with the MILP's faces fixed; checked like any plan
   fine_step_s: 0.5            # fine grid step; plans already this fine are left alone [s]
-  jerk_weight: 20.0           # cost per metre of third difference of position, per axis [1/m]
+  jerk_weight: 100.0          # cost per metre of third difference of position, per axis [1/m]
   corridor_m: 1.5             # fine samples stay this near the coarse path, per axis [m]
-  start_align_s: 1.0          # the plan sets off along the vessel's heading for this long [s]
-  start_cone_rad: 0.35        # ... within this angle of it [rad]
+  start_align_s: 2.0          # the fine plan keeps the MILP's start cone (0.35 rad about the heading) this long [s]

@@ -87,37 +87,44 @@ double heading_overshoot_pct(const std::vector<double>& psi, double final_rad) {
   return 100.0 * beyond / std::abs(change);
 }
 
-// Per turn of the reference (course rate above a threshold): how far the heading goes
-// beyond the course at the turn's end before the next turn begins, in % of the turn.
+// Per turn of the reference: a span where its course rate keeps one sign above
+// kTurnRate and which changes the course by at least kMinTurn (a corner, not the ripple of
+// a refined plan); how far the heading goes beyond the course at the turn's end before
+// the next span begins, in % of the turn. No turn: the whole run as one step.
 double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
-  struct Turn {
+  constexpr double kTurnRate = 0.01;  // [rad/s]
+  constexpr double kMinTurn = 0.17;   // [rad], 10 degrees
+  struct Span {
     std::size_t begin, end;
   };
-  std::vector<Turn> turns;
+  std::vector<Span> spans;
   std::vector<TrajectorySample> r;
   for (const auto& s : log.samples) r.push_back(ref.at_s(s.t_s));
+  int sign = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
-    const bool turning = std::abs(r[i].course_rate_radps) > 1e-3;
-    if (turning && (turns.empty() || turns.back().end + 1 < i)) turns.push_back({i, i});
-    if (turning) turns.back().end = i;
-  }
-  if (turns.empty()) {
-    std::vector<double> psi;
-    for (const auto& s : log.samples) psi.push_back(s.psi_rad);
-    return heading_overshoot_pct(psi, r.back().course_rad);
+    const double rate = r[i].course_rate_radps;
+    const int now = rate > kTurnRate ? 1 : rate < -kTurnRate ? -1 : 0;
+    if (now != 0 && (now != sign || spans.back().end + 1 < i)) spans.push_back({i, i});
+    if (now != 0) spans.back().end = i;
+    sign = now;
   }
   double worst = 0.0;
-  for (std::size_t t = 0; t < turns.size(); ++t) {
-    const double c1 = r[turns[t].end].course_rad;
-    const double change = wrap_angle(c1 - r[turns[t].begin].course_rad);
-    if (std::abs(change) < 1e-6) continue;
-    const std::size_t stop = t + 1 < turns.size() ? turns[t + 1].begin : r.size();
-    for (std::size_t i = turns[t].end; i < stop; ++i) {
+  bool any = false;
+  for (std::size_t t = 0; t < spans.size(); ++t) {
+    const double c1 = r[spans[t].end].course_rad;
+    const double change = wrap_angle(c1 - r[spans[t].begin].course_rad);
+    if (std::abs(change) < kMinTurn) continue;
+    any = true;
+    const std::size_t stop = t + 1 < spans.size() ? spans[t + 1].begin : r.size();
+    for (std::size_t i = spans[t].end; i < stop; ++i) {
       const double beyond = std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - c1);
       worst = std::max(worst, 100.0 * beyond / std::abs(change));
     }
   }
-  return worst;
+  if (any || r.empty()) return worst;
+  std::vector<double> psi;
+  for (const auto& s : log.samples) psi.push_back(s.psi_rad);
+  return heading_overshoot_pct(psi, r.back().course_rad);
 }
 
 Kpis compute_kpis(const RunLog& log, const Trajectory& ref, const std::vector<Polygon>& obstacles,

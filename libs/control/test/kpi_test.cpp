@@ -30,6 +30,36 @@ TEST(Kpi, HeadingOvershootOfAStep) {
               100.0 * 0.1 / (2 * std::numbers::pi - 6.1), 1e-9);
 }
 
+// North 10 s, a 90 degree turn to starboard over 5 s, east 15 s, at 0.2 m/s; a small
+// 3 degree jog later. The heading overshoots the turn by 9 degrees and the jog by 3.
+TEST(Kpi, TurnOvershootCountsCornersNotRipples) {
+  std::vector<hc::TrajectoryPoint> pts;
+  double x = 0.0, y = 0.0, course = 0.0;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.1 * k;
+    pts.push_back({t, x, y});
+    if (t >= 10.0 && t < 15.0) course += 0.1 * (std::numbers::pi / 2) / 5.0;
+    if (t >= 22.0 && t < 23.0) course += 0.1 * 0.05;  // jog of 0.05 rad over 1 s
+    x += 0.02 * std::cos(course), y += 0.02 * std::sin(course);
+  }
+  const hc::Trajectory ref(0, pts);
+  const auto run = [&](double turn_extra, double jog_extra) {
+    hc::RunLog log;
+    for (const auto& p : pts) {
+      const hc::TrajectorySample r = ref.at_s(p.t_s);
+      double psi = r.course_rad;
+      if (p.t_s > 16.0 && p.t_s < 18.0) psi += turn_extra;
+      if (p.t_s > 24.0 && p.t_s < 25.0) psi += jog_extra;
+      log.samples.push_back({p.t_s, p.x_m, p.y_m, psi, {}});
+    }
+    return hc::turn_overshoot_pct(log, ref);
+  };
+  const double nine_deg = 9.0 * std::numbers::pi / 180.0;
+  EXPECT_NEAR(run(nine_deg, 0.0), 10.0, 0.5);
+  EXPECT_NEAR(run(0.0, 0.05), 0.0, 0.1);       // 100 % of the jog, but the jog is no turn
+  EXPECT_NEAR(run(-nine_deg, 0.0), 0.0, 0.1);  // short of the course is no overshoot
+}
+
 TEST(Kpi, TableFromASyntheticRun) {
   const hc::Trajectory ref(0, {{0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, {20.0, 2.0, 0.0}});
   hc::RunLog log;

@@ -102,10 +102,11 @@ class ScenarioPlanner {
     }
     length += planner::norm(in.goal_m - last);
     p.steps = rs_.global_steps;
+    p.start_heading_rad = heading_rad;
     p.dt_s = 2.0 * length / p.nominal_speed_mps / p.steps;
     const planner::Plan coarse = planner::MilpPlanner(rs_.planner.milp, clock_).plan(p);
     // The MILP's seconds-apart samples as a trajectory a hull can follow.
-    return planner::refine_plan(p, coarse, rs_.planner.milp, rs_.planner.refine, heading_rad).plan;
+    return planner::refine_plan(p, coarse, rs_.planner.milp, rs_.planner.refine).plan;
   }
 
   void record(const planner::Plan& p, double now_s) {

@@ -21,16 +21,18 @@ double wall_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-ScenarioResult fly_paper(const std::string& controller) {
+ScenarioResult fly_paper(const std::string& controller, bool measured = true,
+                         double plan_time_limit_s = 2.0) {
   const auto s = scenario::load(kSource + "/config/scenarios/paper.yaml");
   RunSettings rs;
   rs.control = default_loop_params(vessel::load_vessel_params(s.vessel_config_path));
   rs.control.controller = controller;
   rs.planner = planner::load_planner_config(kSource + "/config/planner.yaml");
   rs.planner_mode = PlannerMode::global;
+  rs.measured_state = measured;
   // Proving the paper plan optimal takes CBC seconds (libs/planner README); the incumbent
   // after 2 s is verified and what this test flies.
-  rs.planner.milp.time_limit_s = 2.0;
+  rs.planner.milp.time_limit_s = plan_time_limit_s;
   const ScenarioResult r = run_scenario(s, rs, wall_s);
   std::printf(
       "%s: %s arrival %.1f s, clearance %.3f m (margin %.1f), deviation %.3f m, "
@@ -84,11 +86,25 @@ TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
   EXPECT_LT(r.final_goal_error_m, 0.1);
 }
 
-// What is true today: the PID still overshoots the plan's sharp 90-degree corners into the
-// margin (about 1.1 m with the corner speed cap, 2.0-2.5 m without, where it also fell
-// metres behind and stopped short: the plan counted as finished). Depending on the plan CBC
-// returns within the time limit it can touch an obstacle, so only arrival and a loose
-// deviation bound are asserted.
+// Table 2's MPC figure on the refined optimal global plan (CBC proves it in about 12 s),
+// with the true state: 0.006 m here. With the sensor model the plan starts from an
+// estimate a few centimetres off (0.03 m); the 2 s incumbent above has a stop-and-turn
+// cusp the MPC follows to 0.04 m.
+TEST(LockstepPaperScenario, MpcFollowsTheRefinedPlanWithinTwoCentimetres) {
+  const ScenarioResult r = fly_paper("mpc", false, 120.0);
+  ASSERT_EQ(r.plans.size(), 1u);
+  ASSERT_EQ(r.plans.front().status, "optimal");
+  expect_safe_arrival(r);
+  EXPECT_TRUE(r.success) << r.failure;
+  EXPECT_LE(r.max_path_deviation_m, 0.02);
+  EXPECT_LT(r.kpis.heading_overshoot_pct, 5.0);
+}
+
+// What is true today: on the refined plan the PID still swings out of the first turn (the
+// plan turns 85 degrees within a few decimetres of the start) and weaves about the path
+// (0.85-1.2 m at worst, 0.15-0.25 m mean): heading lag of the azimuth-only autopilot at
+// 0.4 m/s. Depending on the plan CBC returns within the time limit it can touch the
+// margin, so only arrival and a loose deviation bound are asserted.
 TEST(LockstepPaperScenario, PidReachesTheGoalButOvershootsTheCorners) {
   const ScenarioResult r = fly_paper("pid");
   EXPECT_EQ(r.planner.mode, "global");

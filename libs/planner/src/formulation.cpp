@@ -159,6 +159,7 @@ class Builder {
     add_positions();
     add_speed_limit();
     if (o_.accel && p_.max_accel_mps2) add_accel_limit();
+    if (o_.tight && p_.start_heading_rad) add_start_cone(*p_.start_heading_rad, 0);
     for (int i = 0; i < static_cast<int>(p_.obstacles.size()); ++i) {
       if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
     }
@@ -375,6 +376,17 @@ class Builder {
       add_polygon_limit({{f_.x[k + 2], 1.0}, {f_.x[k + 1], -2.0}, {f_.x[k], 1.0}},
                         {{f_.y[k + 2], 1.0}, {f_.y[k + 1], -2.0}, {f_.y[k], 1.0}}, {0.0, 0.0}, dv,
                         o_.accel_sides);
+    }
+  }
+
+  // Step k within [heading - cone, heading + cone]: a sign-weighted cross product of each
+  // edge of the cone with the step is >= 0 (NED angles, clockwise from north).
+  void add_start_cone(double heading_rad, int k) {
+    for (const double side : {-1.0, 1.0}) {
+      const double a = heading_rad + side * p_.start_cone_rad;
+      const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
+      f_.model.add_row({{f_.x[k + 1], n.x}, {f_.x[k], -n.x}, {f_.y[k + 1], n.y}, {f_.y[k], -n.y}},
+                       0.0, kInf);
     }
   }
 

@@ -68,7 +68,6 @@ void read_refine(config::Reader& r, RefineParams& p) {
   p.jerk_weight = r.number_or("jerk_weight", p.jerk_weight, kNonNegative);
   p.corridor_m = r.number_or("corridor_m", p.corridor_m, Range{0.0, 10.0});
   p.start_align_s = r.number_or("start_align_s", p.start_align_s, kNonNegative);
-  p.start_cone_rad = r.number_or("start_cone_rad", p.start_cone_rad, Range{0.0, 1.5});
   r.finish();
 }
 

@@ -82,15 +82,14 @@ class Builder {
         lag_(substeps / 2),
         fine_steps_(static_cast<int>(plan.points.size() - 1) * substeps + lag_) {}
 
-  FineModel build(const std::vector<std::vector<std::size_t>>& faces,
-                  std::optional<double> heading_rad) {
+  FineModel build(const std::vector<std::vector<std::size_t>>& faces) {
     add_positions();
     add_deviation_cost();
     add_jerk_cost();
     add_polygon_rows(1, {}, p_.max_speed_mps * h_, milp_.speed_polygon_sides);
     if (p_.max_accel_mps2) add_accel_rows();
     add_obstacle_rows(faces);
-    if (heading_rad) add_start_cone(*heading_rad);
+    if (p_.start_heading_rad) add_start_cone(*p_.start_heading_rad);
     return std::move(m_);
   }
 
@@ -194,7 +193,7 @@ class Builder {
   // Step j within [heading - cone, heading + cone]: cross(left edge, step) <= 0 and
   // cross(right edge, step) >= 0 (NED angles, clockwise from north).
   void add_start_cone(double heading_rad) {
-    const double c = rp_.start_cone_rad;
+    const double c = p_.start_cone_rad;
     const Vec2 lo{std::cos(heading_rad - c), std::sin(heading_rad - c)};
     const Vec2 hi{std::cos(heading_rad + c), std::sin(heading_rad + c)};
     for (int j = 0; j < fine_steps_ && t(j) < rp_.start_align_s; ++j) {
@@ -242,8 +241,7 @@ RefineResult unchanged(const Plan& plan, std::string reason) {
 }  // namespace
 
 RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
-                         const PlannerParams& milp, const RefineParams& params,
-                         std::optional<double> start_heading_rad) {
+                         const PlannerParams& milp, const RefineParams& params) {
   if (!params.enabled) return unchanged(plan, "refinement off");
   if (!is_usable(plan.status) || !plan.verified || plan.points.size() < 2) {
     return unchanged(plan, "plan not usable");
@@ -255,7 +253,7 @@ RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
   const auto faces = segment_faces(problem, plan, milp.clearance_buffer_m);
   if (!faces) return unchanged(plan, "a segment is beyond no single face of an obstacle");
   Builder builder(problem, plan, milp, params, substeps);
-  const FineModel model = builder.build(*faces, start_heading_rad);
+  const FineModel model = builder.build(*faces);
   const detail::SolveOutcome lp = detail::solve_lp(model.lp);
   RefineResult out = unchanged(plan, "");
   out.variables = model.lp.columns();

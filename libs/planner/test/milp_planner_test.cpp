@@ -47,6 +47,26 @@ TEST(MilpPlanner, PassesSingleObstacleOnTheCheaperSide) {
   EXPECT_GT(plan.binaries, 0);
 }
 
+TEST(MilpPlanner, SetsOffWithinTheStartCone) {
+  PlanningProblem p = single_obstacle();
+  p.start_velocity_mps = Vec2{0.0, 0.0};
+  const Vec2 free_step = [&] {
+    const Plan plan = MilpPlanner(params_for(Formulation::ours)).plan(p);
+    return plan.points[1].position_m - plan.points[0].position_m;
+  }();
+  p.start_heading_rad = 1.0;  // bow 57 degrees east of the route
+  p.start_cone_rad = 0.3;
+  const Plan plan = MilpPlanner(params_for(Formulation::ours)).plan(p);
+  ASSERT_EQ(plan.status, PlanStatus::optimal) << plan.reason;
+  EXPECT_TRUE(plan.verified);
+  const Vec2 step = plan.points[1].position_m - plan.points[0].position_m;
+  ASSERT_GT(norm(step), 1e-3);
+  EXPECT_LE(std::abs(std::atan2(step.y, step.x) - 1.0), 0.3 + 1e-6);
+  EXPECT_GT(std::abs(std::atan2(free_step.y, free_step.x) - 1.0), 0.3);  // north without it
+  p.start_heading_rad = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(MilpPlanner(params_for(Formulation::ours)).plan(p).status, PlanStatus::invalid_input);
+}
+
 TEST(MilpPlanner, NeverExceedsSpeedOrAcceleration) {
   const PlanningProblem p = single_obstacle();
   for (Formulation f : {Formulation::ours, Formulation::paper}) {

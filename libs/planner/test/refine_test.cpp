@@ -88,22 +88,25 @@ TEST(RefinePlan, SetsOffAlongTheVesselsHeading) {
   const Plan coarse = milp_plan(p);
   ASSERT_TRUE(coarse.verified);
   const double heading = 0.6;  // 34 degrees east of the route's north
+  PlanningProblem setting_off = p;
+  setting_off.start_heading_rad = heading;
+  setting_off.start_cone_rad = 0.2;
   RefineParams rp;
   rp.start_align_s = 1.0;
-  rp.start_cone_rad = 0.2;
-  const RefineResult r = refine_plan(p, coarse, PlannerParams{}, rp, heading);
+  const RefineResult r = refine_plan(setting_off, coarse, PlannerParams{}, rp);
   ASSERT_TRUE(r.refined) << r.reason;
   const auto& fine = r.plan.points;
   for (std::size_t j = 0; fine[j].t_s < rp.start_align_s; ++j) {
     const Vec2 step = fine[j + 1].position_m - fine[j].position_m;
     if (norm(step) < 1e-9) continue;
-    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - heading), rp.start_cone_rad + 1e-6) << j;
+    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - heading), setting_off.start_cone_rad + 1e-6)
+        << j;
   }
   // Without the heading the plan sets off straight north, outside that cone.
   const RefineResult free = refine_plan(p, coarse, PlannerParams{}, rp);
   ASSERT_TRUE(free.refined);
   const Vec2 first = free.plan.points[2].position_m - free.plan.points[1].position_m;
-  EXPECT_GT(std::abs(std::atan2(first.y, first.x) - heading), rp.start_cone_rad);
+  EXPECT_GT(std::abs(std::atan2(first.y, first.x) - heading), setting_off.start_cone_rad);
 }
 
 TEST(RefinePlan, LeavesUnusableFineOrForeignPlansAlone) {

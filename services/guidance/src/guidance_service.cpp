@@ -151,10 +151,10 @@ void GuidanceService::step(std::int64_t now_ns) {
     return;
   }
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
-  const planner::PlanningProblem problem = global_problem(*input, *in.mission);
-  const auto refined =
-      planner::refine_plan(problem, global.plan(problem), settings_.planner.milp,
-                           settings_.planner.refine, own_ship(*in.state)->heading_rad);
+  planner::PlanningProblem problem = global_problem(*input, *in.mission);
+  problem.start_heading_rad = own_ship(*in.state)->heading_rad;
+  const auto refined = planner::refine_plan(problem, global.plan(problem), settings_.planner.milp,
+                                            settings_.planner.refine);
   if (!refined.refined) spdlog::info("global plan not refined: {}", refined.reason);
   const planner::Plan& plan = refined.plan;
   publish(plan, now_ns);

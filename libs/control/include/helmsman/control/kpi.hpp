@@ -56,6 +56,7 @@ double dominant_frequency_hz(const std::vector<double>& signal, double dt_s);
 double signed_distance(const Polygon& polygon, double x_m, double y_m);
 // Overshoot beyond `final_rad` in % of the change from the first sample (unwrapped).
 double heading_overshoot_pct(const std::vector<double>& psi_rad, double final_rad);
+// Worst heading overshoot over the reference's turns of 10 degrees or more (see kpi.cpp).
 double turn_overshoot_pct(const RunLog& log, const Trajectory& reference);
 
 }  // namespace helmsman::control

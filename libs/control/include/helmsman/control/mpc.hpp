@@ -25,7 +25,7 @@ struct MpcParams {
   int prediction_horizon = 30;  // Np steps
   int control_horizon = 10;     // Nc moves
   // Stage weights on [x, y, psi, u, v, r] errors (1/m^2, 1/m^2, 1/rad^2, s^2/m^2, ...).
-  Vector6 state_weight = (Vector6() << 400.0, 400.0, 40.0, 20.0, 20.0, 5.0).finished();
+  Vector6 state_weight = (Vector6() << 2000.0, 2000.0, 40.0, 20.0, 20.0, 5.0).finished();
   double terminal_weight_scale = 5.0;                     // Q_N = scale * Q
   Eigen::Vector3d increment_weight = {20.0, 20.0, 80.0};  // r_w on dtau, 1/N^2, 1/(N m)^2
   Eigen::Vector3d tau_weight = {0.01, 0.01, 0.01};        // on tau itself

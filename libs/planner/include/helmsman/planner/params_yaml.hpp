@@ -18,7 +18,8 @@ struct PlannerConfig {
   RefineParams refine;  // global plans
 };
 
-// Reads the map at `reader` (keys: milp, receding, limits, refine; each optional) and calls finish().
+// Reads the map at `reader` (keys: milp, receding, limits, refine; each optional) and calls
+// finish().
 PlannerConfig read_planner_config(config::Reader& reader);
 PlannerConfig load_planner_config(const std::string& path);
 

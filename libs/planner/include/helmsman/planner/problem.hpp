@@ -35,6 +35,10 @@ struct Obstacle {
 struct PlanningProblem {
   Vec2 start_m;
   std::optional<Vec2> start_velocity_mps;  // used by the acceleration limit on step 0
+  // Set for a vessel setting off (global plans): step 0 moves within start_cone_rad of
+  // this heading, as a hull at rest goes along its bow, not sideways [rad] (ours only).
+  std::optional<double> start_heading_rad;
+  double start_cone_rad = 0.35;  // < pi/2
   Vec2 goal_m;
   // Reference path start -> waypoints -> goal, followed at nominal speed and held at the
   // goal once reached. Empty waypoints: the straight line.

@@ -21,12 +21,11 @@ struct RefineParams {
   // Fine step: each plan step is cut into round(dt / fine_step_s) pieces; plans whose
   // steps that leaves uncut (the receding planner's 0.5 s) are returned as they are [s].
   double fine_step_s = 0.5;
-  double jerk_weight = 20.0;  // cost per m of third difference of position, per axis [1/m]
+  double jerk_weight = 100.0; // cost per m of third difference of position, per axis [1/m]
   double corridor_m = 1.5;    // fine samples stay this near the coarse path, per axis [m]
-  // With the vessel's heading given: for the first start_align_s the plan moves within
-  // +-start_cone_rad of it (a hull at rest cannot set off sideways, the MILP's point can).
-  double start_align_s = 1.0;    // [s], 0 = off
-  double start_cone_rad = 0.35;  // [rad], < pi/2
+  // With the problem's start heading: for this long the fine plan moves within its start
+  // cone, as the MILP's step 0 does [s].
+  double start_align_s = 2.0;
 };
 
 struct RefineResult {
@@ -38,7 +37,6 @@ struct RefineResult {
 
 // Refines a usable, verified plan of `problem`; anything else is returned unchanged.
 RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
-                         const PlannerParams& milp, const RefineParams& params,
-                         std::optional<double> start_heading_rad = std::nullopt);
+                         const PlannerParams& milp, const RefineParams& params);
 
 }  // namespace helmsman::planner
