@@ -26,6 +26,7 @@ receding:
   margin_recovery_mps: 0.05   # rate the lacking clearance is paid back in such a plan [m/s]
   route_extra_margin_m: 0.3   # reference along the route round static obstacles (margin + this); -1: straight [m]
   max_reference_lead_m: 4.0   # the reference keeps the schedule up to this far ahead of a delayed vessel [m]
+  terminal_weight: 5.0        # the last sample's deviation counts this many times (tail cost) [-]
   max_fallback_offset_m: 0.5  # the shifted previous plan is a fallback only this near the vessel [m]
 limits:
   max_speed_mps: 0.5          # own ship speed limit [m/s]

@@ -339,8 +339,9 @@ class Builder {
       f_.y.push_back(
           m.add_column(first ? p_.start_m.y : b.y_lo, first ? p_.start_m.y : b.y_hi, 0.0, false));
       const Vec2 r = p_.reference_at(k);
-      const int wx = m.add_column(0.0, kInf, params_.cost_x, false);
-      const int wy = m.add_column(0.0, kInf, params_.cost_y, false);
+      const double weight = step_weight(params_, k, p_.steps);
+      const int wx = m.add_column(0.0, kInf, weight * params_.cost_x, false);
+      const int wy = m.add_column(0.0, kInf, weight * params_.cost_y, false);
       f_.wx.push_back(wx);
       f_.wy.push_back(wy);
       // w >= |position - reference| (the paper's L1 slacks).

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace helmsman::planner::detail {
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::optional<Vec2> line_intersection(const HalfPlane& a, const HalfPlane& b) {
   const double det = a.normal.x * b.normal.y - a.normal.y * b.normal.x;
@@ -96,6 +99,26 @@ ConvexPolygon swept(const ConvexPolygon& block, Vec2 away) {
   return out;
 }
 
+// An obstacle's inflated footprint (sharp offset by its margin at that time) in the route
+// frame: along the route direction d and sideways along n [m].
+struct Extent {
+  double along_min = kInf, along_max = -kInf, lateral_min = kInf, lateral_max = -kInf;
+};
+
+// The route frame of an overtake: towards the first corner of the reference, and left of it.
+struct RouteFrame {
+  Vec2 along, left;
+};
+
+RouteFrame route_frame(const PlanningProblem& p) {
+  const Vec2 towards = (p.waypoints_m.empty() ? p.goal_m : p.waypoints_m.front()) - p.start_m;
+  const double length = norm(towards);
+  const Vec2 d = length > 1e-9 ? (1.0 / length) * towards : Vec2{1.0, 0.0};
+  return {d, {-d.y, d.x}};
+}
+
+double clamp_abs(double v, double limit) { return std::clamp(v, -limit, limit); }
+
 }  // namespace
 
 ConvexPolygon offset_polygon(const ConvexPolygon& polygon, double margin_m) {
@@ -158,6 +181,115 @@ std::optional<std::vector<Vec2>> geometric_seed(const PlanningProblem& problem,
   for (int i : route) polyline.push_back(nodes[i]);
   const double speed = std::min(problem.nominal_speed_mps, 0.95 * problem.max_speed_mps);
   return walk(polyline, speed * problem.dt_s, problem.steps);
+}
+
+namespace {
+
+class OvertakingSeed {
+ public:
+  OvertakingSeed(const PlanningProblem& p, double side, const SeedLimits& limits)
+      : p_(p), side_(side), limits_(limits), frame_(route_frame(p)) {
+    speed_ = 0.95 * p.max_speed_mps * std::cos(std::numbers::pi / limits.speed_sides);
+    // Velocity change per step; none given: anything up to reversing at full speed.
+    dv_ = p.max_accel_mps2
+              ? 0.9 * *p.max_accel_mps2 * p.dt_s * std::cos(std::numbers::pi / limits.accel_sides)
+              : 2.0 * speed_;
+    find_vessels_in_the_way();
+  }
+
+  std::optional<std::vector<Vec2>> walk() const {
+    if (in_the_way_.empty()) return std::nullopt;
+    Vec2 u = p_.start_velocity_mps.value_or(Vec2{});
+    std::vector<Vec2> path{p_.start_m};
+    for (int k = 0; k < p_.steps; ++k) {
+      u = next_velocity(k, path.back(), u);
+      path.push_back(path.back() + p_.dt_s * u);
+    }
+    return path;
+  }
+
+ private:
+  Extent extent(const Obstacle& o, double t) const {
+    const ConvexPolygon grown =
+        offset_polygon(o.shape_at(t), o.margin_at(p_.safety_margin_m, t) + limits_.buffer_m);
+    Extent e;
+    for (const Vec2& v : grown.vertices) {
+      const double a = dot(v, frame_.along), l = dot(v, frame_.left);
+      e.along_min = std::min(e.along_min, a), e.along_max = std::max(e.along_max, a);
+      e.lateral_min = std::min(e.lateral_min, l), e.lateral_max = std::max(e.lateral_max, l);
+    }
+    return e;
+  }
+
+  // Moving obstacles ahead across the vessel's lateral position at the start and still at
+  // the horizon's end: vessels to overtake (a crossing or meeting one leaves the corridor
+  // or comes past within the horizon). The side offset clears the widest of their margins.
+  void find_vessels_in_the_way() {
+    const double horizon = p_.dt_s * p_.steps;
+    const double a0 = dot(p_.start_m, frame_.along), l0 = dot(p_.start_m, frame_.left);
+    side_bound_ = l0;
+    for (const Obstacle& o : p_.obstacles) {
+      if (o.velocity_mps.x == 0.0 && o.velocity_mps.y == 0.0) continue;
+      const Extent first = extent(o, 0.0), last = extent(o, horizon);
+      bool ahead = true;
+      for (const Extent& e : {first, last}) {
+        ahead = ahead && e.along_min > a0 && e.lateral_min < l0 && l0 < e.lateral_max;
+      }
+      if (!ahead) continue;
+      in_the_way_.push_back(&o);
+      side_bound_ = side_ > 0.0 ? std::max({side_bound_, first.lateral_max, last.lateral_max})
+                                : std::min({side_bound_, first.lateral_min, last.lateral_min});
+    }
+  }
+
+  // One step of the walk: sideways towards the target offset, along towards the reference
+  // but no further than it can still stop behind each vessel not yet cleared sideways;
+  // braking has the first call on the acceleration.
+  Vec2 next_velocity(int k, Vec2 position, Vec2 u) const {
+    const double dt = p_.dt_s;
+    // Planned with 90 % of the acceleration, so braking along still leaves some sideways.
+    const double brake = 0.9 * dv_ / dt;  // [m/s^2]
+    const double a = dot(position, frame_.along), l = dot(position, frame_.left);
+    const double remaining = side_bound_ + side_ * limits_.side_extra_m - l;
+    const double lateral_want = std::copysign(
+        std::min(0.8 * speed_, std::sqrt(2.0 * brake * std::abs(remaining))), remaining);
+    double along_want = std::clamp((dot(p_.reference_at(k + 1), frame_.along) - a) / dt, 0.0,
+                                   std::sqrt(speed_ * speed_ - lateral_want * lateral_want));
+    for (const Obstacle* o : in_the_way_) {
+      const Extent now = extent(*o, dt * k), next = extent(*o, dt * (k + 1));
+      const bool beside = side_ > 0.0 ? l >= std::max(now.lateral_max, next.lateral_max)
+                                      : l <= std::min(now.lateral_min, next.lateral_min);
+      if (beside || a >= now.along_max) continue;
+      const double line_speed = (next.along_min - now.along_min) / dt;
+      const double gap = next.along_min - a;
+      const double stoppable =
+          line_speed + std::sqrt(2.0 * brake * std::max(0.0, gap - line_speed * dt));
+      along_want = std::min(along_want, std::min(gap / dt, stoppable));
+    }
+    const double along_change = clamp_abs(along_want - dot(u, frame_.along), dv_);
+    const double lateral_change = clamp_abs(lateral_want - dot(u, frame_.left),
+                                            std::sqrt(dv_ * dv_ - along_change * along_change));
+    Vec2 next_u = u + along_change * frame_.along + lateral_change * frame_.left;
+    const double speed = norm(next_u);
+    if (speed > speed_) next_u = (speed_ / speed) * next_u;
+    return next_u;
+  }
+
+  const PlanningProblem& p_;
+  double side_;
+  SeedLimits limits_;
+  RouteFrame frame_;
+  double speed_ = 0.0;       // kept below the inscribed speed polygon [m/s]
+  double dv_ = 0.0;          // velocity change per step, inside the acceleration polygon [m/s]
+  double side_bound_ = 0.0;  // outermost lateral bound of the vessels in the way [m]
+  std::vector<const Obstacle*> in_the_way_;
+};
+
+}  // namespace
+
+std::optional<std::vector<Vec2>> overtaking_seed(const PlanningProblem& problem, double side,
+                                                 const SeedLimits& limits) {
+  return OvertakingSeed(problem, side, limits).walk();
 }
 
 }  // namespace helmsman::planner::detail

@@ -111,6 +111,11 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
   if (has_traffic(p)) {
     seeds.push_back(sidestep(p, 1.0));
     seeds.push_back(sidestep(p, -1.0));
+    const detail::SeedLimits limits{params.speed_polygon_sides, params.accel_polygon_sides,
+                                    2.0 * params.clearance_buffer_m, 0.02};
+    for (const double side : {1.0, -1.0}) {
+      if (auto path = detail::overtaking_seed(p, side, limits)) seeds.push_back(std::move(*path));
+    }
   }
   if (!params.homotopy_seeds) return seeds;
   std::vector<std::pair<double, std::vector<Vec2>>> ranked;
@@ -179,8 +184,9 @@ double deviation_cost(const PlanningProblem& problem, const PlannerParams& param
   double cost = 0.0;
   for (std::size_t k = 0; k < positions.size(); ++k) {
     const Vec2 r = problem.reference_at(static_cast<int>(k));
-    cost += params.cost_x * std::abs(positions[k].x - r.x) +
-            params.cost_y * std::abs(positions[k].y - r.y);
+    cost += step_weight(params, static_cast<int>(k), static_cast<int>(positions.size()) - 1) *
+            (params.cost_x * std::abs(positions[k].x - r.x) +
+             params.cost_y * std::abs(positions[k].y - r.y));
   }
   return cost;
 }

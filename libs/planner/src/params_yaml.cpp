@@ -45,6 +45,7 @@ void read_receding(config::Reader& r, RecedingParams& p) {
       r.number_or("route_extra_margin_m", p.route_extra_margin_m, {-1.0, 10.0});
   p.max_reference_lead_m =
       r.number_or("max_reference_lead_m", p.max_reference_lead_m, kNonNegative);
+  p.terminal_weight = r.number_or("terminal_weight", p.terminal_weight, Range{1.0, 1000.0});
   p.max_fallback_offset_m =
       r.number_or("max_fallback_offset_m", p.max_fallback_offset_m, kPositive);
   r.finish();

@@ -14,8 +14,9 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-PlannerParams with_time_limit(PlannerParams p, double limit_s) {
-  p.time_limit_s = limit_s;
+PlannerParams for_receding(PlannerParams p, const RecedingParams& receding) {
+  p.time_limit_s = receding.solver_time_limit_s;
+  p.terminal_weight = receding.terminal_weight;
   return p;
 }
 
@@ -61,7 +62,7 @@ void RecedingHorizonPlanner::forgive_start_deficits(PlanningProblem& p) const {
 
 RecedingHorizonPlanner::RecedingHorizonPlanner(PlannerParams milp, RecedingParams receding,
                                                VesselLimits limits, SecondsClock clock)
-    : planner_(with_time_limit(milp, receding.solver_time_limit_s), clock),
+    : planner_(for_receding(milp, receding), clock),
       receding_(receding),
       limits_(limits),
       clock_(std::move(clock)) {}

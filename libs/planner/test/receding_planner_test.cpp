@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "helmsman/planner/params_yaml.hpp"
 #include "helmsman/planner/path_checker.hpp"
 #include "helmsman/planner/reference_problems.hpp"
 
@@ -172,6 +177,136 @@ TEST(RecedingHorizonPlanner, AStartInsideTheSharpCornerOfAMarginPlansAWayOut) {
   in.obstacles = {Obstacle::rectangle(0, {0.49, 3.27}, 0.0, 1.61, 0.02)};
   const Plan plan = planner.replan(in);
   EXPECT_TRUE(is_usable(plan.status) && plan.verified) << to_string(plan.status) << plan.reason;
+}
+
+// Route north along y = 0 at 1 m/s into a long thin box whose margin the reference enters
+// at step 10 and is 2.5 m deep in at the end (step 12): the plan stops short of it, or
+// pays for stepping sideways before it to end beside it, 1.2 m off.
+PlanningProblem long_box_at_the_end() {
+  PlanningProblem p;
+  p.goal_m = {30.0, 0.0};
+  p.nominal_speed_mps = 1.0;
+  p.max_speed_mps = 1.5;
+  p.max_accel_mps2 = 0.5;
+  p.start_velocity_mps = Vec2{1.0, 0.0};
+  p.dt_s = 1.0;
+  p.steps = 12;
+  p.safety_margin_m = 1.0;
+  p.obstacles = {Obstacle::rectangle(1, {15.25, 0.0}, 0.0, 9.5, 0.4)};
+  return p;
+}
+
+TEST(TerminalWeight, CountsTheLastSampleThatManyTimes) {
+  const PlanningProblem p = long_box_at_the_end();
+  const std::vector<Vec2> stay(p.steps + 1, p.start_m);
+  PlannerParams weighted;
+  weighted.terminal_weight = 5.0;
+  const Vec2 last = p.reference_at(p.steps) - p.start_m;
+  EXPECT_NEAR(deviation_cost(p, weighted, stay) - deviation_cost(p, PlannerParams{}, stay),
+              4.0 * (std::abs(last.x) + std::abs(last.y)), 1e-9);
+  // Counted once, the 2.5 m short at the end is cheaper than the side step; five times, not.
+  const Plan plain = MilpPlanner(PlannerParams{}).plan(p);
+  const Plan tail = MilpPlanner(weighted).plan(p);
+  ASSERT_EQ(plain.status, PlanStatus::optimal) << plain.reason;
+  ASSERT_EQ(tail.status, PlanStatus::optimal) << tail.reason;
+  EXPECT_TRUE(plain.verified && tail.verified);
+  auto end_deviation = [&](const Plan& plan) {
+    const Vec2 d = plan.points.back().position_m - p.reference_at(p.steps);
+    return std::abs(d.x) + std::abs(d.y);
+  };
+  EXPECT_NEAR(end_deviation(plain), 2.5, 0.01);
+  EXPECT_NEAR(end_deviation(tail), 1.2, 0.01);
+}
+
+TEST(TerminalWeight, ReadFromTheRecedingSectionAtLeastOne) {
+  auto ok = config::Reader::from_string("receding: {terminal_weight: 3.0}\n", "t.yaml");
+  EXPECT_EQ(read_planner_config(ok).receding.terminal_weight, 3.0);
+  // Below 1 the end would count less than any other sample (the MILP's bounds assume >= 1).
+  auto light = config::Reader::from_string("receding: {terminal_weight: 0.5}\n", "t.yaml");
+  EXPECT_THROW(read_planner_config(light), config::ConfigError);
+  auto nan = config::Reader::from_string("receding: {terminal_weight: .nan}\n", "t.yaml");
+  EXPECT_THROW(read_planner_config(nan), config::ConfigError);
+}
+
+// The receding planner hands its terminal weight to the MILP: a plan's objective counts
+// the last sample that many times.
+TEST(TerminalWeight, ReachesTheRecedingPlansObjective) {
+  RecedingParams rp = short_horizon();
+  rp.terminal_weight = 7.0;
+  RecedingHorizonPlanner planner(PlannerParams{}, rp, one_metre_margin());
+  ReplanInput in = wall_ahead({0.0, 0.0});
+  in.obstacles.clear();
+  const Plan plan = planner.replan(in);
+  ASSERT_TRUE(is_usable(plan.status)) << plan.reason;
+  std::vector<Vec2> positions;
+  for (const PlanPoint& pt : plan.points) positions.push_back(pt.position_m);
+  PlannerParams weighted;
+  weighted.terminal_weight = 7.0;
+  EXPECT_NEAR(plan.objective, deviation_cost(planner.problem_for(in), weighted, positions), 1e-9);
+}
+
+// overtaking.yaml as the lockstep run meets it: a 1.5 x 0.33 m vessel heading east at
+// 0.1 m/s, and the own ship (limits of config/planner.yaml) stuck on its 1 m margin right
+// behind it, at its speed, long enough for the reference to run the full 4 m ahead.
+struct Overtake {
+  static constexpr double kBeam = 0.33;
+  RecedingHorizonPlanner planner;
+  ReplanInput in;
+
+  static VesselLimits limits() {
+    VesselLimits l;
+    l.max_speed_mps = 0.5, l.max_accel_mps2 = 0.1, l.nominal_speed_mps = 0.3;
+    l.safety_margin_m = 1.0;
+    return l;
+  }
+  static RecedingParams receding() {
+    RecedingParams rp;
+    // Short, as in the lockstep run: CBC alone finds no overtake in this time, the seeds
+    // must (and once one is the incumbent, every better plan is an overtake too).
+    rp.solver_time_limit_s = 0.1;
+    return rp;
+  }
+  static Obstacle vessel_ahead(double t_s) {
+    Obstacle o = Obstacle::rectangle(1, {0.1, 4.0 + 0.1 * t_s}, std::numbers::pi / 2, 1.5, kBeam,
+                                     {0.0, 0.1});
+    o.margin_growth_mps = 0.02;  // the lockstep runner's prediction uncertainty
+    return o;
+  }
+  // On the margin behind the vessel's stern (at 4 - 0.75 m + 0.1 t), matching its speed.
+  void follow(double t_s) {
+    in.now_s = t_s;
+    in.position_m = {0.0, 4.0 - 0.75 + 0.1 * t_s - 1.0 - 0.005};
+    in.velocity_mps = Vec2{0.0, 0.1};
+    in.obstacles = {vessel_ahead(t_s)};
+  }
+
+  Overtake() : planner(PlannerParams{}, receding(), limits()) {
+    in.goal_m = {0.0, 20.0};
+    // Held there for 20 s (replans 1 s apart): the reference runs ahead, 4 m at most.
+    for (int i = 0; i <= 20; ++i) {
+      follow(i);
+      (void)planner.replan(in);
+    }
+    follow(21.0);
+  }
+};
+
+TEST(RecedingHorizonPlanner, AVesselStuckOnTheMarginOfASlowerOneAheadOvertakes) {
+  Overtake o;
+  ASSERT_NEAR(o.planner.problem_for(o.in).reference_lead_m, 4.0, 1e-9);
+  const Plan plan = o.planner.replan(o.in);
+  ASSERT_TRUE(is_usable(plan.status) && plan.verified) << to_string(plan.status) << plan.reason;
+  // Following it for another 15 s is not the best plan: the plan steps out beside it
+  // (clear of its beam plus margin) and gains on it.
+  const Obstacle& ahead = o.in.obstacles[0];
+  double beside = 0.0;
+  for (const PlanPoint& pt : plan.points) {
+    beside = std::max(beside, std::abs(pt.position_m.x - 0.1) - 0.5 * Overtake::kBeam);
+  }
+  EXPECT_GE(beside, ahead.margin_at(1.0, 0.0)) << "stays behind";
+  const double t_end = plan.points.back().t_s;
+  const double stern_margin = 4.0 - 0.75 + 0.1 * (o.in.now_s + t_end) - ahead.margin_at(1.0, t_end);
+  EXPECT_GT(plan.points.back().position_m.y, stern_margin + 1.0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // Tuning of the MILP planner. Physical limits (speed, margins, horizon) belong to the
 // PlanningProblem; these are the choices of model and solver.
 
+#include <algorithm>
 #include <string>
 
 namespace helmsman::planner {
@@ -51,6 +52,16 @@ struct PlannerParams {
   // ours: one row sum_k cost_k >= the least cost of any face sequence the segment rows
   // allow (a DP that charges the corners a pass turns; <= 3 rectangles' worth of states).
   bool coupled_step_cut = true;
+  // The last sample's deviation counts this many times: a tail cost standing for the
+  // deviation that outlasts the horizon (receding mode; 1 = every sample alike) [-]. At
+  // least 1: the model's cost bounds count every sample once.
+  double terminal_weight = 1.0;
 };
+
+// Weight of sample k's deviation in a plan of `steps` steps (a terminal weight below 1 or
+// NaN counts as 1).
+inline double step_weight(const PlannerParams& params, int k, int steps) {
+  return k == steps ? std::max(1.0, params.terminal_weight) : 1.0;
+}
 
 }  // namespace helmsman::planner

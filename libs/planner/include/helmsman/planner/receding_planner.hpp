@@ -30,6 +30,10 @@ struct RecedingParams {
   // runs ahead of it, up to this far, so falling behind costs in the MILP too and an
   // overtake can pay off; each replan otherwise restarts the reference at the vessel [m].
   double max_reference_lead_m = 4.0;
+  // The last sample's deviation counts this many times (a tail cost): what the plan leaves
+  // undone at the horizon's end outlasts it. Without it a vessel stuck behind a slower one
+  // is never worth the side step of an overtake, whose gain comes after the horizon [-].
+  double terminal_weight = 5.0;
   // The previous plan, shifted in time, is a fallback only while the vessel is within this
   // of where that plan puts it now [m].
   double max_fallback_offset_m = 0.5;
