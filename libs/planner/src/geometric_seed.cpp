@@ -221,15 +221,16 @@ class OvertakingSeed {
     return e;
   }
 
-  // Moving obstacles ahead across the vessel's lateral position at the start and still at
-  // the horizon's end: vessels to overtake (a crossing or meeting one leaves the corridor
-  // or comes past within the horizon). The side offset clears the widest of their margins.
+  // Vessels to overtake: moving along the route's direction, ahead across the vessel's
+  // lateral position at the start and still at the horizon's end (a crossing one leaves
+  // the corridor; a meeting one is no overtake). The side offset clears the widest of
+  // their margins.
   void find_vessels_in_the_way() {
     const double horizon = p_.dt_s * p_.steps;
     const double a0 = dot(p_.start_m, frame_.along), l0 = dot(p_.start_m, frame_.left);
     side_bound_ = l0;
     for (const Obstacle& o : p_.obstacles) {
-      if (o.velocity_mps.x == 0.0 && o.velocity_mps.y == 0.0) continue;
+      if (dot(o.velocity_mps, frame_.along) <= 0.0) continue;  // not on the vessel's course
       const Extent first = extent(o, 0.0), last = extent(o, horizon);
       bool ahead = true;
       for (const Extent& e : {first, last}) {
@@ -243,8 +244,7 @@ class OvertakingSeed {
   }
 
   // One step of the walk: sideways towards the target offset, along towards the reference
-  // but no further than it can still stop behind each vessel not yet cleared sideways;
-  // braking has the first call on the acceleration.
+  // but no further than it can still stop behind each vessel not yet cleared sideways.
   Vec2 next_velocity(int k, Vec2 position, Vec2 u) const {
     const double dt = p_.dt_s;
     // Planned with 90 % of the acceleration, so braking along still leaves some sideways.
@@ -266,9 +266,18 @@ class OvertakingSeed {
           line_speed + std::sqrt(2.0 * brake * std::max(0.0, gap - line_speed * dt));
       along_want = std::min(along_want, std::min(gap / dt, stoppable));
     }
-    const double along_change = clamp_abs(along_want - dot(u, frame_.along), dv_);
-    const double lateral_change = clamp_abs(lateral_want - dot(u, frame_.left),
-                                            std::sqrt(dv_ * dv_ - along_change * along_change));
+    // Braking has the first call on the acceleration, then the side step, then speeding up.
+    const double along_gap = along_want - dot(u, frame_.along);
+    const double lateral_gap = lateral_want - dot(u, frame_.left);
+    auto rest = [&](double used) { return std::sqrt(dv_ * dv_ - used * used); };
+    double along_change = 0.0, lateral_change = 0.0;
+    if (along_gap < 0.0) {
+      along_change = clamp_abs(along_gap, dv_);
+      lateral_change = clamp_abs(lateral_gap, rest(along_change));
+    } else {
+      lateral_change = clamp_abs(lateral_gap, dv_);
+      along_change = clamp_abs(along_gap, rest(lateral_change));
+    }
     Vec2 next_u = u + along_change * frame_.along + lateral_change * frame_.left;
     const double speed = norm(next_u);
     if (speed > speed_) next_u = (speed_ / speed) * next_u;
