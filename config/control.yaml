@@ -29,6 +29,7 @@ pid:
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]
   corner_preview_m: 1.5       # path scanned ahead for turns; 0 = no corner speed cap [m]
   corner_speed_mps: 0.1       # speed cap facing a turn of 90 degrees or more [m/s]
+  bow_assist: true            # yaw moment the azimuths cannot give (slow, saturated) from the bow thruster
 
 mpc:
   step_s: 0.1                 # prediction step [s]

@@ -18,11 +18,39 @@ PidTrackerParams pid_tracker_params(const vessel::VesselParams& v, const NomotoM
     p.speed.max_propeller_rps = v.azimuths[0].max_speed_rps;
   }
   p.speed.thruster_count = static_cast<int>(v.azimuths.size());
+  for (const auto& a : v.azimuths) {
+    p.azimuth_moment_nm_per_rad += a.thrust_coefficient_ns2 * p.design_propeller_rps *
+                                   p.design_propeller_rps * std::abs(a.x_m);
+  }
+  if (v.bow_thruster.present) {
+    p.bow_moment_nm_per_pwm = v.bow_thruster.thrust_per_pwm_n * v.bow_thruster.x_m;
+    p.bow_max_pwm = v.bow_thruster.max_pwm;
+  }
   return p;
 }
 
+namespace {
+
+bool assisted(const PidTrackerParams& p) {
+  return p.bow_assist && p.azimuth_moment_nm_per_rad > 0.0 && p.bow_moment_nm_per_pwm > 0.0;
+}
+
+// The autopilot's limit: the azimuths' steering limit, plus the bow's moment when assisting.
+HeadingAutopilotParams autopilot_limits(const PidTrackerParams& p) {
+  HeadingAutopilotParams a = p.autopilot;
+  if (assisted(p))
+    a.max_steering_rad += p.bow_max_pwm * p.bow_moment_nm_per_pwm / p.azimuth_moment_nm_per_rad;
+  return a;
+}
+
+}  // namespace
+
 PidTracker::PidTracker(const PidTrackerParams& p, std::size_t azimuth_count)
-    : p_(p), azimuths_(azimuth_count), los_(p.los), autopilot_(p.autopilot), speed_(p.speed) {}
+    : p_(p),
+      azimuths_(azimuth_count),
+      los_(p.los),
+      autopilot_(autopilot_limits(p)),
+      speed_(p.speed) {}
 
 void PidTracker::reset() {
   los_.reset();
@@ -65,11 +93,20 @@ ControlOutput PidTracker::update(std::int64_t now_ns, const vessel::VesselState&
       std::abs(n) < p_.min_steering_rps
           ? 0.0
           : std::clamp(delta * gain, -p_.autopilot.max_steering_rad, p_.autopilot.max_steering_rad);
-  out.saturated = autopilot_.saturated() || steer != delta * gain;
   // Reversed propellers (braking) reverse the steering moment too.
   const double angle = n >= 0.0 ? -steer : steer;
   out.command.azimuths.assign(azimuths_, {n, angle});
   out.command.bow_pwm = 0.0;
+  bool bow_saturated = false;
+  if (assisted(p_)) {
+    // The yaw moment still missing, in radians of design-speed steering.
+    const double delivered = steer * (n * n) / (p_.design_propeller_rps * p_.design_propeller_rps);
+    const double missing = delta - delivered;
+    const double pwm = missing * p_.azimuth_moment_nm_per_rad / p_.bow_moment_nm_per_pwm;
+    out.command.bow_pwm = std::clamp(pwm, -p_.bow_max_pwm, p_.bow_max_pwm);
+    bow_saturated = out.command.bow_pwm != pwm;
+  }
+  out.saturated = autopilot_.saturated() || (assisted(p_) ? bow_saturated : steer != delta * gain);
   return out;
 }
 

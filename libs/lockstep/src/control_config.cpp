@@ -51,6 +51,7 @@ void read_pid(config::Reader& r, const vessel::VesselParams& vessel, control::Pi
       r.number_or("feedforward_preview_s", p.feedforward_preview_s, {0.0, 30.0});
   p.corner_preview_m = r.number_or("corner_preview_m", p.corner_preview_m, {0.0, 50.0});
   p.corner_speed_mps = r.number_or("corner_speed_mps", p.corner_speed_mps, {0.01, 5.0});
+  p.bow_assist = r.boolean_or("bow_assist", p.bow_assist);
   r.finish();
 }
 

@@ -100,11 +100,11 @@ TEST(LockstepPaperScenario, MpcFollowsTheRefinedPlanWithinTwoCentimetres) {
   EXPECT_LT(r.kpis.heading_overshoot_pct, 5.0);
 }
 
-// What is true today: on the refined plan the PID still swings out of the first turn (the
-// plan turns 85 degrees within a few decimetres of the start) and weaves about the path
-// (0.85-1.2 m at worst, 0.15-0.25 m mean): heading lag of the azimuth-only autopilot at
-// 0.4 m/s. Depending on the plan CBC returns within the time limit it can touch the
-// margin, so only arrival and a loose deviation bound are asserted.
+// What is true today: on the refined plan the PID (with bow assist) still swings out of
+// the first turn (the plan turns 85 degrees within a few decimetres of the start) and
+// weaves about the path: 0.46-0.53 m at worst, 0.1 m mean (0.85-1.2 m without bow assist).
+// Depending on the plan CBC returns within the time limit it can touch the margin, so only arrival
+// and a loose deviation bound are asserted.
 TEST(LockstepPaperScenario, PidReachesTheGoalButOvershootsTheCorners) {
   const ScenarioResult r = fly_paper("pid");
   EXPECT_EQ(r.planner.mode, "global");

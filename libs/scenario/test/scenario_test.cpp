@@ -1,6 +1,7 @@
 #include "helmsman/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,9 @@ std::string scenario_path(const std::string& name) {
 
 // Writes a scenario into config/scenarios-like temp dir whose parent has config/vessels.
 std::string write_temp(const std::string& name, const std::string& yaml) {
-  fs::path dir = fs::temp_directory_path() / "helmsman_scenario_test";
+  // One folder per process: parallel ctest runs (and other checkouts) write bad.yaml too.
+  fs::path dir =
+      fs::temp_directory_path() / ("helmsman_scenario_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   fs::path p = dir / name;
   std::ofstream(p) << yaml;

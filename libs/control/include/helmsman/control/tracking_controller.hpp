@@ -41,7 +41,8 @@ class TrackingController {
 };
 
 // LOS guidance -> analytical heading autopilot on the stern azimuths (both at -delta, as
-// the Nomoto model was identified) + surge-speed loop; bow thruster idle.
+// the Nomoto model was identified) + surge-speed loop; with bow assist the bow thruster
+// gives the yaw moment the azimuths cannot.
 struct PidTrackerParams {
   LosParams los;
   HeadingAutopilotParams autopilot;
@@ -59,6 +60,15 @@ struct PidTrackerParams {
   // An absolute cap, so a lagging vessel still catches up once aligned. 0 m: off.
   double corner_preview_m = 1.5;
   double corner_speed_mps = 0.1;
+  // Bow assist: the autopilot's output delta is read as a yaw-moment demand, delta times
+  // the moment per radian of the azimuths at design_propeller_rps (so the designed loop
+  // gain holds); what the azimuths cannot give at their propeller speed and steering limit
+  // (slow, setting off, saturated) is asked of the bow thruster. The autopilot may then
+  // demand up to max_steering_rad plus the bow's moment. Moments from the vessel file.
+  bool bow_assist = true;
+  double azimuth_moment_nm_per_rad = 0.0;  // both azimuths, small angles, at design speed
+  double bow_moment_nm_per_pwm = 0.0;      // bow thrust per PWM times its lever arm
+  double bow_max_pwm = 0.0;
 };
 // Defaults from the vessel and the identified Nomoto model, designed for settling_time_s.
 PidTrackerParams pid_tracker_params(const vessel::VesselParams& vessel, const NomotoModel& nomoto,
