@@ -134,3 +134,31 @@ TEST(ClosedLoop, PidSlowsForACornerAhead) {
   const auto b = without.update(1'000'000'000, x, traj, 0.05);
   EXPECT_LT(a.command.azimuths[0].speed_rps, 0.8 * b.command.azimuths[0].speed_rps);
 }
+
+// Bow assist: at rest, a path due east at a creeping 0.01 m/s (heading error +90 degrees,
+// a starboard turn; the propellers turn at a few rev/s, where the azimuths give little
+// yaw moment): the bow thruster pushes the bow to starboard (+PWM) for the rest, and stays
+// idle without assist.
+TEST(ClosedLoop, PidAsksTheBowThrusterForTheYawTheAzimuthsCannotGive) {
+  const hv::VesselParams vp = vessel();
+  std::vector<hc::TrajectoryPoint> pts;
+  for (int k = 0; k <= 20; ++k) pts.push_back({0.5 * k, 0.0, 0.005 * k});  // east
+  const hc::Trajectory traj(0, pts);
+  const hv::VesselState x{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  auto p = hc::pid_tracker_params(vp, {0.674, 6.01}, 5.0);
+  ASSERT_GT(p.bow_moment_nm_per_pwm, 0.0);
+  ASSERT_GT(p.azimuth_moment_nm_per_rad, 0.0);
+  hc::PidTracker assisted(p, vp.azimuths.size());
+  p.bow_assist = false;
+  hc::PidTracker alone(p, vp.azimuths.size());
+  const auto a = assisted.update(0, x, traj, 0.05);
+  const auto b = alone.update(0, x, traj, 0.05);
+  EXPECT_GT(a.command.bow_pwm, 0.1);
+  EXPECT_LE(a.command.bow_pwm, vp.bow_thruster.max_pwm);
+  EXPECT_EQ(b.command.bow_pwm, 0.0);
+  EXPECT_TRUE(b.saturated);
+  EXPECT_LT(a.command.azimuths[0].speed_rps, 0.5 * p.design_propeller_rps);
+  // The azimuths steer to starboard in both (negative angle with the propellers ahead).
+  EXPECT_LT(a.command.azimuths[0].angle_rad, -0.5);
+  EXPECT_LT(b.command.azimuths[0].angle_rad, -0.5);
+}
