@@ -33,9 +33,10 @@ limits:
   max_accel_mps2: 0.1         # acceleration limit [m/s^2]; 0 switches it off
   nominal_speed_mps: 0.3      # reference speed in receding mode [m/s]
   safety_margin_m: 2.0        # clearance to every obstacle footprint [m]
+  start_cone_rad: 0.35        # global plans from rest: set off within this of the heading [rad]
+  start_turn_rate_radps: 0.1  # ... the cone widening at this rate up to 1.4 rad (none in time: planned without) [rad/s]
 refine:                       # global plans: the MILP's coarse samples -> a trajectory a hull can follow
   enabled: true               # LP on the fine grid with the MILP's faces fixed; checked like any plan
   fine_step_s: 0.5            # fine grid step; plans already this fine are left alone [s]
   jerk_weight: 100.0          # cost per metre of third difference of position, per axis [1/m]
   corridor_m: 1.5             # fine samples stay this near the coarse path, per axis [m]
-  start_align_s: 2.0          # the fine plan keeps the MILP's start cone (0.35 rad about the heading) this long [s]

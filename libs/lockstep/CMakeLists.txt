@@ -9,6 +9,7 @@ target_link_libraries(helmsman_lockstep PUBLIC helmsman::control helmsman::plann
 helmsman_warnings(helmsman_lockstep)
 
 if(HELMSMAN_TESTS)
-  helmsman_test(lockstep_test SOURCES test/lockstep_test.cpp LIBS helmsman::lockstep)
+  # The Table 2 test proves two global plans optimal: 2 x 12 s, 2 x 70 s under ASan.
+  helmsman_test(lockstep_test SOURCES test/lockstep_test.cpp LIBS helmsman::lockstep TIMEOUT 300)
   target_compile_definitions(lockstep_test PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -15,6 +15,9 @@ if(HELMSMAN_TESTS)
     PASS_REGULAR_EXPRESSION "\"max_path_deviation_m\"")
   set_tests_properties(scenario_tool.help scenario_tool.bad_usage scenario_tool.run_paper_json
     PROPERTIES LABELS unit TIMEOUT 60)
+  # 5 s in release; ASan time-limited replans plan worse, the PID may not arrive and the
+  # run lasts the scenario's 180 s simulated (50 s wall, more under a parallel ctest).
+  set_tests_properties(scenario_tool.run_paper_json PROPERTIES TIMEOUT 240)
 endif()
 
 # End to end through both executables: the run folder and its report.

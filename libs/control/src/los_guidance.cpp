@@ -9,6 +9,8 @@ namespace helmsman::control {
 LosGuidance::LosGuidance(const LosParams& p) : p_(p) {
   if (!(p.lookahead_m > 0.0)) throw std::invalid_argument("LOS lookahead_m must be > 0");
   if (p.integral_gain_per_s < 0.0) throw std::invalid_argument("LOS integral gain must be >= 0");
+  if (!(p.lookahead_time_s >= 0.0))
+    throw std::invalid_argument("LOS lookahead_time_s must be >= 0");
 }
 
 void LosGuidance::reset() {
@@ -34,7 +36,7 @@ LosOutput LosGuidance::update(const Trajectory& path, double x, double y, double
     pr.cross_m = -dx * std::sin(t) + dy * std::cos(t);
     pr.tangent_rad = t;
   }
-  const double delta = p_.lookahead_m;
+  const double delta = std::max(p_.lookahead_m, p_.lookahead_time_s * std::abs(u));
   // ILOS (Borhaug et al.): the integral grows slower far from the path.
   const double e = pr.cross_m;
   integral_m_ =

@@ -103,10 +103,12 @@ class ScenarioPlanner {
     length += planner::norm(in.goal_m - last);
     p.steps = rs_.global_steps;
     p.start_heading_rad = heading_rad;
+    p.start_cone_rad = rs_.planner.limits.start_cone_rad;
+    p.start_turn_rate_radps = rs_.planner.limits.start_turn_rate_radps;
     p.dt_s = 2.0 * length / p.nominal_speed_mps / p.steps;
-    const planner::Plan coarse = planner::MilpPlanner(rs_.planner.milp, clock_).plan(p);
     // The MILP's seconds-apart samples as a trajectory a hull can follow.
-    return planner::refine_plan(p, coarse, rs_.planner.milp, rs_.planner.refine).plan;
+    const planner::MilpPlanner milp(rs_.planner.milp, clock_);
+    return planner::plan_global(milp, p, rs_.planner.refine).refined.plan;
   }
 
   void record(const planner::Plan& p, double now_s) {

@@ -159,7 +159,7 @@ class Builder {
     add_positions();
     add_speed_limit();
     if (o_.accel && p_.max_accel_mps2) add_accel_limit();
-    if (o_.tight && p_.start_heading_rad) add_start_cone(*p_.start_heading_rad, 0);
+    if (o_.tight) add_start_cone();
     for (int i = 0; i < static_cast<int>(p_.obstacles.size()); ++i) {
       if (!(o_.tight && o_.pass_once && add_pass_once(i))) add_obstacle(i);
     }
@@ -380,14 +380,18 @@ class Builder {
     }
   }
 
-  // Step k within [heading - cone, heading + cone]: a sign-weighted cross product of each
-  // edge of the cone with the step is >= 0 (NED angles, clockwise from north).
-  void add_start_cone(double heading_rad, int k) {
-    for (const double side : {-1.0, 1.0}) {
-      const double a = heading_rad + side * p_.start_cone_rad;
-      const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
-      f_.model.add_row({{f_.x[k + 1], n.x}, {f_.x[k], -n.x}, {f_.y[k + 1], n.y}, {f_.y[k], -n.y}},
-                       0.0, kInf);
+  // Step k within [heading - cone, heading + cone], the cone taken at the step's middle:
+  // a sign-weighted cross product of each edge with the step is >= 0 (NED angles).
+  void add_start_cone() {
+    for (int k = 0; k < p_.steps; ++k) {
+      const auto cone = p_.start_cone_at((k + 0.5) * p_.dt_s);
+      if (!cone) return;
+      for (const double side : {-1.0, 1.0}) {
+        const double a = *p_.start_heading_rad + side * *cone;
+        const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
+        f_.model.add_row({{f_.x[k + 1], n.x}, {f_.x[k], -n.x}, {f_.y[k + 1], n.y}, {f_.y[k], -n.y}},
+                         0.0, kInf);
+      }
     }
   }
 

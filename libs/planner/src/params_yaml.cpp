@@ -55,6 +55,9 @@ void read_limits(config::Reader& r, VesselLimits& p) {
   p.max_speed_mps = r.number_or("max_speed_mps", p.max_speed_mps, kPositive);
   p.nominal_speed_mps = r.number_or("nominal_speed_mps", p.nominal_speed_mps, kPositive);
   p.safety_margin_m = r.number_or("safety_margin_m", p.safety_margin_m, kNonNegative);
+  p.start_cone_rad = r.number_or("start_cone_rad", p.start_cone_rad, Range{0.01, 1.39});
+  p.start_turn_rate_radps =
+      r.number_or("start_turn_rate_radps", p.start_turn_rate_radps, Range{1e-3, 10.0});
   if (r.has("max_accel_mps2")) {
     const double a = r.number("max_accel_mps2", kNonNegative);
     // 0 switches the acceleration limit off.
@@ -68,7 +71,6 @@ void read_refine(config::Reader& r, RefineParams& p) {
   p.fine_step_s = r.number_or("fine_step_s", p.fine_step_s, Range{0.01, 60.0});
   p.jerk_weight = r.number_or("jerk_weight", p.jerk_weight, kNonNegative);
   p.corridor_m = r.number_or("corridor_m", p.corridor_m, Range{0.0, 10.0});
-  p.start_align_s = r.number_or("start_align_s", p.start_align_s, kNonNegative);
   r.finish();
 }
 

@@ -22,6 +22,12 @@ bool Obstacle::is_moving() const {
          margin_deficit_m != 0.0;
 }
 
+std::optional<double> PlanningProblem::start_cone_at(double t_s) const {
+  const double cone = start_cone_rad + start_turn_rate_radps * std::max(0.0, t_s);
+  if (!start_heading_rad || cone >= kMaxStartCone) return std::nullopt;
+  return cone;
+}
+
 Vec2 PlanningProblem::reference_at(int k) const {
   double remaining = reference_lead_m + nominal_speed_mps * dt_s * k;
   Vec2 from = start_m;

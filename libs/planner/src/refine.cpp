@@ -89,7 +89,7 @@ class Builder {
     add_polygon_rows(1, {}, p_.max_speed_mps * h_, milp_.speed_polygon_sides);
     if (p_.max_accel_mps2) add_accel_rows();
     add_obstacle_rows(faces);
-    if (p_.start_heading_rad) add_start_cone(*p_.start_heading_rad);
+    add_start_cone();
     return std::move(m_);
   }
 
@@ -190,18 +190,16 @@ class Builder {
     }
   }
 
-  // Step j within [heading - cone, heading + cone]: cross(left edge, step) <= 0 and
-  // cross(right edge, step) >= 0 (NED angles, clockwise from north).
-  void add_start_cone(double heading_rad) {
-    const double c = p_.start_cone_rad;
-    const Vec2 lo{std::cos(heading_rad - c), std::sin(heading_rad - c)};
-    const Vec2 hi{std::cos(heading_rad + c), std::sin(heading_rad + c)};
-    for (int j = 0; j < fine_steps_ && t(j) < rp_.start_align_s; ++j) {
-      for (const auto& [edge, sign] : {std::pair{lo, 1.0}, std::pair{hi, -1.0}}) {
-        // sign * cross(edge, p_{j+1} - p_j) >= 0
-        const double ax = -sign * edge.y, ay = sign * edge.x;
-        m_.lp.add_row({{m_.x[j + 1], ax}, {m_.x[j], -ax}, {m_.y[j + 1], ay}, {m_.y[j], -ay}}, 0.0,
-                      kInf);
+  // The start cone of the problem on the fine grid (at each fine step's middle).
+  void add_start_cone() {
+    for (int j = 0; j < fine_steps_; ++j) {
+      const auto cone = p_.start_cone_at(t(j) + 0.5 * h_);
+      if (!cone) return;
+      for (const double side : {-1.0, 1.0}) {
+        const double a = *p_.start_heading_rad + side * *cone;
+        const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
+        m_.lp.add_row({{m_.x[j + 1], n.x}, {m_.x[j], -n.x}, {m_.y[j + 1], n.y}, {m_.y[j], -n.y}},
+                      0.0, kInf);
       }
     }
   }
@@ -276,6 +274,19 @@ RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
   fine.min_clearance_m = check.min_clearance_m;
   out.plan = std::move(fine);
   out.refined = true;
+  return out;
+}
+
+GlobalPlan plan_global(const MilpPlanner& planner, PlanningProblem problem,
+                       const RefineParams& params) {
+  GlobalPlan out;
+  Plan plan = planner.plan(problem);
+  if (!is_usable(plan.status) && problem.start_heading_rad) {
+    problem.start_heading_rad.reset();
+    plan = planner.plan(problem);
+    out.start_cone_dropped = true;
+  }
+  out.refined = refine_plan(problem, plan, planner.params(), params);
   return out;
 }
 

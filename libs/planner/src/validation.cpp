@@ -20,8 +20,12 @@ std::optional<std::string> invalid_limits(const PlanningProblem& p) {
   if (p.start_heading_rad && !std::isfinite(*p.start_heading_rad)) {
     return "start heading is not finite";
   }
-  if (!(p.start_cone_rad > 0.0 && p.start_cone_rad < 1.5))
-    return "start_cone_rad must be in (0, 1.5)";
+  if (!(p.start_cone_rad > 0.0 && p.start_cone_rad < PlanningProblem::kMaxStartCone)) {
+    return "start_cone_rad must be in (0, 1.4)";
+  }
+  if (!(p.start_turn_rate_radps > 0.0 && std::isfinite(p.start_turn_rate_radps))) {
+    return "start_turn_rate_radps must be finite and > 0";
+  }
   if (!positive(p.dt_s)) return "dt_s must be positive";
   if (p.steps < 1 || p.steps > kMaxSteps) return "steps must be in [1, 2000]";
   if (!positive(p.max_speed_mps)) return "max_speed_mps must be positive";

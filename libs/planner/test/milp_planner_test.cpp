@@ -56,13 +56,18 @@ TEST(MilpPlanner, SetsOffWithinTheStartCone) {
   }();
   p.start_heading_rad = 1.0;  // bow 57 degrees east of the route
   p.start_cone_rad = 0.3;
+  p.start_turn_rate_radps = 0.4;  // steps 0-2 (0.5, 0.9, 1.3 rad at their middles)
   const Plan plan = MilpPlanner(params_for(Formulation::ours)).plan(p);
   ASSERT_EQ(plan.status, PlanStatus::optimal) << plan.reason;
   EXPECT_TRUE(plan.verified);
-  const Vec2 step = plan.points[1].position_m - plan.points[0].position_m;
-  ASSERT_GT(norm(step), 1e-3);
-  EXPECT_LE(std::abs(std::atan2(step.y, step.x) - 1.0), 0.3 + 1e-6);
-  EXPECT_GT(std::abs(std::atan2(free_step.y, free_step.x) - 1.0), 0.3);  // north without it
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 step = plan.points[k + 1].position_m - plan.points[k].position_m;
+    ASSERT_GT(norm(step), 1e-3);
+    const double cone = *p.start_cone_at((k + 0.5) * p.dt_s);
+    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - 1.0), cone + 1e-6) << k;
+  }
+  EXPECT_FALSE(p.start_cone_at(3.5 * p.dt_s));
+  EXPECT_GT(std::abs(std::atan2(free_step.y, free_step.x) - 1.0), 0.5);  // north without it
   p.start_heading_rad = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(MilpPlanner(params_for(Formulation::ours)).plan(p).status, PlanStatus::invalid_input);
 }

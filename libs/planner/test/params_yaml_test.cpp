@@ -10,7 +10,7 @@ TEST(PlannerConfig, ReadsEveryKey) {
 milp: {formulation: paper, cost_x: 2.0, threads: 2, time_limit_s: 1.5}
 receding: {horizon_steps: 30, dt_s: 0.5, replan_period_s: 0.5, solver_time_limit_s: 0.1}
 limits: {max_speed_mps: 0.7, max_accel_mps2: 0.0, safety_margin_m: 1.5}
-refine: {enabled: false, fine_step_s: 0.25, jerk_weight: 5.0, start_align_s: 0.5}
+refine: {enabled: false, fine_step_s: 0.25, jerk_weight: 5.0, corridor_m: 0.5}
 )",
                                        "test.yaml");
   const PlannerConfig c = read_planner_config(r);
@@ -23,7 +23,7 @@ refine: {enabled: false, fine_step_s: 0.25, jerk_weight: 5.0, start_align_s: 0.5
   EXPECT_FALSE(c.refine.enabled);
   EXPECT_EQ(c.refine.fine_step_s, 0.25);
   EXPECT_EQ(c.refine.jerk_weight, 5.0);
-  EXPECT_EQ(c.refine.start_align_s, 0.5);
+  EXPECT_EQ(c.refine.corridor_m, 0.5);
 }
 
 TEST(PlannerConfig, RejectsUnknownKeyAndBadRange) {

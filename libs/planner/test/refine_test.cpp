@@ -83,30 +83,37 @@ TEST(RefinePlan, SmoothsTheCornersWithinTheLimitsAndStaysSafe) {
   EXPECT_EQ(r.plan.status, coarse.status);
 }
 
-TEST(RefinePlan, SetsOffAlongTheVesselsHeading) {
-  const PlanningProblem p = coarse_problem();
-  const Plan coarse = milp_plan(p);
-  ASSERT_TRUE(coarse.verified);
-  const double heading = 0.6;  // 34 degrees east of the route's north
-  PlanningProblem setting_off = p;
-  setting_off.start_heading_rad = heading;
-  setting_off.start_cone_rad = 0.2;
-  RefineParams rp;
-  rp.start_align_s = 1.0;
-  const RefineResult r = refine_plan(setting_off, coarse, PlannerParams{}, rp);
-  ASSERT_TRUE(r.refined) << r.reason;
-  const auto& fine = r.plan.points;
-  for (std::size_t j = 0; fine[j].t_s < rp.start_align_s; ++j) {
-    const Vec2 step = fine[j + 1].position_m - fine[j].position_m;
+// Every fine step inside the problem's widening start cone while it lasts.
+void expect_within_start_cone(const PlanningProblem& p, const std::vector<PlanPoint>& pts) {
+  int checked = 0;
+  for (std::size_t j = 0; j + 1 < pts.size(); ++j) {
+    const auto cone = p.start_cone_at(0.5 * (pts[j].t_s + pts[j + 1].t_s));
+    if (!cone) break;
+    const Vec2 step = pts[j + 1].position_m - pts[j].position_m;
+    ++checked;
     if (norm(step) < 1e-9) continue;
-    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - heading), setting_off.start_cone_rad + 1e-6)
-        << j;
+    EXPECT_LE(std::abs(std::atan2(step.y, step.x) - *p.start_heading_rad), *cone + 1e-6) << j;
   }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(RefinePlan, SetsOffAlongTheVesselsHeadingTurningGradually) {
+  PlanningProblem p = coarse_problem();
+  p.start_heading_rad = 1.0;  // 57 degrees east of the route's north
+  p.start_cone_rad = 0.2;
+  p.start_turn_rate_radps = 0.3;
+  const Plan coarse = milp_plan(p);
+  ASSERT_TRUE(coarse.verified) << coarse.reason;
+  expect_within_start_cone(p, coarse.points);
+  const RefineResult r = refine_plan(p, coarse, PlannerParams{}, RefineParams{});
+  ASSERT_TRUE(r.refined) << r.reason;
+  expect_within_start_cone(p, r.plan.points);
   // Without the heading the plan sets off straight north, outside that cone.
-  const RefineResult free = refine_plan(p, coarse, PlannerParams{}, rp);
+  PlanningProblem free_p = coarse_problem();
+  const RefineResult free = refine_plan(free_p, milp_plan(free_p), PlannerParams{}, RefineParams{});
   ASSERT_TRUE(free.refined);
   const Vec2 first = free.plan.points[2].position_m - free.plan.points[1].position_m;
-  EXPECT_GT(std::abs(std::atan2(first.y, first.x) - heading), setting_off.start_cone_rad);
+  EXPECT_GT(std::abs(std::atan2(first.y, first.x) - 1.0), *p.start_cone_at(1.0));
 }
 
 TEST(RefinePlan, LeavesUnusableFineOrForeignPlansAlone) {
@@ -138,6 +145,23 @@ TEST(RefinePlan, LeavesUnusableFineOrForeignPlansAlone) {
   EXPECT_FALSE(r.refined);
   EXPECT_NE(r.reason.find("no single face"), std::string::npos) << r.reason;
   EXPECT_EQ(r.plan.points.size(), foreign.points.size());
+}
+
+// A start cone no plan fits (moving north at 0.4 m/s with the bow to the south: going
+// astern, which the acceleration limit cannot turn into the cone in one step): the cone is
+// dropped rather than holding.
+TEST(PlanGlobal, DropsAStartConeNoPlanFits) {
+  PlanningProblem p = coarse_problem();
+  p.start_velocity_mps = Vec2{0.4, 0.0};
+  p.start_heading_rad = std::numbers::pi;
+  const MilpPlanner planner(PlannerParams{});
+  EXPECT_EQ(planner.plan(p).status, PlanStatus::infeasible);
+  const GlobalPlan g = plan_global(planner, p, RefineParams{});
+  EXPECT_TRUE(g.start_cone_dropped);
+  EXPECT_TRUE(is_usable(g.refined.plan.status)) << g.refined.plan.reason;
+  EXPECT_TRUE(g.refined.refined) << g.refined.reason;
+  p.start_heading_rad = 0.0;  // bow north: no need to drop it
+  EXPECT_FALSE(plan_global(planner, p, RefineParams{}).start_cone_dropped);
 }
 
 }  // namespace

@@ -153,10 +153,13 @@ void GuidanceService::step(std::int64_t now_ns) {
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
   planner::PlanningProblem problem = global_problem(*input, *in.mission);
   problem.start_heading_rad = own_ship(*in.state)->heading_rad;
-  const auto refined = planner::refine_plan(problem, global.plan(problem), settings_.planner.milp,
-                                            settings_.planner.refine);
-  if (!refined.refined) spdlog::info("global plan not refined: {}", refined.reason);
-  const planner::Plan& plan = refined.plan;
+  problem.start_cone_rad = settings_.planner.limits.start_cone_rad;
+  problem.start_turn_rate_radps = settings_.planner.limits.start_turn_rate_radps;
+  const planner::GlobalPlan made = planner::plan_global(global, problem, settings_.planner.refine);
+  if (made.start_cone_dropped)
+    spdlog::warn("global plan: none within the start cone, made without it");
+  if (!made.refined.refined) spdlog::info("global plan not refined: {}", made.refined.reason);
+  const planner::Plan& plan = made.refined.plan;
   publish(plan, now_ns);
   // One plan per mission, once it is usable; an unusable one (e.g. made from the first
   // few obstacle tracks) is retried on the next step.

@@ -10,7 +10,11 @@
 namespace helmsman::control {
 
 struct LosParams {
-  double lookahead_m = 0.5;                  // look-ahead distance Delta
+  double lookahead_m = 0.5;  // look-ahead distance Delta (the least)
+  // Delta grows with the speed to at least lookahead_time_s * u: the cross-track error
+  // then decays with the same time constant at any speed (a fixed 0.5 m made the loop
+  // weave at 0.45 m/s, 0.25 m off the path); 0 = fixed distance.
+  double lookahead_time_s = 2.5;
   double tangent_preview_m = 0.2;            // path direction taken this far ahead of the closest
                                              // point: the slow yaw dynamics start a turn early
   double integral_gain_per_s = 0.0;          // ILOS: cross-track integral rate, 0 = plain LOS

@@ -35,10 +35,15 @@ struct Obstacle {
 struct PlanningProblem {
   Vec2 start_m;
   std::optional<Vec2> start_velocity_mps;  // used by the acceleration limit on step 0
-  // Set for a vessel setting off (global plans): step 0 moves within start_cone_rad of
-  // this heading, as a hull at rest goes along its bow, not sideways [rad] (ours only).
+  // Set for a vessel setting off (global plans; ours only): the plan moves within a cone
+  // about this heading that widens at start_turn_rate_radps, as a hull at rest goes along
+  // its bow and turns at a finite rate, not sideways. See start_cone_at [rad, rad/s].
   std::optional<double> start_heading_rad;
-  double start_cone_rad = 0.35;  // < pi/2
+  double start_cone_rad = 0.35;        // < pi/2
+  double start_turn_rate_radps = 0.1;  // > 0
+  // Half-angle of the cone at t; none (nullopt) once it reaches kMaxStartCone.
+  std::optional<double> start_cone_at(double t_s) const;
+  static constexpr double kMaxStartCone = 1.4;  // [rad], a cone must stay below pi/2
   Vec2 goal_m;
   // Reference path start -> waypoints -> goal, followed at nominal speed and held at the
   // goal once reached. Empty waypoints: the straight line.

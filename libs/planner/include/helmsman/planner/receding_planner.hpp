@@ -44,6 +44,10 @@ struct VesselLimits {
   std::optional<double> max_accel_mps2 = 0.3;
   double nominal_speed_mps = 0.5;
   double safety_margin_m = 2.0;
+  // Global plans setting off from rest: the start cone's half-angle at t = 0 and how fast
+  // it widens (PlanningProblem::start_cone_at) [rad, rad/s].
+  double start_cone_rad = 0.35;
+  double start_turn_rate_radps = 0.1;
 };
 
 // What the vessel knows at one replan; obstacles as observed at now_s.

@@ -4,13 +4,14 @@
 // a_max * dt: a polyline whose corners no hull follows. With the MILP's choices kept (for
 // each segment and obstacle, the face of the inflated obstacle the segment stays beyond)
 // the rest is convex: one LP on a grid of about fine_step_s, same reference cost, same
-// speed and acceleration polygons, plus an L1 jerk penalty, every fine segment beyond the
-// same faces. The coarse plan, linearly interpolated, is feasible for every row but the
+// speed and acceleration polygons and start cone, plus an L1 jerk penalty, every fine segment
+// beyond the same faces. The coarse plan, linearly interpolated, is feasible for every row but the
 // acceleration ones; the result is checked by the PathChecker like any plan.
 
 #include <optional>
 #include <string>
 
+#include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/params.hpp"
 #include "helmsman/planner/problem.hpp"
 
@@ -21,11 +22,8 @@ struct RefineParams {
   // Fine step: each plan step is cut into round(dt / fine_step_s) pieces; plans whose
   // steps that leaves uncut (the receding planner's 0.5 s) are returned as they are [s].
   double fine_step_s = 0.5;
-  double jerk_weight = 100.0; // cost per m of third difference of position, per axis [1/m]
-  double corridor_m = 1.5;    // fine samples stay this near the coarse path, per axis [m]
-  // With the problem's start heading: for this long the fine plan moves within its start
-  // cone, as the MILP's step 0 does [s].
-  double start_align_s = 2.0;
+  double jerk_weight = 100.0;  // cost per m of third difference of position, per axis [1/m]
+  double corridor_m = 1.5;     // fine samples stay this near the coarse path, per axis [m]
 };
 
 struct RefineResult {
@@ -38,5 +36,15 @@ struct RefineResult {
 // Refines a usable, verified plan of `problem`; anything else is returned unchanged.
 RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
                          const PlannerParams& milp, const RefineParams& params);
+
+struct GlobalPlan {
+  RefineResult refined;             // .plan is what to follow
+  bool start_cone_dropped = false;  // no plan within the cone in time: planned without it
+};
+// A global plan the way the guidance service and the lockstep runner make it: the MILP
+// (with the problem's start cone; if that gives no usable plan, again without it, as the
+// cone is a comfort, not a safety limit), then refined.
+GlobalPlan plan_global(const MilpPlanner& planner, PlanningProblem problem,
+                       const RefineParams& params);
 
 }  // namespace helmsman::planner
