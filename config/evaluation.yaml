@@ -15,7 +15,7 @@ run_dir: ""
 vessel_id: own               # the own ship's id on the truth and command topics
 
 # Scoring, as the lockstep runner (helmsman-scenario run --fast) does it:
-settle_s: 10.0               # the mission ends this long after arrival [s], 0..600
+settle_s: 30.0               # the mission ends this long after arrival (steady-state error over its last 5 s) [s], 0..600
 clearance_tolerance_m: 0.23  # tracking error allowed into the safety margin [m], 0..10
 steady_state_window_s: 5.0   # steady-state error averaged over the run's end [s], 0.1..600
 

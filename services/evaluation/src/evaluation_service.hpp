@@ -24,7 +24,7 @@ struct EvaluationSettings {
   std::string scenario_path;
   std::string run_dir;  // empty: runs/<UTC time>-<scenario name> in the working directory
   std::string vessel_id = "own";
-  double settle_s = 10.0;
+  double settle_s = 30.0;
   double clearance_tolerance_m = 0.23;
   double steady_state_window_s = 5.0;
   double flush_period_s = 1.0;

@@ -20,7 +20,7 @@ namespace helmsman::evaluation {
 struct ScorerParams {
   std::string scenario_name;
   double duration_s = 60.0;             // the scenario's time limit [s]
-  double settle_s = 10.0;               // run on after arrival, for the steady-state error [s]
+  double settle_s = 30.0;               // run on after arrival, for the steady-state error [s]
   double clearance_tolerance_m = 0.23;  // tracking error allowed into the margin [m]
   double steady_state_window_s = 5.0;   // averaged at the end of the run [s]
   double vessel_length_m = 1.0, vessel_beam_m = 0.3;  // own hull, for collisions [m]

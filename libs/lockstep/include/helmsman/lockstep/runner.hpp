@@ -32,7 +32,7 @@ struct RunSettings {
   int global_steps = 60;
   bool measured_state = true;     // planner and controller see the sensor model, not truth
   double goal_tolerance_m = 0.5;  // arrival radius [m] (the simulator's mission default)
-  double settle_s = 10.0;         // run on after arrival, for the steady-state error [s]
+  double settle_s = 30.0;         // run on after arrival, for the steady-state error [s]
   // Tracking error allowed into the safety margin before a run fails [m] (the PID's
   // path-deviation target): the plan keeps the margin exactly, the vessel follows it.
   double clearance_tolerance_m = 0.23;
