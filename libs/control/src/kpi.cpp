@@ -89,8 +89,8 @@ double heading_overshoot_pct(const std::vector<double>& psi, double final_rad) {
 
 // Per turn of the reference: a span where its course rate keeps one sign above
 // kTurnRate and which changes the course by at least kMinTurn (a corner, not the ripple of
-// a refined plan); how far the heading goes beyond the course at the turn's end before
-// the next span begins, in % of the turn. No turn: the whole run as one step.
+// a refined plan); how far the heading swings past the reference's course from the turn's
+// end until the next span begins, in % of the turn. No turn: the whole run as one step.
 double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
   constexpr double kTurnRate = 0.01;  // [rad/s]
   constexpr double kMinTurn = 0.17;   // [rad], 10 degrees
@@ -117,7 +117,9 @@ double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
     any = true;
     const std::size_t stop = t + 1 < spans.size() ? spans[t + 1].begin : r.size();
     for (std::size_t i = spans[t].end; i < stop; ++i) {
-      const double beyond = std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - c1);
+      // Past the reference's course at that instant (which may still drift on slowly).
+      const double beyond =
+          std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - r[i].course_rad);
       worst = std::max(worst, 100.0 * beyond / std::abs(change));
     }
   }

@@ -60,6 +60,25 @@ TEST(Kpi, TurnOvershootCountsCornersNotRipples) {
   EXPECT_NEAR(run(-nine_deg, 0.0), 0.0, 0.1);  // short of the course is no overshoot
 }
 
+// After a 90 degree turn the path keeps curving, slower than a turn counts (0.005 rad/s):
+// a heading that follows the course exactly has not overshot, however far the course drifts
+// past where the turn ended.
+TEST(Kpi, TurnOvershootIsAgainstTheCourseOfTheMoment) {
+  std::vector<hc::TrajectoryPoint> pts;
+  double x = 0.0, y = 0.0, course = 0.0;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.1 * k;
+    pts.push_back({t, x, y});
+    course += t < 5.0 ? 0.1 * (std::numbers::pi / 2) / 5.0 : 0.1 * 0.005;
+    x += 0.02 * std::cos(course), y += 0.02 * std::sin(course);
+  }
+  const hc::Trajectory ref(0, pts);
+  hc::RunLog log;
+  for (const auto& p : pts)
+    log.samples.push_back({p.t_s, p.x_m, p.y_m, ref.at_s(p.t_s).course_rad, {}});
+  EXPECT_NEAR(hc::turn_overshoot_pct(log, ref), 0.0, 0.5);  // 8 % against the turn's end
+}
+
 TEST(Kpi, TableFromASyntheticRun) {
   const hc::Trajectory ref(0, {{0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, {20.0, 2.0, 0.0}});
   hc::RunLog log;

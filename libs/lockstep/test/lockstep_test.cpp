@@ -89,10 +89,9 @@ TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
 }
 
 // Table 2 on the refined optimal global plan (CBC proves it in about 12 s), with the
-// true state: MPC 0.010 m, PID 0.134 m, both arrive, MPC actuators calmer (total variation). With
-// the sensor model the plan starts from an estimate a few centimetres off (MPC 0.022 m, PID 0.128
-// m); the 2 s incumbent above has a stop-and-turn cusp. Not met: 0 % heading overshoot (MPC 6 %,
-// PID 8 % at the turns' ends).
+// true state: MPC 0.010 m, PID 0.134 m, both arrive, MPC actuators calmer (total variation).
+// With the sensor model the plan starts from an estimate a few centimetres off (MPC
+// 0.022 m, PID 0.128 m); the 2 s incumbent above has a stop-and-turn cusp.
 TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
   const ScenarioResult mpc = fly_paper("mpc", false, 120.0);
   const ScenarioResult pid = fly_paper("pid", false, 120.0);
@@ -101,11 +100,10 @@ TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
     ASSERT_EQ(r->plans.front().status, "optimal");
     expect_safe_arrival(*r, false);  // proving the plan takes CBC ~12 s (60-70 s in ASan)
     EXPECT_TRUE(r->success) << r->failure;
-    EXPECT_LT(r->kpis.heading_overshoot_pct, 15.0);
+    EXPECT_LT(r->kpis.steady_state_error_m, 0.02);  // 0.0003 / 0.007 m after 30 s at the goal
   }
-  // Not quite zero: station keeping at the goal leaves MPC 0.011 m, PID 0.064 m.
-  EXPECT_LT(mpc.kpis.steady_state_error_m, 0.03);
-  EXPECT_LT(pid.kpis.steady_state_error_m, 0.1);
+  EXPECT_LT(mpc.kpis.heading_overshoot_pct, 2.0);  // 0.8 %
+  EXPECT_LT(pid.kpis.heading_overshoot_pct, 8.0);  // 5 %: the target's 0 % is not met
   EXPECT_LE(mpc.max_path_deviation_m, 0.02);
   EXPECT_LE(pid.max_path_deviation_m, 0.23);
   ASSERT_EQ(mpc.kpis.actuators.size(), pid.kpis.actuators.size());
