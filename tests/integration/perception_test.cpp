@@ -280,16 +280,27 @@ TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
   ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 20s));
   const int lists_before = watch.obstacles.count();
   auto bad = bad_frames();
-  const auto end = std::chrono::steady_clock::now() + 3s;
-  for (std::int64_t i = 0; std::chrono::steady_clock::now() < end; ++i) {
+  auto counted = [&](const char* key) {
+    std::lock_guard lock(m);
+    return status && diagnostic_count(*status, key) > 0;
+  };
+  // The reader keeps the latest frame only and the simulator's real frames come at 10 Hz,
+  // so a bad frame may be overwritten before it is processed (an ASan build processes a
+  // few frames a second): send them for at least 3 s and until both kinds were counted.
+  const auto start = std::chrono::steady_clock::now();
+  for (std::int64_t i = 0; std::chrono::steady_clock::now() < start + 30s; ++i) {
     auto& f = bad[std::size_t(i % 2)];
     f.header().stamp_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::system_clock::now().time_since_epoch())
                             .count());
     frames.write(f);
     std::this_thread::sleep_for(70ms);
+    if (std::chrono::steady_clock::now() > start + 3s && counted("camera_frame_invalid") &&
+        counted("camera_frame_bad_pose")) {
+      break;
+    }
   }
-  // Stopped would be none or one; an ASan build under a parallel ctest managed 7 in the 3 s
+  // Stopped would be none or one; an ASan build under a parallel ctest managed 7 in 3 s
   // (the real frames come at 10 Hz, each taking tens of ms there), so only ask for a few.
   EXPECT_GE(watch.obstacles.count() - lists_before, 3) << "publishing stopped";
   EXPECT_TRUE(watch.sees_an_obstacle()) << "the tug was lost among bad frames";
