@@ -94,6 +94,7 @@ double heading_overshoot_pct(const std::vector<double>& psi, double final_rad) {
 double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
   constexpr double kTurnRate = 0.01;  // [rad/s]
   constexpr double kMinTurn = 0.17;   // [rad], 10 degrees
+  constexpr double kMovingMps = 0.02;
   struct Span {
     std::size_t begin, end;
   };
@@ -117,6 +118,8 @@ double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
     any = true;
     const std::size_t stop = t + 1 < spans.size() ? spans[t + 1].begin : r.size();
     for (std::size_t i = spans[t].end; i < stop; ++i) {
+      // A reference at rest (the goal held) has no course to overshoot.
+      if (std::hypot(r[i].vx_mps, r[i].vy_mps) < kMovingMps) continue;
       // Past the reference's course at that instant (which may still drift on slowly).
       const double beyond =
           std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - r[i].course_rad);

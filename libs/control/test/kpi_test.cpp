@@ -77,6 +77,15 @@ TEST(Kpi, TurnOvershootIsAgainstTheCourseOfTheMoment) {
   for (const auto& p : pts)
     log.samples.push_back({p.t_s, p.x_m, p.y_m, ref.at_s(p.t_s).course_rad, {}});
   EXPECT_NEAR(hc::turn_overshoot_pct(log, ref), 0.0, 0.5);  // 8 % against the turn's end
+  // Held at the end: the vessel keeping station may point anywhere.
+  std::vector<hc::TrajectoryPoint> held = pts;
+  for (int k = 1; k <= 50; ++k) held.push_back({30.0 + 0.1 * k, pts.back().x_m, pts.back().y_m});
+  const hc::Trajectory ref_held(0, held);
+  hc::RunLog swung = log;
+  for (int k = 1; k <= 50; ++k) {
+    swung.samples.push_back({30.0 + 0.1 * k, pts.back().x_m, pts.back().y_m, 3.0, {}});
+  }
+  EXPECT_NEAR(hc::turn_overshoot_pct(swung, ref_held), 0.0, 0.5);
 }
 
 TEST(Kpi, TableFromASyntheticRun) {
