@@ -103,8 +103,6 @@ class ScenarioPlanner {
     length += planner::norm(in.goal_m - last);
     p.steps = rs_.global_steps;
     p.start_heading_rad = heading_rad;
-    p.start_cone_rad = rs_.planner.limits.start_cone_rad;
-    p.start_turn_rate_radps = rs_.planner.limits.start_turn_rate_radps;
     p.dt_s = 2.0 * length / p.nominal_speed_mps / p.steps;
     // The MILP's seconds-apart samples as a trajectory a hull can follow.
     const planner::MilpPlanner milp(rs_.planner.milp, clock_);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace helmsman::planner::detail {
 
@@ -60,9 +59,7 @@ std::pair<double, double> dot_range(Vec2 n, const StepBox& b) {
 
 std::vector<HalfPlane> faces_at(const PlanningProblem& p, const Obstacle& o, int k,
                                 const ModelOptions& opt) {
-  const double t = time_of(p, k);
-  const ConvexPolygon shape = opt.boxes ? bounding_box(o.shape_at(t)) : o.shape_at(t);
-  return outward_faces(shape, o.margin_at(p.safety_margin_m, t) + opt.buffer);
+  return faces_at_time(p, o, time_of(p, k), opt);
 }
 
 // Least cost_x*|dx| + cost_y*|dy| that moves r into {q : dot(n, q) >= offset} within the
@@ -361,7 +358,7 @@ class Builder {
         f_.model.add_row({{f_.y[k + 1], 1.0}, {f_.y[k], -1.0}}, -step, step);
         continue;
       }
-      add_polygon_limit({{f_.x[k + 1], 1.0}, {f_.x[k], -1.0}},
+      add_polygon_limit(f_.model, {{f_.x[k + 1], 1.0}, {f_.x[k], -1.0}},
                         {{f_.y[k + 1], 1.0}, {f_.y[k], -1.0}}, {0.0, 0.0}, step, o_.speed_sides);
     }
   }
@@ -370,43 +367,23 @@ class Builder {
     const double dv = *p_.max_accel_mps2 * p_.dt_s * p_.dt_s;
     if (p_.start_velocity_mps) {
       const Vec2 v0 = p_.dt_s * *p_.start_velocity_mps;
-      add_polygon_limit({{f_.x[1], 1.0}, {f_.x[0], -1.0}}, {{f_.y[1], 1.0}, {f_.y[0], -1.0}}, v0,
-                        dv, o_.accel_sides);
+      add_polygon_limit(f_.model, {{f_.x[1], 1.0}, {f_.x[0], -1.0}},
+                        {{f_.y[1], 1.0}, {f_.y[0], -1.0}}, v0, dv, o_.accel_sides);
     }
     for (int k = 0; k + 1 < p_.steps; ++k) {
-      add_polygon_limit({{f_.x[k + 2], 1.0}, {f_.x[k + 1], -2.0}, {f_.x[k], 1.0}},
+      add_polygon_limit(f_.model, {{f_.x[k + 2], 1.0}, {f_.x[k + 1], -2.0}, {f_.x[k], 1.0}},
                         {{f_.y[k + 2], 1.0}, {f_.y[k + 1], -2.0}, {f_.y[k], 1.0}}, {0.0, 0.0}, dv,
                         o_.accel_sides);
     }
   }
 
-  // Step k within [heading - cone, heading + cone], the cone taken at the step's middle:
-  // a sign-weighted cross product of each edge with the step is >= 0 (NED angles).
+  // Step k within the start cone taken at the step's middle.
   void add_start_cone() {
     for (int k = 0; k < p_.steps; ++k) {
       const auto cone = p_.start_cone_at((k + 0.5) * p_.dt_s);
       if (!cone) return;
-      for (const double side : {-1.0, 1.0}) {
-        const double a = *p_.start_heading_rad + side * *cone;
-        const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
-        f_.model.add_row({{f_.x[k + 1], n.x}, {f_.x[k], -n.x}, {f_.y[k + 1], n.y}, {f_.y[k], -n.y}},
-                         0.0, kInf);
-      }
-    }
-  }
-
-  // |(ex, ey) - centre| <= radius through a polygon inscribed in that circle, so the limit
-  // holds in every direction (per-axis limits would allow sqrt(2) x diagonally).
-  void add_polygon_limit(const std::vector<Term>& ex, const std::vector<Term>& ey, Vec2 centre,
-                         double radius, int sides) {
-    const double apothem = radius * std::cos(std::numbers::pi / sides);
-    for (int j = 0; j < sides; ++j) {
-      const double a = 2.0 * std::numbers::pi * j / sides;
-      const Vec2 n{std::cos(a), std::sin(a)};
-      std::vector<Term> row;
-      for (const Term& t : ex) row.push_back({t.column, n.x * t.coefficient});
-      for (const Term& t : ey) row.push_back({t.column, n.y * t.coefficient});
-      f_.model.add_row(row, -kInf, apothem + dot(n, centre));
+      add_cone_limit(f_.model, {{f_.x[k + 1], 1.0}, {f_.x[k], -1.0}},
+                     {{f_.y[k + 1], 1.0}, {f_.y[k], -1.0}}, *p_.start_heading_rad, *cone);
     }
   }
 
@@ -574,6 +551,12 @@ class Builder {
 };
 
 }  // namespace
+
+std::vector<HalfPlane> faces_at_time(const PlanningProblem& p, const Obstacle& o, double t,
+                                     const ModelOptions& opt) {
+  const ConvexPolygon shape = opt.boxes ? bounding_box(o.shape_at(t)) : o.shape_at(t);
+  return outward_faces(shape, o.margin_at(p.safety_margin_m, t) + opt.buffer);
+}
 
 std::vector<std::vector<int>> unit_endpoints(const PlanningProblem& p, const ModelOptions& o) {
   std::vector<std::vector<int>> out;

@@ -77,6 +77,11 @@ std::vector<std::vector<char>> violated_units(const PlanningProblem& problem,
 
 ModelOptions options_for(const PlannerParams& params);
 
+// Outward faces of an obstacle's inflation at time t, as the model writes them (its
+// margin then, plus the buffer; its bounding box with options.boxes).
+std::vector<HalfPlane> faces_at_time(const PlanningProblem& problem, const Obstacle& obstacle,
+                                     double t_s, const ModelOptions& options);
+
 // Faces front, left, right, back (relative to the route) of an obstacle the tight model
 // treats as passed once (a static rectangle), else nullopt.
 std::optional<std::array<HalfPlane, 4>> pass_once_faces(const PlanningProblem& problem,

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "helmsman/planner/geometry.hpp"
+
 namespace helmsman::planner::detail {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -45,6 +47,16 @@ class LinearModel {
   std::vector<double> entry_value_;
   int integers_ = 0;
 };
+
+// |(ex, ey) - centre| <= radius through a regular polygon of `sides` inscribed in that
+// circle, so the limit holds in every direction (per-axis limits would allow sqrt(2) x
+// diagonally); ex, ey are linear expressions of the columns.
+void add_polygon_limit(LinearModel& model, const std::vector<Term>& ex, const std::vector<Term>& ey,
+                       Vec2 centre, double radius, int sides);
+// (ex, ey) within +-half_angle of the direction heading (NED angles, < pi/2): one row per
+// edge of the cone, -side * cross(edge, (ex, ey)) >= 0.
+void add_cone_limit(LinearModel& model, const std::vector<Term>& ex, const std::vector<Term>& ey,
+                    double heading_rad, double half_angle_rad);
 
 struct SolverSettings {
   double time_limit_s = 10.0;

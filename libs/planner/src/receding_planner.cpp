@@ -78,6 +78,9 @@ PlanningProblem RecedingHorizonPlanner::problem_for(const ReplanInput& input) co
   p.max_speed_mps = limits_.max_speed_mps;
   p.max_accel_mps2 = limits_.max_accel_mps2;
   p.safety_margin_m = limits_.safety_margin_m;
+  // Used only once a caller sets start_heading_rad (global plans setting off).
+  p.start_cone_rad = limits_.start_cone_rad;
+  p.start_turn_rate_radps = limits_.start_turn_rate_radps;
   p.obstacles = input.obstacles;
   p.reference_lead_m = lead_m_;
   if (receding_.route_extra_margin_m >= 0.0) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "formulation.hpp"
 #include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
 #include "linear_model.hpp"
@@ -32,29 +32,31 @@ Vec2 interpolate(const std::vector<PlanPoint>& points, double t_s) {
   return points.back().position_m;
 }
 
-// Face f of the obstacle's inflation at time t, as the MILP writes it.
-HalfPlane face_at(const Obstacle& o, const PlanningProblem& p, double buffer, std::size_t f,
-                  double t_s) {
-  return outward_faces(o.shape_at(t_s), o.margin_at(p.safety_margin_m, t_s) + buffer)[f];
+// The faces the fine plan keeps: our formulation's (the footprint itself, not its box,
+// grown by margin and buffer), whatever formulation made the coarse plan.
+detail::ModelOptions face_options(const PlannerParams& milp) {
+  detail::ModelOptions o;
+  o.buffer = milp.clearance_buffer_m;
+  return o;
 }
 
 double beyond(const HalfPlane& h, Vec2 q) { return dot(h.normal, q) - h.offset; }
 
 // Per coarse segment and obstacle, the face both ends of the segment lie beyond (the one
 // with most room); nullopt if some segment has none (a plan not made by our formulation).
-std::optional<std::vector<std::vector<std::size_t>>> segment_faces(const PlanningProblem& p,
-                                                                   const Plan& plan,
-                                                                   double buffer) {
+std::optional<std::vector<std::vector<std::size_t>>> segment_faces(
+    const PlanningProblem& p, const Plan& plan, const detail::ModelOptions& model) {
   std::vector<std::vector<std::size_t>> faces(plan.points.size() - 1);
   for (std::size_t k = 0; k + 1 < plan.points.size(); ++k) {
     const PlanPoint& a = plan.points[k];
     const PlanPoint& b = plan.points[k + 1];
     for (const Obstacle& o : p.obstacles) {
+      const auto at_a = detail::faces_at_time(p, o, a.t_s, model);
+      const auto at_b = detail::faces_at_time(p, o, b.t_s, model);
       double best = -kInf;
       std::size_t pick = 0;
-      for (std::size_t f = 0; f < o.shape.vertices.size(); ++f) {
-        const double room = std::min(beyond(face_at(o, p, buffer, f, a.t_s), a.position_m),
-                                     beyond(face_at(o, p, buffer, f, b.t_s), b.position_m));
+      for (std::size_t f = 0; f < at_a.size(); ++f) {
+        const double room = std::min(beyond(at_a[f], a.position_m), beyond(at_b[f], b.position_m));
         if (room > best) best = room, pick = f;
       }
       if (best < -kFaceTolerance) return std::nullopt;
@@ -76,6 +78,7 @@ class Builder {
       : p_(p),
         plan_(plan),
         milp_(milp),
+        model_(face_options(milp)),
         rp_(rp),
         substeps_(substeps),
         h_(p.dt_s / substeps),
@@ -86,7 +89,7 @@ class Builder {
     add_positions();
     add_deviation_cost();
     add_jerk_cost();
-    add_polygon_rows(1, {}, p_.max_speed_mps * h_, milp_.speed_polygon_sides);
+    add_speed_rows();
     if (p_.max_accel_mps2) add_accel_rows();
     add_obstacle_rows(faces);
     add_start_cone();
@@ -156,37 +159,31 @@ class Builder {
     }
   }
 
-  // The difference of `order` (1: step, 2: second difference) at every j inside a polygon
-  // of the given apothem-defining radius about centre, oriented as the MILP's.
-  void add_polygon_rows(int order, Vec2 centre, double radius, int sides, int first = 0) {
-    const double apothem = radius * std::cos(std::numbers::pi / sides);
-    for (int j = first; j + order <= fine_steps_; ++j) {
-      const std::vector<std::pair<int, double>> stencil =
-          order == 1 ? std::vector<std::pair<int, double>>{{j + 1, 1.0}, {j, -1.0}}
-                     : std::vector<std::pair<int, double>>{{j + 2, 1.0}, {j + 1, -2.0}, {j, 1.0}};
-      for (int s = 0; s < sides; ++s) {
-        const double a = 2.0 * std::numbers::pi * s / sides;
-        const Vec2 n{std::cos(a), std::sin(a)};
-        std::vector<Term> row;
-        for (const auto& [i, c] : stencil)
-          row.push_back({m_.x[i], n.x * c}), row.push_back({m_.y[i], n.y * c});
-        m_.lp.add_row(row, -kInf, apothem + dot(n, centre));
-      }
+  // Step j -> j + 1 and the second difference about j + 1, per axis.
+  std::vector<Term> step(const std::vector<int>& c, int j) const {
+    return {{c[j + 1], 1.0}, {c[j], -1.0}};
+  }
+  std::vector<Term> second_difference(const std::vector<int>& c, int j) const {
+    return {{c[j + 2], 1.0}, {c[j + 1], -2.0}, {c[j], 1.0}};
+  }
+
+  void add_speed_rows() {
+    for (int j = 0; j < fine_steps_; ++j) {
+      detail::add_polygon_limit(m_.lp, step(m_.x, j), step(m_.y, j), {}, p_.max_speed_mps * h_,
+                                milp_.speed_polygon_sides);
     }
   }
 
   void add_accel_rows() {
     const double dv = *p_.max_accel_mps2 * h_ * h_;
-    add_polygon_rows(2, {}, dv, milp_.accel_polygon_sides);
-    if (!p_.start_velocity_mps) return;
+    for (int j = 0; j + 2 <= fine_steps_; ++j) {
+      detail::add_polygon_limit(m_.lp, second_difference(m_.x, j), second_difference(m_.y, j), {},
+                                dv, milp_.accel_polygon_sides);
+    }
     // Step 0 from the vessel's velocity: p1 - p0 within dv of v0 * h.
-    const double apothem = dv * std::cos(std::numbers::pi / milp_.accel_polygon_sides);
-    const Vec2 v0 = h_ * *p_.start_velocity_mps;
-    for (int s = 0; s < milp_.accel_polygon_sides; ++s) {
-      const double a = 2.0 * std::numbers::pi * s / milp_.accel_polygon_sides;
-      const Vec2 n{std::cos(a), std::sin(a)};
-      m_.lp.add_row({{m_.x[1], n.x}, {m_.x[0], -n.x}, {m_.y[1], n.y}, {m_.y[0], -n.y}}, -kInf,
-                    apothem + dot(n, v0));
+    if (p_.start_velocity_mps) {
+      detail::add_polygon_limit(m_.lp, step(m_.x, 0), step(m_.y, 0), h_ * *p_.start_velocity_mps,
+                                dv, milp_.accel_polygon_sides);
     }
   }
 
@@ -195,12 +192,7 @@ class Builder {
     for (int j = 0; j < fine_steps_; ++j) {
       const auto cone = p_.start_cone_at(t(j) + 0.5 * h_);
       if (!cone) return;
-      for (const double side : {-1.0, 1.0}) {
-        const double a = *p_.start_heading_rad + side * *cone;
-        const Vec2 n{side * std::sin(a), -side * std::cos(a)};  // -side * cross(edge, step) >= 0
-        m_.lp.add_row({{m_.x[j + 1], n.x}, {m_.x[j], -n.x}, {m_.y[j + 1], n.y}, {m_.y[j], -n.y}},
-                      0.0, kInf);
-      }
+      detail::add_cone_limit(m_.lp, step(m_.x, j), step(m_.y, j), *p_.start_heading_rad, *cone);
     }
   }
 
@@ -214,7 +206,7 @@ class Builder {
         for (const int end : {j, j + 1}) {
           if (end == j && j > 0 && coarse_segment(j - 1) == k) continue;  // row exists
           const HalfPlane hp =
-              face_at(p_.obstacles[o], p_, milp_.clearance_buffer_m, faces[k][o], t(end));
+              detail::faces_at_time(p_, p_.obstacles[o], t(end), model_)[faces[k][o]];
           m_.lp.add_row({{m_.x[end], hp.normal.x}, {m_.y[end], hp.normal.y}}, hp.offset, kInf);
         }
       }
@@ -224,6 +216,7 @@ class Builder {
   const PlanningProblem& p_;
   const Plan& plan_;
   const PlannerParams& milp_;
+  detail::ModelOptions model_;  // the faces kept
   const RefineParams& rp_;
   int substeps_;
   double h_;
@@ -248,7 +241,7 @@ RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
                            ? static_cast<int>(std::lround(problem.dt_s / params.fine_step_s))
                            : 1;
   if (substeps < 2) return unchanged(plan, "plan steps already fine");
-  const auto faces = segment_faces(problem, plan, milp.clearance_buffer_m);
+  const auto faces = segment_faces(problem, plan, face_options(milp));
   if (!faces) return unchanged(plan, "a segment is beyond no single face of an obstacle");
   Builder builder(problem, plan, milp, params, substeps);
   const FineModel model = builder.build(*faces);

@@ -153,8 +153,6 @@ void GuidanceService::step(std::int64_t now_ns) {
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
   planner::PlanningProblem problem = global_problem(*input, *in.mission);
   problem.start_heading_rad = own_ship(*in.state)->heading_rad;
-  problem.start_cone_rad = settings_.planner.limits.start_cone_rad;
-  problem.start_turn_rate_radps = settings_.planner.limits.start_turn_rate_radps;
   const planner::GlobalPlan made = planner::plan_global(global, problem, settings_.planner.refine);
   if (made.start_cone_dropped)
     spdlog::warn("global plan: none within the start cone, made without it");
