@@ -15,7 +15,7 @@ state_timeout_s: 1.0        # no replanning from a vessel state older than this 
 obstacle_timeout_s: 3.0     # older obstacle lists are used predicted forward, and reported [s]
 margin_growth_mps: 0.05     # clearance growth per second of prediction for moving obstacles [m/s]
 static_speed_mps: 0.08      # obstacles estimated slower than this are planned as moored (no growth; perception gives moored boxes up to 0.06) [m/s]
-global_max_steps: 240       # cap on the horizon N of a global plan [-], 10..2000
+global_steps: 60            # samples N of a global plan, spanning twice the route's nominal duration [-], 10..2000
 
 # Read by the service skeleton (every service has them):
 heartbeat_period_s: 0.5     # helmsman/service_status period [s], 0.05..10

@@ -12,6 +12,7 @@ milp:
   clearance_buffer_m: 0.001   # extra clearance inside the MILP against round-off [m]
   use_geometric_seed: true    # initial incumbent from a visibility-graph path
   homotopy_seeds: false       # also seed from every side assignment (<= 4 static obstacles)
+  switch_descent: true        # static rectangles passed once: move the seed's switch samples while the LP improves
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
   step_bound_cuts: false      # ours: per-step cost >= L1 distance of the reference to free space

@@ -91,19 +91,11 @@ class ScenarioPlanner {
 
   // One MILP over the whole route (the paper's way).
   planner::Plan global_plan(const planner::ReplanInput& in, double heading_rad) const {
-    planner::PlanningProblem p = receding_.problem_for(in);
-    p.waypoints_m.clear();
-    double length = 0.0;
-    planner::Vec2 last = in.position_m;
-    for (const auto& w : s_.waypoints) {
-      p.waypoints_m.push_back({w.x_m, w.y_m});
-      length += planner::norm(p.waypoints_m.back() - last);
-      last = p.waypoints_m.back();
-    }
-    length += planner::norm(in.goal_m - last);
-    p.steps = rs_.global_steps;
+    std::vector<planner::Vec2> waypoints;
+    for (const auto& w : s_.waypoints) waypoints.push_back({w.x_m, w.y_m});
+    planner::PlanningProblem p =
+        planner::whole_route_problem(receding_.problem_for(in), waypoints, rs_.global_steps);
     p.start_heading_rad = heading_rad;
-    p.dt_s = 2.0 * length / p.nominal_speed_mps / p.steps;
     // The MILP's seconds-apart samples as a trajectory a hull can follow.
     const planner::MilpPlanner milp(rs_.planner.milp, clock_);
     return planner::plan_global(milp, p, rs_.planner.refine).refined.plan;

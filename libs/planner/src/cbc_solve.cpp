@@ -169,6 +169,14 @@ LpSession::LpSession(const LinearModel& model) : clp_(std::make_unique<Clp>()) {
 
 LpSession::~LpSession() = default;
 
+void LpSession::set_iteration_limit(int iterations) {
+  clp_->solver.setIntParam(OsiMaxNumIteration, iterations);
+}
+
+void LpSession::set_primal_resolve(bool primal) {
+  clp_->solver.setHintParam(OsiDoDualInResolve, !primal, OsiHintDo);
+}
+
 void LpSession::set_row_lower(int row, double lo) { clp_->solver.setRowLower(row, coin_bound(lo)); }
 
 SolveOutcome LpSession::resolve() {

@@ -94,6 +94,10 @@ class LpSession {
   LpSession& operator=(const LpSession&) = delete;
 
   void set_row_lower(int row, double lo);
+  // Simplex iterations per resolve(); an LP stopped there reports an error, not a value.
+  void set_iteration_limit(int iterations);
+  // Resolve by primal instead of dual simplex (faster when row changes mostly relax).
+  void set_primal_resolve(bool primal);
   SolveOutcome resolve();
 
  private:

@@ -8,6 +8,7 @@
 #include "formulation.hpp"
 #include "geometric_seed.hpp"
 #include "helmsman/planner/path_checker.hpp"
+#include "pass_search.hpp"
 #include "validation.hpp"
 
 namespace helmsman::planner {
@@ -229,7 +230,10 @@ class PlanRun {
       return finish(base, detail::solve_milp(base.model, settings_of(params_), std::nullopt),
                     std::nullopt);
     }
-    const std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
+    std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
+    if (seed && params_.switch_descent && detail::pass_search_applies(p_, options)) {
+      seed = descended(options, std::move(*seed));
+    }
     // Every plan better than the incumbent lies in the boxes this bound implies; the slack
     // keeps the incumbent itself feasible despite round-off.
     std::optional<double> bound;
@@ -274,6 +278,18 @@ class PlanRun {
         return finish(f, late, seed);
       }
     }
+  }
+
+  // The seed's switch samples moved to a local optimum, within a share of the time limit
+  // (CBC keeps the rest to improve on it or prove it).
+  Seeded descended(const detail::ModelOptions& options, Seeded seed) const {
+    constexpr double kDescentShare = 0.9;
+    const auto late = [this] {
+      return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
+    };
+    auto d = detail::switch_descent(p_, params_, options, seed.positions, seed.objective, late);
+    if (!d || d->objective >= seed.objective) return seed;
+    return Seeded{std::move(d->positions), d->objective};
   }
 
   // The time limit covers the whole plan() call when the caller gave a clock (model

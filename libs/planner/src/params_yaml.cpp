@@ -25,6 +25,7 @@ void read_milp(config::Reader& r, PlannerParams& p) {
   p.clearance_buffer_m = r.number_or("clearance_buffer_m", p.clearance_buffer_m, kNonNegative);
   p.use_geometric_seed = r.boolean_or("use_geometric_seed", p.use_geometric_seed);
   p.homotopy_seeds = r.boolean_or("homotopy_seeds", p.homotopy_seeds);
+  p.switch_descent = r.boolean_or("switch_descent", p.switch_descent);
   p.cut_generators = r.boolean_or("cut_generators", p.cut_generators);
   p.min_round_share = r.number_or("min_round_share", p.min_round_share, Range{0.0, 1.0});
   p.step_bound_cuts = r.boolean_or("step_bound_cuts", p.step_bound_cuts);

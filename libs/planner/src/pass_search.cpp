@@ -4,8 +4,11 @@
 #include <array>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <queue>
+#include <set>
 #include <thread>
+#include <utility>
 
 namespace helmsman::planner::detail {
 
@@ -187,6 +190,15 @@ class Worker {
   explicit Worker(const FaceModel& fm)
       : fm_(fm), lp_(fm.base.model), on_(fm.base.model.rows(), 0) {}
 
+  // A move's LP rarely needs more than a hundred pivots from its neighbour's basis; one
+  // that needs far more is seldom better, and would cost a descent step's worth of time.
+  // Primal resolves measured 10-20 % faster here than dual ones.
+  void tune_for_descent() {
+    constexpr int kMaxPivots = 200;
+    lp_.set_iteration_limit(kMaxPivots);
+    lp_.set_primal_resolve(true);
+  }
+
   // threshold: the incumbent's value less the gap; nodes at or above it are pruned.
   Evaluated evaluate(const Node& node, double threshold) {
     Evaluated out;
@@ -210,6 +222,14 @@ class Worker {
     return out;
   }
 
+  // The LP of fully decided windows: exactly the MILP with those switches and sides.
+  std::optional<std::pair<double, std::vector<Vec2>>> solve(const std::vector<Window>& windows) {
+    if (!switch_rows(shared_faces(windows, fm_.steps))) return std::nullopt;
+    const SolveOutcome lp = lp_.resolve();
+    if (lp.result != SolveResult::optimal) return std::nullopt;
+    return std::pair{lp.objective, positions_of(fm_.base, lp.values)};
+  }
+
  private:
   // False if a shared face is out of reach (the node is infeasible without an LP).
   bool switch_rows(const std::vector<FaceAt>& faces) {
@@ -230,6 +250,111 @@ class Worker {
   const FaceModel& fm_;
   LpSession lp_;
   std::vector<char> on_;
+};
+
+// The switches and side of a path that passes obstacle i once: the latest A the front face
+// allows, then the earliest B; nullopt if the path does not pass it once.
+std::optional<Window> decode(const std::array<std::vector<char>, 4>& holds, int steps) {
+  std::vector<char> behind_from(steps + 2, 1);
+  for (int k = steps; k >= 0; --k) behind_from[k] = behind_from[k + 1] && holds[kBack][k];
+  int front_until = -1;  // front face clear at samples 0..front_until
+  while (front_until < steps && holds[kFront][front_until + 1]) ++front_until;
+  for (int a = std::max(0, front_until); a >= 0; --a) {
+    if (a >= 1 && a > front_until) continue;
+    for (int side : {kLeft, kRight}) {
+      for (int b = a; b <= steps; ++b) {
+        if (b > a && !(holds[side][a] && holds[side][b])) break;
+        if (b == steps || behind_from[b]) return Window{a, a, b, b, side};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Local search over fully decided windows: one switch (or both) moved by a sample, repeated
+// while it improves, then side flips; every choice is solved once.
+class Descent {
+ public:
+  Descent(const FaceModel& fm, std::vector<Window> state, const std::function<bool()>& late)
+      : fm_(fm), worker_(fm), state_(std::move(state)), late_(late) {}
+
+  std::optional<SwitchDescent> run() {
+    auto first = worker_.solve(state_);
+    if (!first) return std::nullopt;
+    worker_.tune_for_descent();
+    out_ = SwitchDescent{std::move(first->second), first->first, 1};
+    seen_.insert(key(state_));
+    constexpr int kShifts[][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}, {-1, -1}, {1, 1}};
+    // The seed's schedule is often off as a whole: shift every switch first.
+    for (int d : {-1, 1}) {
+      while (!stopped() && accept_all(d)) {
+      }
+    }
+    for (bool improved = true; improved && !stopped();) {
+      improved = false;
+      for (std::size_t i = 0; i < state_.size(); ++i) {
+        for (const auto& d : kShifts) {
+          while (!stopped() && accept(i, shifted(state_[i], d[0], d[1]))) improved = true;
+        }
+      }
+      for (std::size_t i = 0; !improved && i < state_.size() && !stopped(); ++i) {
+        Window flipped = state_[i];
+        flipped.side = flipped.side == kLeft ? kRight : kLeft;
+        improved = accept(i, flipped);
+      }
+    }
+    return out_;
+  }
+
+ private:
+  static Window shifted(Window w, int da, int db) {
+    w.a_lo = w.a_hi = w.a_lo + da;
+    w.b_lo = w.b_hi = w.b_lo + db;
+    return w;
+  }
+
+  static std::vector<int> key(const std::vector<Window>& state) {
+    std::vector<int> k;
+    for (const Window& w : state) k.insert(k.end(), {w.a_lo, w.b_lo, w.side});
+    return k;
+  }
+
+  bool stopped() const { return late_ && late_(); }
+
+  bool accept_all(int d) {
+    std::vector<Window> candidate;
+    for (const Window& w : state_) candidate.push_back(shifted(w, d, d));
+    return accept(std::move(candidate));
+  }
+
+  // Moves obstacle i to w if that choice is valid, new and better.
+  bool accept(std::size_t i, const Window& w) {
+    std::vector<Window> candidate = state_;
+    candidate[i] = w;
+    return accept(std::move(candidate));
+  }
+
+  bool accept(std::vector<Window> candidate) {
+    for (const Window& w : candidate) {
+      if (w.a_lo < 0 || w.a_lo > w.b_lo || w.b_lo > fm_.steps) return false;
+    }
+    if (!seen_.insert(key(candidate)).second) return false;
+    ++out_.lps;
+    auto r = worker_.solve(candidate);
+    if (!r) return false;
+    if (r->first >= out_.objective - 1e-9 * std::max(1.0, out_.objective)) return false;
+    state_ = std::move(candidate);
+    out_.objective = r->first;
+    out_.positions = std::move(r->second);
+    return true;
+  }
+
+  const FaceModel& fm_;
+  Worker worker_;
+  std::vector<Window> state_;
+  const std::function<bool()>& late_;
+  std::set<std::vector<int>> seen_;  // choices solved once already
+  SwitchDescent out_;
 };
 
 Window initial_window(const FaceModel& fm, int i) {
@@ -337,6 +462,22 @@ bool pass_search_applies(const PlanningProblem& problem, const ModelOptions& opt
     if (!pass_once_faces(problem, options, i)) return false;
   }
   return options.segments && options.active.empty();
+}
+
+std::optional<SwitchDescent> switch_descent(const PlanningProblem& problem,
+                                            const PlannerParams& params,
+                                            const ModelOptions& options,
+                                            const std::vector<Vec2>& path,
+                                            std::optional<double> cost_bound,
+                                            const std::function<bool()>& out_of_time) {
+  const FaceModel fm = face_model(problem, params, options, cost_bound);
+  std::vector<Window> state;
+  for (int i = 0; i < static_cast<int>(fm.faces.size()); ++i) {
+    auto w = decode(clear_faces(fm, i, path), fm.steps);
+    if (!w) return std::nullopt;
+    state.push_back(*w);
+  }
+  return Descent(fm, std::move(state), out_of_time).run();
 }
 
 PassSearchResult pass_search(const PlanningProblem& problem, const PlannerParams& params,

@@ -38,6 +38,22 @@ struct PassSearchSettings {
   std::function<bool()> out_of_time;  // polled between nodes; may be empty
 };
 
+struct SwitchDescent {
+  std::vector<Vec2> positions;
+  double objective = 0.0;
+  int lps = 0;
+};
+
+// Local search from a path that passes every obstacle once: its switch samples and sides,
+// then moves of one switch by a sample (or both, or the side) while the exact LP of the
+// moved choice improves. A local optimum, not a proof; nullopt if the path is not decodable.
+std::optional<SwitchDescent> switch_descent(const PlanningProblem& problem,
+                                            const PlannerParams& params,
+                                            const ModelOptions& options,
+                                            const std::vector<Vec2>& path,
+                                            std::optional<double> cost_bound,
+                                            const std::function<bool()>& out_of_time);
+
 PassSearchResult pass_search(const PlanningProblem& problem, const PlannerParams& params,
                              const ModelOptions& options, const PassSearchSettings& settings);
 

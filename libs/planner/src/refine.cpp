@@ -270,6 +270,21 @@ RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
   return out;
 }
 
+PlanningProblem whole_route_problem(PlanningProblem from, const std::vector<Vec2>& waypoints,
+                                    int steps) {
+  from.waypoints_m = waypoints;
+  double length = 0.0;
+  Vec2 last = from.start_m;
+  for (const Vec2& w : waypoints) {
+    length += norm(w - last);
+    last = w;
+  }
+  length += norm(from.goal_m - last);
+  from.steps = steps;
+  from.dt_s = 2.0 * length / from.nominal_speed_mps / steps;
+  return from;
+}
+
 GlobalPlan plan_global(const MilpPlanner& planner, PlanningProblem problem,
                        const RefineParams& params) {
   GlobalPlan out;

@@ -7,7 +7,10 @@
 #include <cmath>
 
 #include "formulation.hpp"
+#include "geometric_seed.hpp"
 #include "helmsman/planner/milp_planner.hpp"
+#include "helmsman/planner/path_checker.hpp"
+#include "helmsman/planner/reference_problems.hpp"
 #include "linear_model.hpp"
 #include "pass_search.hpp"
 
@@ -124,6 +127,57 @@ TEST(PlannerCrossCheck, GlpkFindsTheSameOptimumAsCbc) {
       EXPECT_NEAR(plan.objective, *glpk, 1e-5 * (1.0 + *glpk));
     }
   }
+}
+
+// The planner's starting point: the free visibility-graph path, made exact by the LP of the
+// faces it clears.
+std::pair<std::vector<Vec2>, double> seed_of(const PlanningProblem& p,
+                                             const PlannerParams& params) {
+  const auto path =
+      detail::geometric_seed(p, 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m);
+  if (!path) return {};
+  detail::Formulated f = detail::formulate(p, params, detail::options_for(params), std::nullopt);
+  detail::fix_binaries(f, detail::assignment_for(f, *path));
+  const detail::SolveOutcome lp = detail::solve_lp(f.model);
+  if (lp.result != detail::SolveResult::optimal) return {};
+  return {detail::positions_of(f, lp.values), lp.objective};
+}
+
+// Every move of the switch descent solves the exact MILP with that choice, so its result is
+// a genuine plan no dearer than the seed; from the seed, which passes the boxes late, it
+// reaches CBC's proven optimum on these instances.
+TEST(PlannerSwitchDescent, ReachesTheProvenOptimumFromTheGeometricSeed) {
+  PlannerParams cbc_only = ours();
+  cbc_only.switch_descent = false;
+  const std::vector<PlanningProblem> problems{small_instance(2, 14), paper_problem(40)};
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const PlanningProblem& p = problems[i];
+    const Plan optimum = MilpPlanner(cbc_only).plan(p);
+    ASSERT_EQ(optimum.status, PlanStatus::optimal) << i << ": " << optimum.reason;
+    const auto [seed, seed_cost] = seed_of(p, ours());
+    ASSERT_FALSE(seed.empty()) << i;
+    ASSERT_GT(seed_cost, optimum.objective + 1e-3) << i << ": nothing to descend";
+    const detail::ModelOptions options = detail::options_for(ours());
+    ASSERT_TRUE(detail::pass_search_applies(p, options)) << i;
+    const auto d = detail::switch_descent(p, ours(), options, seed, std::nullopt, {});
+    ASSERT_TRUE(d.has_value()) << i;
+    EXPECT_NEAR(d->objective, optimum.objective, 1e-5 * (1.0 + optimum.objective))
+        << i << ": seed " << seed_cost << ", " << d->lps << " LPs";
+    EXPECT_NEAR(deviation_cost(p, ours(), d->positions), d->objective, 1e-6) << i;
+    const CheckResult check =
+        PathChecker::for_problem(p).check(timed_points(d->positions, p.dt_s), p.obstacles);
+    EXPECT_TRUE(check.ok) << i << ": " << check.violation;
+  }
+}
+
+// A path that does not pass every box once (here: through one) has no switch samples.
+TEST(PlannerSwitchDescent, RefusesAPathItCannotDecode) {
+  const PlanningProblem p = small_instance(1, 14);
+  std::vector<Vec2> straight;
+  for (int k = 0; k <= p.steps; ++k) straight.push_back(p.reference_at(k));
+  EXPECT_FALSE(
+      detail::switch_descent(p, ours(), detail::options_for(ours()), straight, std::nullopt, {})
+          .has_value());
 }
 
 // Small instances for the step cuts: boxes on the route, plus one crossing vessel.

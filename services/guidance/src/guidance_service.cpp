@@ -26,7 +26,7 @@ void GuidanceService::configure(config::Reader& c) {
   settings_.obstacle_timeout_s = c.number_or("obstacle_timeout_s", 3.0, {0.05, 600.0});
   settings_.margin_growth_mps = c.number_or("margin_growth_mps", 0.05, {0.0, 5.0});
   settings_.static_speed_mps = c.number_or("static_speed_mps", 0.08, {0.0, 1.0});
-  settings_.global_max_steps = static_cast<int>(c.integer_or("global_max_steps", 240, 10, 2000));
+  settings_.global_steps = static_cast<int>(c.integer_or("global_steps", 60, 10, 2000));
 }
 
 void GuidanceService::activate(node::Context& ctx) {
@@ -119,21 +119,10 @@ std::optional<planner::ReplanInput> GuidanceService::replan_input(const Inputs& 
 
 planner::PlanningProblem GuidanceService::global_problem(const planner::ReplanInput& in,
                                                          const msg::Mission& m) const {
-  planner::PlanningProblem p = receding_->problem_for(in);
-  p.waypoints_m.clear();
-  double length = 0.0;
-  planner::Vec2 last = in.position_m;
-  for (const auto& w : m.waypoints()) {
-    p.waypoints_m.push_back({w.position().x(), w.position().y()});
-    length += planner::norm(p.waypoints_m.back() - last);
-    last = p.waypoints_m.back();
-  }
-  length += planner::norm(in.goal_m - last);
-  // Room for detours: 40 % more than the reference needs, then the cap.
-  const double needed = length / p.nominal_speed_mps / p.dt_s;
-  p.steps =
-      std::clamp(static_cast<int>(std::ceil(needed * 1.4)) + 10, 10, settings_.global_max_steps);
-  return p;
+  std::vector<planner::Vec2> waypoints;
+  for (const auto& w : m.waypoints()) waypoints.push_back({w.position().x(), w.position().y()});
+  return planner::whole_route_problem(receding_->problem_for(in), waypoints,
+                                      settings_.global_steps);
 }
 
 void GuidanceService::step(std::int64_t now_ns) {

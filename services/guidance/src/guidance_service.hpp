@@ -20,7 +20,7 @@ struct GuidanceSettings {
   double obstacle_timeout_s = 3.0;  // older obstacle lists are reported stale [s]
   double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
   double static_speed_mps = 0.08;   // slower obstacles are planned as moored [m/s]
-  int global_max_steps = 240;       // cap on N for a global plan [-]
+  int global_steps = 60;            // N of a global plan (over twice the route's duration) [-]
 };
 
 class GuidanceService final : public node::Service {

@@ -83,12 +83,19 @@ json bench_global(int runs, int threads) {
   const Series with_all = run_global(problem, all_cuts, runs);
   const Series paper = run_global(problem, params_with(Formulation::paper, threads, 120, false),
                                   std::max(1, runs / 2));
-  // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven.
+  // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven;
+  // with and without the switch descent from the seed.
   const Series fast =
       run_global(problem, params_with(Formulation::ours, threads, 0.25, false), runs);
-  std::fprintf(stderr, "  ours, 0.25 s limit: %s obj %9.4f (bound %.4f) median %.3f s\n",
+  PlannerParams no_descent = params_with(Formulation::ours, threads, 0.25, false);
+  no_descent.switch_descent = false;
+  const Series fast_plain = run_global(problem, no_descent, runs);
+  std::fprintf(stderr,
+               "  ours, 0.25 s limit: %s obj %9.4f (bound %.4f) median %.3f s p99 %.3f s; "
+               "without the switch descent obj %9.4f\n",
                to_string(fast.last.status), fast.last.objective, fast.last.best_bound,
-               quantile(fast.seconds, 0.5));
+               quantile(fast.seconds, 0.5), quantile(fast.seconds, 0.99),
+               fast_plain.last.objective);
   // Root LP bounds with and without the per-step cuts (ours), to judge the cuts.
   const double root_cut =
       root_lp_bound(problem, params_with(Formulation::ours, threads, 60, false));
@@ -142,6 +149,10 @@ json bench_global(int runs, int threads) {
           {"ours_time_limited_objective", fast.last.objective},
           {"ours_time_limited_status", to_string(fast.last.status)},
           {"ours_time_limited_best_bound", fast.last.best_bound},
+          {"ours_time_limited_p99_s", quantile(fast.seconds, 0.99)},
+          // Share by which the plan within 0.25 s exceeds the proven optimum (0: found it).
+          {"ours_time_limited_excess", fast.last.objective / ours.last.objective - 1.0},
+          {"ours_time_limited_without_descent_objective", fast_plain.last.objective},
           {"ours_paper_semantics_objective", same.last.objective},
           {"ours_paper_semantics_median_s", sm},
           {"ours_paper_semantics_speedup", pm / sm},

@@ -32,6 +32,11 @@ struct PlannerParams {
   // obstacles (up to 4 of them), descending the cheapest few (on `threads` threads). Off by
   // default: on the paper scenario no forced side beat the free seed's 117.5 after descent.
   bool homotopy_seeds = false;
+  // ours, every obstacle a static rectangle passed once (global plans): move the seed's
+  // switch samples (where the path turns beside and behind each obstacle) and sides one
+  // sample at a time while the exact LP of the move improves, before CBC. On the paper
+  // scenario this reaches the proven optimum from the visibility-graph seed in ~50 LPs.
+  bool switch_descent = true;
   bool cut_generators = true;  // CBC's default cut generators
   // Do not start another lazy round with less than this share of the time limit left when
   // an incumbent exists: CBC's preprocessing and root overrun tiny limits.

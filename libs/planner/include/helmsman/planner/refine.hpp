@@ -37,6 +37,13 @@ struct RefineResult {
 RefineResult refine_plan(const PlanningProblem& problem, const Plan& plan,
                          const PlannerParams& milp, const RefineParams& params);
 
+// The whole route as one problem (the paper's global mode), from the problem of the moment
+// (start, limits, obstacles, goal): through `waypoints` to the goal in `steps` samples that
+// span twice the route's duration at the nominal speed (room for detours, and to arrive
+// and hold). The MILP's samples are then seconds apart; plan_global refines them.
+PlanningProblem whole_route_problem(PlanningProblem from, const std::vector<Vec2>& waypoints,
+                                    int steps);
+
 struct GlobalPlan {
   RefineResult refined;             // .plan is what to follow
   bool start_cone_dropped = false;  // no plan within the cone in time: planned without it
