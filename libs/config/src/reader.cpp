@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 namespace helmsman::config {
@@ -13,6 +14,26 @@ std::string describe(const Range& r) {
   std::ostringstream s;
   s << "[" << r.min << ", " << r.max << "]";
   return s.str();
+}
+
+// yaml-cpp keeps every entry of a map with a repeated key and finds the first one: the
+// second (often the edit meant to win) would be ignored without a word.
+void reject_duplicate_keys(const YAML::Node& node, const std::string& file,
+                           const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      reject_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const std::string where = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second) throw ConfigError(file, where, "key given twice");
+    reject_duplicate_keys(entry.second, file, where);
+  }
 }
 
 }  // namespace
@@ -57,6 +78,7 @@ Reader Reader::load_file(const std::string& path) {
     throw ConfigError(path, "", std::string("invalid YAML: ") + e.what());
   }
   if (!root.IsMap()) throw ConfigError(path, "", "top level must be a map of keys");
+  reject_duplicate_keys(root, path, "");
   return Reader(file, "", root);
 }
 
@@ -69,6 +91,7 @@ Reader Reader::from_string(std::string_view yaml, std::string source_name) {
     throw ConfigError(*file, "", std::string("invalid YAML: ") + e.what());
   }
   if (!root.IsMap()) throw ConfigError(*file, "", "top level must be a map of keys");
+  reject_duplicate_keys(root, *file, "");
   return Reader(file, "", root);
 }
 

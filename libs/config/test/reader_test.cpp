@@ -84,6 +84,17 @@ TEST(ConfigReader, MissingFileAndBadYaml) {
             std::string::npos);
 }
 
+TEST(ConfigReader, RepeatedKeyNamesTheKey) {
+  const ConfigError top = error_of([] { Reader::from_string("a: 1\nb: 2\na: 3\n", "d.yaml"); });
+  EXPECT_EQ(top.key(), "a");
+  EXPECT_EQ(top.reason(), "key given twice");
+  const ConfigError nested =
+      error_of([] { Reader::from_string("refine:\n  x: 1\nm:\n  - {y: 1, y: 2}\n", "n.yaml"); });
+  EXPECT_EQ(nested.key(), "m[0].y");
+  // The same key in different maps is no repetition.
+  EXPECT_NO_THROW(Reader::from_string("a: {x: 1}\nb: {x: 2}\n", "ok.yaml"));
+}
+
 TEST(ConfigReader, IntegerRejectsFractions) {
   auto r = Reader::from_string("n: 2.5\nm: 7\n", "i.yaml");
   EXPECT_NE(error_of([&] { r.integer("n", 0, 10); }).reason().find("integer"), std::string::npos);
