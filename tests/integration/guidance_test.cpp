@@ -90,6 +90,43 @@ TEST(Guidance, PlansAVerifiedTrajectoryFromTheSimulatorsStateAndMission) {
   EXPECT_EQ(guidance.stop(), 0);
 }
 
+// A global plan takes seconds (here, without obstacles, through its 600 steps); its
+// schedule must start when it arrives, not when planning began, or the controller chases a
+// reference that left without it.
+TEST(Guidance, GlobalPlanStartsWhenPublished) {
+  const int domain = test_domain(0);
+  std::mutex m;
+  std::optional<std::int64_t> received_ns;
+  msg::PlanMode mode = msg::PLAN_HOLD;
+  bus::Participant control(on_domain(domain), contract::embedded(), "control", nullptr);
+  auto reader = control.reader<msg::Trajectory>(
+      "helmsman/trajectory", [&](const msg::Trajectory& t, const auto&) {
+        std::lock_guard lock(m);
+        if (received_ns || t.points().empty()) return;
+        received_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::system_clock::now().time_since_epoch())
+                          .count() -
+                      t.points().front().time_ns();
+        mode = t.mode();
+      });
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
+                    simulator_config(), "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
+                         "warn", "--set", "mode=global", "--set", "global_steps=600"});
+  ASSERT_TRUE(eventually(
+      [&] {
+        std::lock_guard lock(m);
+        return received_ns.has_value();
+      },
+      40s))
+      << "no global plan within 40 s";
+  std::lock_guard lock(m);
+  EXPECT_EQ(mode, msg::PLAN_GLOBAL);
+  // Received this long after its first sample's time: the transport, not the planning.
+  EXPECT_LT(*received_ns, 300'000'000) << static_cast<double>(*received_ns) * 1e-9 << " s late";
+  EXPECT_GT(*received_ns, -50'000'000);
+}
+
 TEST(Guidance, WithoutMissionNothingIsPlanned) {
   const int domain = test_domain(0);
   PlanWatcher watch(domain);

@@ -139,6 +139,7 @@ void GuidanceService::step(std::int64_t now_ns) {
     publish(receding_->replan(*input), now_ns);
     return;
   }
+  const double started_s = seconds_now();
   planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
   planner::PlanningProblem problem = global_problem(*input, *in.mission);
   problem.start_heading_rad = own_ship(*in.state)->heading_rad;
@@ -147,7 +148,10 @@ void GuidanceService::step(std::int64_t now_ns) {
     spdlog::warn("global plan: none within the start cone, made without it");
   if (!made.refined.refined) spdlog::info("global plan not refined: {}", made.refined.reason);
   const planner::Plan& plan = made.refined.plan;
-  publish(plan, now_ns);
+  // A global plan starts from rest and the vessel holds while it is made (seconds): its
+  // schedule starts when it is published, or the vessel would set off that far behind it.
+  const double planning_s = seconds_now() - started_s;
+  publish(plan, now_ns + static_cast<std::int64_t>(std::llround(planning_s * 1e9)));
   // One plan per mission, once it is usable; an unusable one (e.g. made from the first
   // few obstacle tracks) is retried on the next step.
   global_done_ = planner::is_usable(plan.status) && plan.verified;

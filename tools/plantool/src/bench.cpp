@@ -153,6 +153,8 @@ json bench_global(int runs, int threads) {
           // Share by which the plan within 0.25 s exceeds the proven optimum (0: found it).
           {"ours_time_limited_excess", fast.last.objective / ours.last.objective - 1.0},
           {"ours_time_limited_without_descent_objective", fast_plain.last.objective},
+          // The paper formulation's time to its plan over ours' within the 0.25 s limit.
+          {"ours_time_limited_speedup", pm / quantile(fast.seconds, 0.5)},
           {"ours_paper_semantics_objective", same.last.objective},
           {"ours_paper_semantics_median_s", sm},
           {"ours_paper_semantics_speedup", pm / sm},
