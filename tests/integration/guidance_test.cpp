@@ -127,6 +127,57 @@ TEST(Guidance, GlobalPlanStartsWhenPublished) {
   EXPECT_GT(*received_ns, -50'000'000);
 }
 
+double nearest(const msg::Trajectory& t, double x, double y) {
+  double d = INFINITY;
+  for (const auto& q : t.points()) {
+    d = std::min(d, std::hypot(q.position().x() - x, q.position().y() - y));
+  }
+  return d;
+}
+
+// Perception reports far obstacles late: a global plan that a newly reported one blocks is
+// made again round it.
+TEST(Guidance, GlobalModeReplansRoundAnObstacleReportedLater) {
+  const int domain = test_domain(0);
+  PlanWatcher watch(domain);
+  bus::Participant perception(on_domain(domain), contract::embedded(), "perception", nullptr);
+  auto obstacles = perception.writer<msg::ObstacleList>("helmsman/obstacles");
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--config",
+                    simulator_config(), "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level",
+                         "warn", "--set", "mode=global"});
+  ASSERT_TRUE(eventually([&] { return watch.trajectory().has_value(); }, 30s)) << "no plan";
+  const msg::Trajectory first = *watch.trajectory();
+  ASSERT_EQ(first.mode(), msg::PLAN_GLOBAL);
+  // Half way along the paper route (start 0.7, 0.4; goal 2.2, 17.5), where the first plan,
+  // made without obstacles, runs.
+  const double cx = 1.45, cy = 8.95;
+  ASSERT_LT(nearest(first, cx, cy), 0.5);
+  msg::ObstacleList list;
+  list.source_id("perception");
+  msg::Obstacle o;
+  o.id("late");
+  o.pose().x(cx);
+  o.pose().y(cy);
+  o.length(1.6);
+  o.width(0.3);
+  o.confidence(1.0);
+  list.obstacles().push_back(o);
+  ASSERT_TRUE(eventually(
+      [&] {
+        obstacles.write(list);
+        const auto t = watch.trajectory();
+        return t && t->plan_id() != first.plan_id();
+      },
+      30s))
+      << "the plan through the reported obstacle was kept";
+  const msg::Trajectory second = *watch.trajectory();
+  EXPECT_EQ(second.mode(), msg::PLAN_GLOBAL);
+  // Clear of the box (0.8 x 0.15 m half sizes) by the 2 m margin.
+  EXPECT_GT(nearest(second, cx, cy), 2.0);
+  EXPECT_EQ(guidance.stop(), 0);
+}
+
 TEST(Guidance, WithoutMissionNothingIsPlanned) {
   const int domain = test_domain(0);
   PlanWatcher watch(domain);

@@ -5,6 +5,7 @@
 #include <CbcSolver.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -83,11 +84,13 @@ SolveOutcome outcome_of(CbcModel& model, int columns) {
   SolveOutcome out;
   out.seconds = model.getCurrentSeconds();
   out.nodes = model.getNodeCount();
+  // Also without a solution (nothing beat the cutoff in time) the open nodes bound the
+  // optimum; the planner's costs are never negative.
+  out.best_bound = std::max(0.0, model.getBestPossibleObjValue());
   const double* best = model.bestSolution();
   if (best != nullptr) {
     out.values.assign(best, best + columns);
     out.objective = model.getObjValue();
-    out.best_bound = model.getBestPossibleObjValue();
     out.result = model.isProvenOptimal() ? SolveResult::optimal : SolveResult::feasible;
     return out;
   }

@@ -338,7 +338,7 @@ class PlanRun {
       positions = seed->positions;
       const bool proven = out.result == SolveResult::infeasible;
       plan.status = proven ? PlanStatus::optimal : PlanStatus::feasible_time_limit;
-      plan.best_bound = proven ? seed->objective : out.best_bound;
+      plan.best_bound = proven ? seed->objective : std::min(out.best_bound, seed->objective);
     } else {
       const bool infeasible = out.result == SolveResult::infeasible;
       plan = hold(infeasible ? PlanStatus::infeasible : PlanStatus::solver_error,

@@ -3,8 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <limits>
 
 #include "convert.hpp"
+#include "helmsman/planner/path_checker.hpp"
 #include "helmsman/planner/refine.hpp"
 
 namespace helmsman::guidance {
@@ -27,6 +29,9 @@ void GuidanceService::configure(config::Reader& c) {
   settings_.margin_growth_mps = c.number_or("margin_growth_mps", 0.05, {0.0, 5.0});
   settings_.static_speed_mps = c.number_or("static_speed_mps", 0.08, {0.0, 1.0});
   settings_.global_steps = static_cast<int>(c.integer_or("global_steps", 60, 10, 2000));
+  settings_.global_replan_tolerance_m = c.number_or("global_replan_tolerance_m", 0.2, {0.0, 10.0});
+  settings_.global_replan_time_limit_s =
+      c.number_or("global_replan_time_limit_s", 1.0, {0.05, 600.0});
 }
 
 void GuidanceService::activate(node::Context& ctx) {
@@ -76,7 +81,7 @@ void GuidanceService::ensure_planner(const msg::Mission& m) {
   }
   receding_.emplace(settings_.planner.milp, settings_.planner.receding, limits,
                     [this] { return seconds_now(); });
-  global_done_ = false;
+  global_plan_.reset();
   spdlog::info("guidance: mission '{}' to ({:.2f}, {:.2f}) at {:.2f} m/s, margin {:.2f} m",
                m.mission_id(), m.goal().x(), m.goal().y(), limits.nominal_speed_mps,
                limits.safety_margin_m);
@@ -132,29 +137,69 @@ void GuidanceService::step(std::int64_t now_ns) {
     return;
   }
   ensure_planner(*in.mission);
-  if (!settings_.receding && global_done_) return;
   auto input = replan_input(in, seconds_now());
   if (!input) return;
   if (settings_.receding) {
     publish(receding_->replan(*input), now_ns);
     return;
   }
+  step_global(in, *input, now_ns);
+}
+
+// One plan per mission, made again only when the obstacles known now (perception sees the
+// far ones late) come too near it; an unusable one is retried on the next step.
+void GuidanceService::step_global(const Inputs& in, const planner::ReplanInput& input,
+                                  std::int64_t now_ns) {
+  constexpr double kAtRestMps = 0.05;
+  if (global_plan_) {
+    const auto unsafe = global_plan_unsafe(input);
+    if (!unsafe) return;
+    spdlog::warn("global plan {}: {}; replanning from here", plan_id_, *unsafe);
+    diagnostics_->report("global_replanned", node::Level::kWarn, *unsafe);
+  }
+  const bool at_rest = !input.velocity_mps || planner::norm(*input.velocity_mps) < kAtRestMps;
+  planner::PlannerParams milp = settings_.planner.milp;
+  if (!at_rest)
+    milp.time_limit_s = std::min(milp.time_limit_s, settings_.global_replan_time_limit_s);
   const double started_s = seconds_now();
-  planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
-  planner::PlanningProblem problem = global_problem(*input, *in.mission);
-  problem.start_heading_rad = own_ship(*in.state)->heading_rad;
+  planner::MilpPlanner global(milp, [this] { return seconds_now(); });
+  planner::PlanningProblem problem = global_problem(input, *in.mission);
+  if (at_rest) problem.start_heading_rad = own_ship(*in.state)->heading_rad;
   const planner::GlobalPlan made = planner::plan_global(global, problem, settings_.planner.refine);
   if (made.start_cone_dropped)
     spdlog::warn("global plan: none within the start cone, made without it");
   if (!made.refined.refined) spdlog::info("global plan not refined: {}", made.refined.reason);
   const planner::Plan& plan = made.refined.plan;
-  // A global plan starts from rest and the vessel holds while it is made (seconds): its
-  // schedule starts when it is published, or the vessel would set off that far behind it.
-  const double planning_s = seconds_now() - started_s;
-  publish(plan, now_ns + static_cast<std::int64_t>(std::llround(planning_s * 1e9)));
-  // One plan per mission, once it is usable; an unusable one (e.g. made from the first
-  // few obstacle tracks) is retried on the next step.
-  global_done_ = planner::is_usable(plan.status) && plan.verified;
+  // From rest the vessel holds while the plan is made (seconds): its schedule starts when
+  // it is published, or the vessel would set off that far behind it. Under way, the plan
+  // starts from the state it was made from, as a receding one does.
+  const double delay_s = at_rest ? seconds_now() - started_s : 0.0;
+  publish(plan, now_ns + static_cast<std::int64_t>(std::llround(delay_s * 1e9)));
+  global_plan_.reset();
+  if (planner::is_usable(plan.status) && plan.verified) {
+    global_plan_ = plan;
+    global_start_s_ = input.now_s + delay_s;
+  }
+}
+
+// Why the rest of the global plan is no longer safe against the obstacles known now, if so.
+std::optional<std::string> GuidanceService::global_plan_unsafe(
+    const planner::ReplanInput& input) const {
+  const double elapsed_s = input.now_s - global_start_s_;
+  std::vector<planner::PlanPoint> rest;
+  for (planner::PlanPoint q : global_plan_->points) {
+    if (q.t_s < elapsed_s) continue;
+    q.t_s -= elapsed_s;
+    rest.push_back(q);
+  }
+  if (rest.size() < 2 || input.obstacles.empty()) return std::nullopt;
+  const double margin = receding_->problem_for(input).safety_margin_m;
+  const planner::PathChecker clearance(
+      {std::numeric_limits<double>::infinity(), std::nullopt,
+       std::max(0.0, margin - settings_.global_replan_tolerance_m)});
+  const planner::CheckResult check = clearance.check(rest, input.obstacles);
+  if (check.ok) return std::nullopt;
+  return "unsafe against the obstacles known now (" + check.violation + ")";
 }
 
 void GuidanceService::publish(const planner::Plan& plan, std::int64_t now_ns) {

@@ -21,6 +21,11 @@ struct GuidanceSettings {
   double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
   double static_speed_mps = 0.08;   // slower obstacles are planned as moored [m/s]
   int global_steps = 60;            // N of a global plan (over twice the route's duration) [-]
+  // Global mode replans (from where the vessel is) once the plan comes nearer than the
+  // margin less this to an obstacle known now (perception sees the far ones late) [m],
+  // with this MILP time limit, as the vessel is under way by then [s].
+  double global_replan_tolerance_m = 0.2;
+  double global_replan_time_limit_s = 1.0;
 };
 
 class GuidanceService final : public node::Service {
@@ -46,6 +51,8 @@ class GuidanceService final : public node::Service {
   void ensure_planner(const msg::Mission& mission);
   planner::PlanningProblem global_problem(const planner::ReplanInput& in,
                                           const msg::Mission& mission) const;
+  void step_global(const Inputs& in, const planner::ReplanInput& input, std::int64_t now_ns);
+  std::optional<std::string> global_plan_unsafe(const planner::ReplanInput& input) const;
   void publish(const planner::Plan& plan, std::int64_t now_ns);
   double seconds_now() const;
 
@@ -55,7 +62,9 @@ class GuidanceService final : public node::Service {
   Inputs inputs_;
   std::string mission_id_;
   std::optional<planner::RecedingHorizonPlanner> receding_;
-  bool global_done_ = false;
+  // Global mode: the usable plan being followed, its times from global_start_s_ (seconds_now).
+  std::optional<planner::Plan> global_plan_;
+  double global_start_s_ = 0.0;
   std::uint64_t plan_id_ = 0;
   Clock::time_point epoch_ = Clock::now();
   std::optional<bus::Writer<msg::Trajectory>> trajectory_writer_;
