@@ -15,8 +15,7 @@ state_timeout_s: 1.0        # no replanning from a vessel state older than this 
 obstacle_timeout_s: 3.0     # older obstacle lists are used predicted forward, and reported [s]
 margin_growth_mps: 0.05     # clearance growth per second of prediction for moving obstacles [m/s]
 static_speed_mps: 0.08      # obstacles estimated slower than this are planned as moored (no growth; perception gives moored boxes up to 0.06) [m/s]
-global_replan_tolerance_m: 0.2   # global mode replans once its plan comes nearer than margin less this to an obstacle known now [m]
-global_replan_time_limit_s: 1.0  # MILP limit of such a replan (the vessel is under way by then) [s], 0.05..600
+global_replan_tolerance_m: 0.2  # global mode: once its plan comes nearer than margin less this to an obstacle known now, receding horizon for the rest of the mission [m]
 global_steps: 60            # samples N of a global plan, spanning twice the route's nominal duration [-], 10..2000
 
 # Read by the service skeleton (every service has them):

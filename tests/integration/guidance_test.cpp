@@ -135,9 +135,9 @@ double nearest(const msg::Trajectory& t, double x, double y) {
   return d;
 }
 
-// Perception reports far obstacles late: a global plan that a newly reported one blocks is
-// made again round it.
-TEST(Guidance, GlobalModeReplansRoundAnObstacleReportedLater) {
+// Perception reports far obstacles late: once a newly reported one blocks the global plan,
+// the rest of the mission is planned in receding horizon, round it.
+TEST(Guidance, GlobalModeGivesWayToRecedingRoundAnObstacleReportedLater) {
   const int domain = test_domain(0);
   PlanWatcher watch(domain);
   bus::Participant perception(on_domain(domain), contract::embedded(), "perception", nullptr);
@@ -149,9 +149,9 @@ TEST(Guidance, GlobalModeReplansRoundAnObstacleReportedLater) {
   ASSERT_TRUE(eventually([&] { return watch.trajectory().has_value(); }, 30s)) << "no plan";
   const msg::Trajectory first = *watch.trajectory();
   ASSERT_EQ(first.mode(), msg::PLAN_GLOBAL);
-  // Half way along the paper route (start 0.7, 0.4; goal 2.2, 17.5), where the first plan,
-  // made without obstacles, runs.
-  const double cx = 1.45, cy = 8.95;
+  // On the paper route (start 0.7, 0.4; goal 2.2, 17.5), where the first plan, made
+  // without obstacles, runs, and within the receding horizon's reach.
+  const double cx = 1.02, cy = 4.0;
   ASSERT_LT(nearest(first, cx, cy), 0.5);
   msg::ObstacleList list;
   list.source_id("perception");
@@ -172,7 +172,7 @@ TEST(Guidance, GlobalModeReplansRoundAnObstacleReportedLater) {
       30s))
       << "the plan through the reported obstacle was kept";
   const msg::Trajectory second = *watch.trajectory();
-  EXPECT_EQ(second.mode(), msg::PLAN_GLOBAL);
+  EXPECT_EQ(second.mode(), msg::PLAN_RECEDING);
   // Clear of the box (0.8 x 0.15 m half sizes) by the 2 m margin.
   EXPECT_GT(nearest(second, cx, cy), 2.0);
   EXPECT_EQ(guidance.stop(), 0);

@@ -30,8 +30,6 @@ void GuidanceService::configure(config::Reader& c) {
   settings_.static_speed_mps = c.number_or("static_speed_mps", 0.08, {0.0, 1.0});
   settings_.global_steps = static_cast<int>(c.integer_or("global_steps", 60, 10, 2000));
   settings_.global_replan_tolerance_m = c.number_or("global_replan_tolerance_m", 0.2, {0.0, 10.0});
-  settings_.global_replan_time_limit_s =
-      c.number_or("global_replan_time_limit_s", 1.0, {0.05, 600.0});
 }
 
 void GuidanceService::activate(node::Context& ctx) {
@@ -82,6 +80,7 @@ void GuidanceService::ensure_planner(const msg::Mission& m) {
   receding_.emplace(settings_.planner.milp, settings_.planner.receding, limits,
                     [this] { return seconds_now(); });
   global_plan_.reset();
+  global_abandoned_ = false;
   spdlog::info("guidance: mission '{}' to ({:.2f}, {:.2f}) at {:.2f} m/s, margin {:.2f} m",
                m.mission_id(), m.goal().x(), m.goal().y(), limits.nominal_speed_mps,
                limits.safety_margin_m);
@@ -139,46 +138,46 @@ void GuidanceService::step(std::int64_t now_ns) {
   ensure_planner(*in.mission);
   auto input = replan_input(in, seconds_now());
   if (!input) return;
-  if (settings_.receding) {
+  if (receding_now()) {
     publish(receding_->replan(*input), now_ns);
     return;
   }
   step_global(in, *input, now_ns);
 }
 
-// One plan per mission, made again only when the obstacles known now (perception sees the
-// far ones late) come too near it; an unusable one is retried on the next step.
+// One plan per mission (an unusable one is retried on the next step). Perception reports
+// the far obstacles late: once one comes too near the plan, the rest of the mission is
+// planned in receding horizon, which replans from the vessel under way; a global plan
+// from there (seconds-long steps, a start velocity held over the first of them) was often
+// infeasible near the margins.
 void GuidanceService::step_global(const Inputs& in, const planner::ReplanInput& input,
                                   std::int64_t now_ns) {
-  constexpr double kAtRestMps = 0.05;
   if (global_plan_) {
     const auto unsafe = global_plan_unsafe(input);
     if (!unsafe) return;
-    spdlog::warn("global plan {}: {}; replanning from here", plan_id_, *unsafe);
-    diagnostics_->report("global_replanned", node::Level::kWarn, *unsafe);
+    spdlog::warn("global plan {}: {}; receding horizon for the rest of the mission", plan_id_,
+                 *unsafe);
+    diagnostics_->report("global_plan_abandoned", node::Level::kWarn, *unsafe);
+    global_abandoned_ = true;
+    publish(receding_->replan(input), now_ns);
+    return;
   }
-  const bool at_rest = !input.velocity_mps || planner::norm(*input.velocity_mps) < kAtRestMps;
-  planner::PlannerParams milp = settings_.planner.milp;
-  if (!at_rest)
-    milp.time_limit_s = std::min(milp.time_limit_s, settings_.global_replan_time_limit_s);
   const double started_s = seconds_now();
-  planner::MilpPlanner global(milp, [this] { return seconds_now(); });
+  planner::MilpPlanner global(settings_.planner.milp, [this] { return seconds_now(); });
   planner::PlanningProblem problem = global_problem(input, *in.mission);
-  if (at_rest) problem.start_heading_rad = own_ship(*in.state)->heading_rad;
+  problem.start_heading_rad = own_ship(*in.state)->heading_rad;
   const planner::GlobalPlan made = planner::plan_global(global, problem, settings_.planner.refine);
   if (made.start_cone_dropped)
     spdlog::warn("global plan: none within the start cone, made without it");
   if (!made.refined.refined) spdlog::info("global plan not refined: {}", made.refined.reason);
   const planner::Plan& plan = made.refined.plan;
-  // From rest the vessel holds while the plan is made (seconds): its schedule starts when
-  // it is published, or the vessel would set off that far behind it. Under way, the plan
-  // starts from the state it was made from, as a receding one does.
-  const double delay_s = at_rest ? seconds_now() - started_s : 0.0;
-  publish(plan, now_ns + static_cast<std::int64_t>(std::llround(delay_s * 1e9)));
-  global_plan_.reset();
+  // The vessel holds at rest while the plan is made (seconds): its schedule starts when it
+  // is published, or the vessel would set off that far behind it.
+  const double planning_s = seconds_now() - started_s;
+  publish(plan, now_ns + static_cast<std::int64_t>(std::llround(planning_s * 1e9)));
   if (planner::is_usable(plan.status) && plan.verified) {
     global_plan_ = plan;
-    global_start_s_ = input.now_s + delay_s;
+    global_start_s_ = input.now_s + planning_s;
   }
 }
 
@@ -205,7 +204,7 @@ std::optional<std::string> GuidanceService::global_plan_unsafe(
 void GuidanceService::publish(const planner::Plan& plan, std::int64_t now_ns) {
   ++plan_id_;
   trajectory_writer_->write(
-      to_trajectory(plan, settings_.vessel_id, now_ns, plan_id_, settings_.receding));
+      to_trajectory(plan, settings_.vessel_id, now_ns, plan_id_, receding_now()));
   status_writer_->write(to_status(plan, settings_.vessel_id, now_ns, plan_id_));
   if (!planner::is_usable(plan.status)) {
     diagnostics_->report("plan_" + std::string(planner::to_string(plan.status)), node::Level::kWarn,

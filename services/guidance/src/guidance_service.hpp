@@ -21,11 +21,9 @@ struct GuidanceSettings {
   double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
   double static_speed_mps = 0.08;   // slower obstacles are planned as moored [m/s]
   int global_steps = 60;            // N of a global plan (over twice the route's duration) [-]
-  // Global mode replans (from where the vessel is) once the plan comes nearer than the
-  // margin less this to an obstacle known now (perception sees the far ones late) [m],
-  // with this MILP time limit, as the vessel is under way by then [s].
+  // Global mode gives way to receding horizon once its plan comes nearer than the margin
+  // less this to an obstacle known now (perception sees the far ones late) [m].
   double global_replan_tolerance_m = 0.2;
-  double global_replan_time_limit_s = 1.0;
 };
 
 class GuidanceService final : public node::Service {
@@ -65,6 +63,8 @@ class GuidanceService final : public node::Service {
   // Global mode: the usable plan being followed, its times from global_start_s_ (seconds_now).
   std::optional<planner::Plan> global_plan_;
   double global_start_s_ = 0.0;
+  bool global_abandoned_ = false;  // an obstacle reported later blocked it: receding since
+  bool receding_now() const { return settings_.receding || global_abandoned_; }
   std::uint64_t plan_id_ = 0;
   Clock::time_point epoch_ = Clock::now();
   std::optional<bus::Writer<msg::Trajectory>> trajectory_writer_;
