@@ -24,7 +24,7 @@ pid:
   max_steering_rad: 0.8       # azimuth steering saturation [rad]
   heading_integral_gain_per_s2: 0.0  # integral on heading error [rad/(rad s)]
   lookahead_m: 0.5            # LOS look-ahead distance, the least [m]
-  lookahead_time_s: 2.5       # ... growing to this many seconds at the vessel's speed [s]
+  lookahead_time_s: 3.0       # ... growing to this many seconds at the vessel's speed [s]
   los_integral_gain_per_s: 0.0  # ILOS cross-track integral rate [1/s], 0 = plain LOS
   speed_preview_s: 2.0        # reference speed taken this far ahead [s]
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]

@@ -11,6 +11,8 @@ LosGuidance::LosGuidance(const LosParams& p) : p_(p) {
   if (p.integral_gain_per_s < 0.0) throw std::invalid_argument("LOS integral gain must be >= 0");
   if (!(p.lookahead_time_s >= 0.0))
     throw std::invalid_argument("LOS lookahead_time_s must be >= 0");
+  if (!(p.tangent_preview_m >= 0.0) || !(p.tangent_preview_time_s >= 0.0))
+    throw std::invalid_argument("LOS tangent preview must be >= 0");
 }
 
 void LosGuidance::reset() {
@@ -46,7 +48,8 @@ LosOutput LosGuidance::update(const Trajectory& path, double x, double y, double
   out.cross_track_m = e;
   out.along_m = pr.along_m;
   out.path_tangent_rad = pr.tangent_rad;
-  const double tangent = path.tangent_at(pr.along_m + p_.tangent_preview_m);
+  const double preview = std::max(p_.tangent_preview_m, p_.tangent_preview_time_s * std::abs(u));
+  const double tangent = path.tangent_at(pr.along_m + preview);
   out.course_ref_rad = wrap_angle(tangent - std::atan((e + integral_m_) / delta));
   const double sideslip = u > p_.min_speed_for_sideslip_mps ? std::atan2(v, u) : 0.0;
   out.heading_ref_rad = wrap_angle(out.course_ref_rad - sideslip);

@@ -61,6 +61,23 @@ TEST(LosGuidance, SteersBackTowardsThePathAtTheLookaheadAngle) {
   EXPECT_NEAR(on.heading_ref_rad, 0.0, 1e-12);
 }
 
+// A corner 0.5 m ahead: at rest the 0.2 m preview still sees the northbound leg; at
+// 0.5 m/s the preview grows to 0.75 m and the heading reference already points east.
+TEST(LosGuidance, AnticipatesATurnFurtherAheadTheFasterTheVesselGoes) {
+  const hc::Trajectory corner(0, {{0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, {20.0, 2.0, 2.0}});
+  hc::LosParams p;
+  p.lookahead_time_s = 0.0;  // a fixed 0.5 m look-ahead, on the path: no cross-track term
+  p.min_speed_for_sideslip_mps = 10.0;
+  hc::LosGuidance slow(p), fast(p);
+  EXPECT_NEAR(slow.update(corner, 1.5, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 0.0, 1e-12);
+  EXPECT_NEAR(fast.update(corner, 1.5, 0.0, 0.5, 0.0, 0.05).heading_ref_rad, kPi / 2.0, 1e-12);
+  p.tangent_preview_time_s = 0.0;  // the fixed distance of before
+  hc::LosGuidance fixed(p);
+  EXPECT_NEAR(fixed.update(corner, 1.5, 0.0, 0.5, 0.0, 0.05).heading_ref_rad, 0.0, 1e-12);
+  p.tangent_preview_time_s = -1.0;
+  EXPECT_THROW(hc::LosGuidance{p}, std::invalid_argument);
+}
+
 TEST(LosGuidance, CompensatesSideslip) {
   hc::LosGuidance los({});
   const auto t = north_line();

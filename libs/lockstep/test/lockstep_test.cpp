@@ -89,9 +89,9 @@ TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
 }
 
 // Table 2 on the refined optimal global plan (CBC proves it in about 12 s), with the
-// true state: MPC 0.010 m, PID 0.134 m, both arrive, MPC actuators calmer (total variation).
+// true state: MPC 0.010 m, PID 0.106 m, both arrive, MPC actuators calmer (total variation).
 // With the sensor model the plan starts from an estimate a few centimetres off (MPC
-// 0.022 m, PID 0.128 m); the 2 s incumbent above has a stop-and-turn cusp.
+// 0.022 m, PID 0.101 m); the 2 s incumbent above has a stop-and-turn cusp.
 TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
   const ScenarioResult mpc = fly_paper("mpc", false, 120.0);
   const ScenarioResult pid = fly_paper("pid", false, 120.0);
@@ -103,7 +103,9 @@ TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
     EXPECT_LT(r->kpis.steady_state_error_m, 0.02);  // 0.0003 / 0.007 m after 30 s at the goal
   }
   EXPECT_LT(mpc.kpis.heading_overshoot_pct, 2.0);  // 0.8 %
-  EXPECT_LT(pid.kpis.heading_overshoot_pct, 8.0);  // 5 %: the target's 0 % is not met
+  // PID 0.9 % (5.0 % before the LOS anticipated turns at the vessel's speed): the vessel
+  // leads the path's slow curving after the second turn by 0.7 degrees; the 0 % is not met.
+  EXPECT_LT(pid.kpis.heading_overshoot_pct, 2.0);
   EXPECT_LE(mpc.max_path_deviation_m, 0.02);
   EXPECT_LE(pid.max_path_deviation_m, 0.23);
   ASSERT_EQ(mpc.kpis.actuators.size(), pid.kpis.actuators.size());

@@ -14,9 +14,14 @@ struct LosParams {
   // Delta grows with the speed to at least lookahead_time_s * u: the cross-track error
   // then decays with the same time constant at any speed (a fixed 0.5 m made the loop
   // weave at 0.45 m/s, 0.25 m off the path); 0 = fixed distance.
-  double lookahead_time_s = 2.5;
-  double tangent_preview_m = 0.2;            // path direction taken this far ahead of the closest
-                                             // point: the slow yaw dynamics start a turn early
+  double lookahead_time_s = 3.0;
+  // Turn anticipation: the path direction is taken ahead of the closest point, at least
+  // tangent_preview_m and tangent_preview_time_s at the vessel's speed (the yaw lag is a
+  // time, so the distance it needs grows with the speed; a fixed 0.2 m left the vessel
+  // 0.13 m outside a turn at 0.45 m/s, and steering back to the path swung the heading 5 %
+  // past the new course). 0 s = a fixed distance.
+  double tangent_preview_m = 0.2;
+  double tangent_preview_time_s = 1.5;
   double integral_gain_per_s = 0.0;          // ILOS: cross-track integral rate, 0 = plain LOS
   double max_integral_m = 0.5;               // clamp of the integrated cross-track term
   double min_speed_for_sideslip_mps = 0.05;  // below this the sideslip is not compensated
