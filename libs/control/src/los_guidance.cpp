@@ -11,7 +11,8 @@ LosGuidance::LosGuidance(const LosParams& p) : p_(p) {
   if (p.integral_gain_per_s < 0.0) throw std::invalid_argument("LOS integral gain must be >= 0");
   if (!(p.lookahead_time_s >= 0.0))
     throw std::invalid_argument("LOS lookahead_time_s must be >= 0");
-  if (!(p.tangent_preview_m >= 0.0) || !(p.tangent_preview_time_s >= 0.0))
+  if (!(p.tangent_preview_m >= 0.0) || !(p.tangent_preview_time_s >= 0.0) ||
+      !(p.tangent_chord_m >= 0.0))
     throw std::invalid_argument("LOS tangent preview must be >= 0");
 }
 
@@ -49,7 +50,10 @@ LosOutput LosGuidance::update(const Trajectory& path, double x, double y, double
   out.along_m = pr.along_m;
   out.path_tangent_rad = pr.tangent_rad;
   const double preview = std::max(p_.tangent_preview_m, p_.tangent_preview_time_s * std::abs(u));
-  const double tangent = path.tangent_at(pr.along_m + preview);
+  const double ahead = pr.along_m + preview;
+  const double tangent = p_.tangent_chord_m > 0.0 ? path.chord_direction(ahead - p_.tangent_chord_m,
+                                                                         ahead + p_.tangent_chord_m)
+                                                  : path.tangent_at(ahead);
   out.course_ref_rad = wrap_angle(tangent - std::atan((e + integral_m_) / delta));
   const double sideslip = u > p_.min_speed_for_sideslip_mps ? std::atan2(v, u) : 0.0;
   out.heading_ref_rad = wrap_angle(out.course_ref_rad - sideslip);

@@ -145,6 +145,27 @@ double Trajectory::tangent_at(double along) const {
   return tangents_[std::min(i, tangents_.size() - 1)];
 }
 
+void Trajectory::point_at(double along, double& x, double& y) const {
+  along = std::clamp(along, 0.0, length_m());
+  auto it = std::upper_bound(along_.begin(), along_.end(), along);
+  const auto i =
+      std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - along_.begin(), 1)) - 1,
+               points_.size() - 1);
+  x = points_[i].x_m, y = points_[i].y_m;
+  if (i + 1 >= points_.size() || along_[i + 1] - along_[i] < kMinStep) return;
+  const double w = (along - along_[i]) / (along_[i + 1] - along_[i]);
+  x += w * (points_[i + 1].x_m - x), y += w * (points_[i + 1].y_m - y);
+}
+
+double Trajectory::chord_direction(double from, double to) const {
+  if (points_.empty()) return 0.0;
+  double xa, ya, xb, yb;
+  point_at(from, xa, ya);
+  point_at(to, xb, yb);
+  if (std::hypot(xb - xa, yb - ya) < 1e-6) return tangent_at(from);
+  return std::atan2(yb - ya, xb - xa);
+}
+
 double Trajectory::distance_to_path_m(double x, double y) const {
   return std::abs(project(x, y).cross_m);
 }

@@ -78,6 +78,24 @@ TEST(LosGuidance, AnticipatesATurnFurtherAheadTheFasterTheVesselGoes) {
   EXPECT_THROW(hc::LosGuidance{p}, std::invalid_argument);
 }
 
+// A refined plan's kink: 1 m north, a 3.6 cm segment running back east-south-east (106
+// degrees), then north again. The look-ahead point lands on the kink: its own direction
+// would swing the heading reference 106 degrees for the time it takes to pass; the chord
+// over +-0.2 m about it keeps within 6 degrees of north.
+TEST(LosGuidance, AKinkInThePathDoesNotSwingTheHeadingReference) {
+  const hc::Trajectory kinked(
+      0, {{0.0, 0.0, 0.0}, {5.0, 1.0, 0.0}, {5.2, 0.99, 0.035}, {10.0, 2.0, 0.035}});
+  EXPECT_NEAR(kinked.chord_direction(0.2, 0.8), 0.0, 1e-12);
+  EXPECT_NEAR(kinked.chord_direction(0.815, 1.215), std::atan2(0.035, 0.354), 2e-3);
+  hc::LosParams p;
+  p.lookahead_time_s = 0.0;
+  hc::LosGuidance chord(p);
+  EXPECT_NEAR(chord.update(kinked, 0.815, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 0.0, 0.1);
+  p.tangent_chord_m = 0.0;  // the segment at the look-ahead point, as before
+  hc::LosGuidance segment(p);
+  EXPECT_GT(segment.update(kinked, 0.815, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 1.5);
+}
+
 TEST(LosGuidance, CompensatesSideslip) {
   hc::LosGuidance los({});
   const auto t = north_line();

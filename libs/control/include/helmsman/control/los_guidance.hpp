@@ -22,6 +22,11 @@ struct LosParams {
   // past the new course). 0 s = a fixed distance.
   double tangent_preview_m = 0.2;
   double tangent_preview_time_s = 1.5;
+  // ... and averaged over +- tangent_chord_m about that point (the chord's direction): a
+  // refined plan has centimetre kinks (on one paper incumbent a 3.5 cm segment ran 80
+  // degrees off the path, and the heading reference swung with it for a second). 0 = the
+  // segment's own direction.
+  double tangent_chord_m = 0.2;
   double integral_gain_per_s = 0.0;          // ILOS: cross-track integral rate, 0 = plain LOS
   double max_integral_m = 0.5;               // clamp of the integrated cross-track term
   double min_speed_for_sideslip_mps = 0.05;  // below this the sideslip is not compensated

@@ -51,6 +51,9 @@ class Trajectory {
                          std::size_t last = static_cast<std::size_t>(-1)) const;
   double distance_to_path_m(double x_m, double y_m) const;
   double tangent_at(double along_m) const;  // path direction at an arc length (clamped)
+  // Direction of the chord between the path's points at two arc lengths (clamped to the
+  // path): the mean direction over that stretch; tangent_at(from) when they coincide.
+  double chord_direction(double from_m, double to_m) const;
   std::size_t segments() const { return points_.size() < 2 ? 0 : points_.size() - 1; }
 
  private:
@@ -58,6 +61,7 @@ class Trajectory {
   std::size_t segment_at(double t_s) const;
   void position(double t_s, double& x_m, double& y_m, double& along_m) const;
   double course_near(double t_s) const;
+  void point_at(double along_m, double& x_m, double& y_m) const;
 
   std::int64_t start_ns_ = 0;
   std::vector<TrajectoryPoint> points_;
