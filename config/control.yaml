@@ -36,7 +36,7 @@ mpc:
   step_s: 0.1                 # prediction step [s]
   prediction_horizon: 30      # Np [steps]
   control_horizon: 10         # Nc [moves]
-  state_weight: [2000.0, 2000.0, 40.0, 20.0, 20.0, 5.0]  # on x [1/m^2], y [1/m^2], psi
+  state_weight: [2000.0, 2000.0, 40.0, 20.0, 20.0, 200.0]  # on x [1/m^2], y [1/m^2], psi
                               # [1/rad^2], u, v [s^2/m^2], r [s^2/rad^2] errors
   terminal_weight_scale: 5.0  # Q_N = scale * Q [-]
   increment_weight: [20.0, 20.0, 80.0]  # on dtau: X, Y [1/N^2], N [1/(N m)^2]

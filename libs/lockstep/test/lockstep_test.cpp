@@ -89,9 +89,9 @@ TEST(LockstepPaperScenario, MpcReachesTheGoalKeepingTheMargin) {
 }
 
 // Table 2 on the refined optimal global plan (CBC proves it in about 12 s), with the
-// true state: MPC 0.010 m, PID 0.106 m, both arrive, MPC actuators calmer (total variation).
+// true state: MPC 0.009 m, PID 0.143 m, both arrive, MPC actuators calmer (total variation).
 // With the sensor model the plan starts from an estimate a few centimetres off (MPC
-// 0.022 m, PID 0.101 m); the 2 s incumbent above has a stop-and-turn cusp.
+// 0.022 m, PID 0.147 m); the 2 s incumbent above has a stop-and-turn cusp.
 TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
   const ScenarioResult mpc = fly_paper("mpc", false, 120.0);
   const ScenarioResult pid = fly_paper("pid", false, 120.0);
@@ -100,12 +100,12 @@ TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
     ASSERT_EQ(r->plans.front().status, "optimal");
     expect_safe_arrival(*r, false);  // proving the plan takes CBC ~12 s (60-70 s in ASan)
     EXPECT_TRUE(r->success) << r->failure;
-    EXPECT_LT(r->kpis.steady_state_error_m, 0.02);  // 0.0003 / 0.007 m after 30 s at the goal
+    EXPECT_LT(r->kpis.steady_state_error_m, 0.02);  // 0.0003 / 0.013 m after 30 s at the goal
   }
-  EXPECT_LT(mpc.kpis.heading_overshoot_pct, 2.0);  // 0.8 %
-  // PID 0.9 % (5.0 % before the LOS anticipated turns at the vessel's speed): the vessel
-  // leads the path's slow curving after the second turn by 0.7 degrees; the 0 % is not met.
-  EXPECT_LT(pid.kpis.heading_overshoot_pct, 2.0);
+  // MPC 0.2 % (0.8 % with the former yaw-rate weight 5); PID 0.6 % (5.0 % before the LOS
+  // anticipated turns at the vessel's speed): the 0 % is not quite met.
+  EXPECT_LT(mpc.kpis.heading_overshoot_pct, 0.6);
+  EXPECT_LT(pid.kpis.heading_overshoot_pct, 1.5);
   EXPECT_LE(mpc.max_path_deviation_m, 0.02);
   EXPECT_LE(pid.max_path_deviation_m, 0.23);
   ASSERT_EQ(mpc.kpis.actuators.size(), pid.kpis.actuators.size());
@@ -116,7 +116,8 @@ TEST(LockstepPaperScenario, Table2OnTheRefinedOptimalPlan) {
 }
 
 // On the 2 s incumbent (a plan that varies with machine load) the PID arrives and keeps
-// most of the margin: 0.19 m at worst here.
+// most of the margin: 0.22 m at worst on an idle machine's incumbent; 0.43 m, 0.03 m into
+// the margin, on the poorer one a loaded machine finds (a 3 cm kink in a slow corner).
 TEST(LockstepPaperScenario, PidReachesTheGoalOnTheIncumbent) {
   const ScenarioResult r = fly_paper("pid");
   EXPECT_EQ(r.planner.mode, "global");

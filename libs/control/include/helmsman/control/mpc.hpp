@@ -25,7 +25,9 @@ struct MpcParams {
   int prediction_horizon = 30;  // Np steps
   int control_horizon = 10;     // Nc moves
   // Stage weights on [x, y, psi, u, v, r] errors (1/m^2, 1/m^2, 1/rad^2, s^2/m^2, ...).
-  Vector6 state_weight = (Vector6() << 2000.0, 2000.0, 40.0, 20.0, 20.0, 5.0).finished();
+  // The yaw-rate weight damps the heading at the end of a turn: 5 let it swing 0.7 degrees
+  // past the course (0.8 % of the paper's last turn), 200 keeps it within 0.2 degrees.
+  Vector6 state_weight = (Vector6() << 2000.0, 2000.0, 40.0, 20.0, 20.0, 200.0).finished();
   double terminal_weight_scale = 5.0;                     // Q_N = scale * Q
   Eigen::Vector3d increment_weight = {20.0, 20.0, 80.0};  // r_w on dtau, 1/N^2, 1/(N m)^2
   Eigen::Vector3d tau_weight = {0.01, 0.01, 0.01};        // on tau itself
