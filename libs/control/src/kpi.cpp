@@ -5,6 +5,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace helmsman::control {
 namespace {
@@ -87,49 +88,134 @@ double heading_overshoot_pct(const std::vector<double>& psi, double final_rad) {
   return 100.0 * beyond / std::abs(change);
 }
 
-// Per turn of the reference: a span where its course rate keeps one sign above
-// kTurnRate and which changes the course by at least kMinTurn (a corner, not the ripple of
-// a refined plan); how far the heading swings past the reference's course from the turn's
-// end until the next span begins, in % of the turn. No turn: the whole run as one step.
-double turn_overshoot_pct(const RunLog& log, const Trajectory& ref) {
+namespace {
+
+// The reference's direction between its positions half_window_s before and after t.
+double chord_course(const Trajectory& ref, double t_s, double half_window_s, double last) {
+  const TrajectorySample a = ref.at_s(t_s - half_window_s), b = ref.at_s(t_s + half_window_s);
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  return std::hypot(dx, dy) > 1e-6 ? std::atan2(dy, dx) : last;
+}
+
+struct Courses {
+  std::vector<double> course, rate;
+};
+
+// The reference's direction of travel per sample from the chord between its positions
+// half_window_s before and after (standing still over the whole chord: the last direction
+// it had), and its rate: the change of that course over the chord's own length. A stitched
+// receding-horizon reference jumps at every replan (a new plan starts centimetres off the
+// old one, a hold snaps back to the vessel): the course of a short chord swings by tens of
+// degrees at each replan, a chord a few replan periods long sees the route the plans
+// share. On one smooth plan the centred chord keeps the course of an arc (the chord of a
+// circle is parallel to the tangent at its middle) and only rounds the corners.
+Courses chord_courses(const RunLog& log, const Trajectory& ref, double w) {
+  Courses c;
+  double last = ref.at_s(0.0).course_rad, before = last, after = last;
+  for (const auto& s : log.samples) {
+    last = chord_course(ref, s.t_s, w, last);
+    before = chord_course(ref, s.t_s - w, w, before);
+    after = chord_course(ref, s.t_s + w, w, after);
+    c.course.push_back(last);
+    c.rate.push_back(w > 0.0 ? wrap_angle(after - before) / (2.0 * w) : 0.0);
+  }
+  return c;
+}
+
+struct Span {
+  std::size_t begin, end;
+};
+
+// Spans where the course rate keeps one sign above kTurnRate and which change the course
+// by at least kMinTurn: corners, not the ripple of a refined plan.
+std::vector<Span> rate_spans(const Courses& c) {
   constexpr double kTurnRate = 0.01;  // [rad/s]
-  constexpr double kMinTurn = 0.17;   // [rad], 10 degrees
-  constexpr double kMovingMps = 0.02;
-  struct Span {
-    std::size_t begin, end;
-  };
   std::vector<Span> spans;
-  std::vector<TrajectorySample> r;
-  for (const auto& s : log.samples) r.push_back(ref.at_s(s.t_s));
   int sign = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const double rate = r[i].course_rate_radps;
-    const int now = rate > kTurnRate ? 1 : rate < -kTurnRate ? -1 : 0;
+  for (std::size_t i = 0; i < c.rate.size(); ++i) {
+    const int now = c.rate[i] > kTurnRate ? 1 : c.rate[i] < -kTurnRate ? -1 : 0;
     if (now != 0 && (now != sign || spans.back().end + 1 < i)) spans.push_back({i, i});
     if (now != 0) spans.back().end = i;
     sign = now;
   }
-  double worst = 0.0;
+  return spans;
+}
+
+bool is_turn(const Courses& c, const Span& s) {
+  constexpr double kMinTurn = 0.17;  // [rad], 10 degrees
+  return std::abs(wrap_angle(c.course[s.end] - c.course[s.begin])) >= kMinTurn;
+}
+
+bool moving(const Trajectory& ref, double t_s) {
+  constexpr double kMovingMps = 0.02;
+  const TrajectorySample r = ref.at_s(t_s);
+  return std::hypot(r.vx_mps, r.vy_mps) >= kMovingMps;
+}
+
+// Whether the reference, moving, holds the course a turn ended on for turn_held_s before
+// the next turn (within a quarter of the turn, at most 10 degrees): a corner of the route.
+// A stitched reference's jump swings its course and back within a replan or two; a replan
+// that holds the vessel brings the reference to rest.
+bool held(const RunLog& log, const Trajectory& ref, const Courses& c, std::size_t end,
+          std::size_t stop, double change, double held_s) {
+  const double tolerance = std::min(0.25 * std::abs(change), 0.17);
+  for (std::size_t i = end; i < stop; ++i) {
+    if (log.samples[i].t_s - log.samples[end].t_s >= held_s) return true;
+    if (!moving(ref, log.samples[i].t_s)) return false;
+    if (std::abs(wrap_angle(c.course[i] - c.course[end])) > tolerance) return false;
+  }
+  return held_s <= 0.0;
+}
+
+}  // namespace
+
+// Per turn of the reference (rate_spans, is_turn) that it holds (held): how far the
+// heading swings past the reference's course of the moment after the turn, in % of the
+// turn. No turn at all: the whole run as one step.
+TurnOvershoot turn_overshoot(const RunLog& log, const Trajectory& ref, const KpiSettings& st) {
+  if (!(st.course_half_window_s >= 0.0 && st.course_half_window_s < 1e3) ||
+      !(st.turn_held_s >= 0.0 && st.turn_held_s < 1e3)) {
+    throw std::invalid_argument("KPI: course window and turn hold must be in [0, 1000) s");
+  }
+  const Courses c = chord_courses(log, ref, st.course_half_window_s);
+  const std::vector<Span> spans = rate_spans(c);
+  TurnOvershoot out;
   bool any = false;
   for (std::size_t t = 0; t < spans.size(); ++t) {
-    const double c1 = r[spans[t].end].course_rad;
-    const double change = wrap_angle(c1 - r[spans[t].begin].course_rad);
-    if (std::abs(change) < kMinTurn) continue;
+    if (!is_turn(c, spans[t])) continue;
     any = true;
-    const std::size_t stop = t + 1 < spans.size() ? spans[t + 1].begin : r.size();
-    for (std::size_t i = spans[t].end; i < stop; ++i) {
+    const double change = wrap_angle(c.course[spans[t].end] - c.course[spans[t].begin]);
+    std::size_t next_turn = t + 1;
+    while (next_turn < spans.size() && !is_turn(c, spans[next_turn])) ++next_turn;
+    const std::size_t hold_stop =
+        next_turn < spans.size() ? spans[next_turn].begin : c.course.size();
+    if (!held(log, ref, c, spans[t].end, hold_stop, change, st.turn_held_s)) continue;
+    ++out.turns;
+    // Measured until the next span, turn or ripple (a jog is no overshoot of the turn), and
+    // from 2 half-windows before the span's end: the chord's rate outlasts the turn by that
+    // much. Until the span's end against the course the turn ends on (the chord rounds the
+    // corner: its course of the moment lags a vessel that turns with the reference).
+    const std::size_t stop = t + 1 < spans.size() ? spans[t + 1].begin : c.course.size();
+    const double t_end = log.samples[spans[t].end].t_s;
+    for (std::size_t i = spans[t].begin; i < stop; ++i) {
       // A reference at rest (the goal held) has no course to overshoot.
-      if (std::hypot(r[i].vx_mps, r[i].vy_mps) < kMovingMps) continue;
-      // Past the reference's course at that instant (which may still drift on slowly).
+      if (log.samples[i].t_s < t_end - 2.0 * st.course_half_window_s) continue;
+      if (!moving(ref, log.samples[i].t_s)) continue;
+      const double course = c.course[std::max(i, spans[t].end)];
       const double beyond =
-          std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - r[i].course_rad);
-      worst = std::max(worst, 100.0 * beyond / std::abs(change));
+          std::copysign(1.0, change) * wrap_angle(log.samples[i].psi_rad - course);
+      out.pct = std::max(out.pct, 100.0 * beyond / std::abs(change));
     }
   }
-  if (any || r.empty()) return worst;
+  if (any || c.course.empty()) return out;
   std::vector<double> psi;
   for (const auto& s : log.samples) psi.push_back(s.psi_rad);
-  return heading_overshoot_pct(psi, r.back().course_rad);
+  out.pct = heading_overshoot_pct(psi, c.course.back());
+  return out;
+}
+
+double turn_overshoot_pct(const RunLog& log, const Trajectory& ref, const KpiSettings& st) {
+  return turn_overshoot(log, ref, st).pct;
 }
 
 Kpis compute_kpis(const RunLog& log, const Trajectory& ref, const std::vector<Polygon>& obstacles,
@@ -157,7 +243,9 @@ Kpis compute_kpis(const RunLog& log, const Trajectory& ref, const std::vector<Po
   k.mean_path_deviation_m = dev_sum / static_cast<double>(log.samples.size());
   k.steady_state_error_m = ss_n ? ss_sum / ss_n : 0.0;
   k.obstacles_avoided = k.min_clearance_m > 0.0;
-  k.heading_overshoot_pct = turn_overshoot_pct(log, ref);
+  const TurnOvershoot turns = turn_overshoot(log, ref, st);
+  k.heading_overshoot_pct = turns.pct;
+  k.heading_overshoot_turns = turns.turns;
   const double dt = log.samples.size() > 1 ? (log.samples.back().t_s - log.samples.front().t_s) /
                                                  static_cast<double>(log.samples.size() - 1)
                                            : 0.0;

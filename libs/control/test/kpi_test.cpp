@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
 namespace hc = helmsman::control;
 
@@ -86,6 +91,95 @@ TEST(Kpi, TurnOvershootIsAgainstTheCourseOfTheMoment) {
     swung.samples.push_back({30.0 + 0.1 * k, pts.back().x_m, pts.back().y_m, 3.0, {}});
   }
   EXPECT_NEAR(hc::turn_overshoot_pct(swung, ref_held), 0.0, 0.5);
+}
+
+// The reference a receding-horizon controller was given, stitched from replans at irregular
+// intervals (0.4-0.6 s): each plan starts where the vessel is, up to 0.25 m behind the
+// route and 5 cm to either side, and closes that gap by the next replan; once the route
+// has ended the plans jitter about the goal by up to 3 cm. The vessel follows the route.
+namespace {
+struct StitchedCase {
+  std::vector<hc::TrajectoryPoint> route, stitched;
+  std::vector<double> course;  // the route's
+};
+StitchedCase stitched_case() {
+  StitchedCase c;
+  double x = 0.0, y = 0.0, course = 0.0;
+  std::uint32_t seed = 12345;
+  const auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 1664525u + 1013904223u;
+    return lo + (hi - lo) * static_cast<double>(seed >> 8) / static_cast<double>(1u << 24);
+  };
+  double next_replan = 0.0, interval = 0.5, t_plan = 0.0, lag = 0.0, side = 0.0, jitter = 0.0;
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 0.05 * k;
+    if (t >= next_replan) {
+      t_plan = t;
+      interval = uniform(0.4, 0.6);
+      next_replan = t + interval;
+      lag = t < 30.0 ? uniform(0.0, 0.25) : 0.0;
+      side = t < 30.0 ? uniform(-0.05, 0.05) : 0.0;
+      jitter = t < 30.0 ? 0.0 : uniform(-0.03, 0.03);
+    }
+    const double closed = std::min((t - t_plan) / interval, 1.0);
+    const double behind = lag * (1.0 - closed), off = side * (1.0 - closed);
+    c.route.push_back({t, x, y});
+    c.course.push_back(course);
+    c.stitched.push_back({t, x - behind * std::cos(course) - off * std::sin(course) + jitter,
+                          y - behind * std::sin(course) + off * std::cos(course)});
+    if (t >= 10.0 && t < 15.0) course += 0.05 * (std::numbers::pi / 2) / 5.0;
+    const double speed = t < 30.0 ? 0.2 : 0.0;
+    x += 0.05 * speed * std::cos(course), y += 0.05 * speed * std::sin(course);
+  }
+  return c;
+}
+}  // namespace
+
+// On that reference the former definition (the course of a +-0.5 s chord, every swing a
+// turn, a jump back along the route a reversal) found 98 % of overshoot in a heading that
+// follows the route exactly; the DDS paper runs reported 855 % and 518 %.
+TEST(Kpi, TurnOvershootOverAStitchedReference) {
+  const StitchedCase c = stitched_case();
+  const hc::Trajectory ref(0, c.stitched);
+  const auto run = [&](double extra) {
+    hc::RunLog log;
+    for (std::size_t k = 0; k < c.route.size(); ++k) {
+      const double t = c.route[k].t_s;
+      double psi = c.course[k] + (t > 17.0 && t < 19.0 ? extra : 0.0);
+      if (t >= 30.0) psi += 1.5;  // at the goal: keeping station, pointing anywhere
+      log.samples.push_back({t, c.route[k].x_m, c.route[k].y_m, psi, {}});
+    }
+    return hc::turn_overshoot(log, ref);
+  };
+  const hc::TurnOvershoot exact = run(0.0);
+  EXPECT_EQ(exact.turns, 1);
+  EXPECT_LT(exact.pct, 2.5);  // 1.6 %: what the replans' offsets leave in the chord
+  const hc::TurnOvershoot swung = run(9.0 * std::numbers::pi / 180.0);
+  EXPECT_EQ(swung.turns, 1);
+  EXPECT_NEAR(swung.pct, 10.0, 2.5);  // 9 degrees past a 90 degree turn
+  hc::KpiSettings bad;
+  bad.course_half_window_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(hc::turn_overshoot(hc::RunLog{}, ref, bad), std::invalid_argument);
+  bad = {};
+  bad.turn_held_s = -1.0;
+  EXPECT_THROW(hc::turn_overshoot(hc::RunLog{}, ref, bad), std::invalid_argument);
+}
+
+// A reference that swings its course by 30 degrees and back within a second (a replan
+// that snapped it aside) turns nowhere: no turn is judged, and the heading that kept the
+// route's course has no overshoot.
+TEST(Kpi, AJumpOfTheReferenceIsNoTurn) {
+  std::vector<hc::TrajectoryPoint> pts;
+  hc::RunLog log;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 0.05 * k;
+    const double aside = t >= 10.0 && t < 10.5 ? 0.3 : 0.0;  // 0.3 m east for half a second
+    pts.push_back({t, 0.2 * t, aside});
+    log.samples.push_back({t, 0.2 * t, 0.0, 0.0, {}});
+  }
+  const hc::TurnOvershoot o = hc::turn_overshoot(log, hc::Trajectory(0, pts));
+  EXPECT_EQ(o.turns, 0);
+  EXPECT_EQ(o.pct, 0.0);
 }
 
 TEST(Kpi, TableFromASyntheticRun) {

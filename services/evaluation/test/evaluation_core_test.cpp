@@ -3,11 +3,13 @@
 // footprints of moving obstacles, the conversions' rejection of NaN, and the run folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "convert.hpp"
@@ -74,6 +76,56 @@ TEST(MissionScorer, ArrivalThenSettleEndsASuccessfulMission) {
   EXPECT_NEAR(r.planner.p99_ms, 50.0, 1e-9);
   ASSERT_EQ(r.kpis.actuators.size(), 2u);
   EXPECT_FALSE(s.add_own_truth(60.0, {10, 0, 0, 0, 0, 0})) << "scored after the end";
+}
+
+// North 10 s, a 90 degree turn to starboard over 5 s, then east, at 0.2 m/s.
+struct RoutePoint {
+  double x_m, y_m, course_rad;
+};
+RoutePoint route_at(double t) {
+  const double r = 0.2 * 5.0 / (std::numbers::pi / 2.0);
+  if (t < 10.0) return {0.2 * t, 0.0, 0.0};
+  if (t < 15.0) {
+    const double a = (t - 10.0) * std::numbers::pi / 10.0;
+    return {2.0 + r * std::sin(a), r - r * std::cos(a), a};
+  }
+  return {2.0 + r, r + 0.2 * (t - 15.0), std::numbers::pi / 2.0};
+}
+
+// The reference the DDS evaluation stitches from receding-horizon plans: replans 0.4 and
+// 0.6 s apart, each starting where the vessel is (0.2 or 0.05 m behind the reference, 5 cm
+// to one side or the other) and back on the route 0.5 s later. The vessel follows the
+// route exactly: the one turn is judged, without overshoot (the former definition: 22 %).
+TEST(MissionScorer, HeadingOvershootOverStitchedReplans) {
+  ScorerParams p = params();
+  p.duration_s = 35.0;
+  MissionScorer s(p, {0.0, 50.0, 1.0, 0.5});
+  s.set_control(ControlMode::tracking, 0.0, 0.0);
+  double next_replan = 0.0;
+  for (int k = 1, j = 0; k <= 700; ++k) {
+    const double t = 0.05 * k;
+    if (t >= next_replan - 1e-9) {
+      const double lag = j % 2 ? 0.2 : 0.05, side = j % 3 ? 0.05 : -0.05;
+      std::vector<control::TrajectoryPoint> pts;
+      for (int i = 0; i <= 30; ++i) {
+        const double tau = 0.1 * i, gap = 1.0 - std::min(tau / 0.5, 1.0);
+        const RoutePoint q = route_at(t + tau);
+        const double c = std::cos(q.course_rad), sn = std::sin(q.course_rad);
+        pts.push_back(
+            {tau, q.x_m - gap * (lag * c + side * sn), q.y_m + gap * (side * c - lag * sn)});
+      }
+      s.set_plan(control::Trajectory(std::llround(t * 1e9), pts), false, "receding");
+      next_replan = t + (j++ % 2 ? 0.6 : 0.4);
+    }
+    const RoutePoint q = route_at(t);
+    s.add_own_truth(t, {q.x_m, q.y_m, q.course_rad, 0.2, 0.0, 0.0});
+    if (s.check_end(t)) break;
+  }
+  const auto r = s.result();
+  EXPECT_EQ(r.kpis.heading_overshoot_turns, 1);
+  EXPECT_LT(r.kpis.heading_overshoot_pct, 2.0);
+  const auto j = kpis_json(r, "mpc", true, nlohmann::json::object());
+  EXPECT_EQ(j["heading_overshoot_turns"], 1);
 }
 
 TEST(MissionScorer, CollisionWithAMovingObstacleFails) {

@@ -27,6 +27,12 @@ using Polygon = std::vector<std::array<double, 2>>;  // convex or not, NED (x, y
 struct KpiSettings {
   double steady_state_window_s = 5.0;  // averaged at the end of the run
   double vessel_radius_m = 0.0;        // subtracted from clearances (0 = reference point)
+  // Heading overshoot: the reference's course from a chord of +- course_half_window_s
+  // (longer than a replan period: the jumps of a stitched receding-horizon reference
+  // average out); a turn is judged once the reference holds its new course, moving, for
+  // turn_held_s (a jump's swing of the course and back is no turn).
+  double course_half_window_s = 1.5;
+  double turn_held_s = 2.0;
 };
 
 struct ActuatorKpi {
@@ -39,6 +45,7 @@ struct Kpis {
   double steady_state_error_m = 0.0;   // mean distance to the goal over the final window
   double heading_overshoot_pct = 0.0;  // worst turn: heading beyond the reference course at the
                                        // turn's end, % of the turn (steps: of the change)
+  int heading_overshoot_turns = 0;     // turns judged (0 with none, or a straight run's step)
   double max_path_deviation_m = 0.0;   // max distance to the reference path
   double mean_path_deviation_m = 0.0;
   double min_clearance_m = 0.0;  // to the nearest obstacle boundary; inf without any
@@ -56,7 +63,16 @@ double dominant_frequency_hz(const std::vector<double>& signal, double dt_s);
 double signed_distance(const Polygon& polygon, double x_m, double y_m);
 // Overshoot beyond `final_rad` in % of the change from the first sample (unwrapped).
 double heading_overshoot_pct(const std::vector<double>& psi_rad, double final_rad);
-// Worst heading overshoot over the reference's turns of 10 degrees or more (see kpi.cpp).
-double turn_overshoot_pct(const RunLog& log, const Trajectory& reference);
+// Worst heading overshoot over the reference's turns of 10 degrees or more whose new course
+// the reference holds for turn_held_s (see kpi.cpp), and how many turns were judged.
+// Throws std::invalid_argument for a negative or non-finite window or hold.
+struct TurnOvershoot {
+  double pct = 0.0;
+  int turns = 0;
+};
+TurnOvershoot turn_overshoot(const RunLog& log, const Trajectory& reference,
+                             const KpiSettings& settings = {});
+double turn_overshoot_pct(const RunLog& log, const Trajectory& reference,
+                          const KpiSettings& settings = {});
 
 }  // namespace helmsman::control
