@@ -24,7 +24,7 @@ pid:
   max_steering_rad: 0.8       # azimuth steering saturation [rad]
   heading_integral_gain_per_s2: 0.0  # integral on heading error [rad/(rad s)]
   lookahead_m: 0.5            # LOS look-ahead distance, the least [m]
-  lookahead_time_s: 2.5       # ... growing to this many seconds at the vessel's speed [s]
+  lookahead_time_s: 3.0       # ... growing to this many seconds at the vessel's speed [s]
   los_integral_gain_per_s: 0.0  # ILOS cross-track integral rate [1/s], 0 = plain LOS
   speed_preview_s: 2.0        # reference speed taken this far ahead [s]
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]
@@ -36,7 +36,7 @@ mpc:
   step_s: 0.1                 # prediction step [s]
   prediction_horizon: 30      # Np [steps]
   control_horizon: 10         # Nc [moves]
-  state_weight: [2000.0, 2000.0, 40.0, 20.0, 20.0, 5.0]  # on x [1/m^2], y [1/m^2], psi
+  state_weight: [2000.0, 2000.0, 40.0, 20.0, 20.0, 200.0]  # on x [1/m^2], y [1/m^2], psi
                               # [1/rad^2], u, v [s^2/m^2], r [s^2/rad^2] errors
   terminal_weight_scale: 5.0  # Q_N = scale * Q [-]
   increment_weight: [20.0, 20.0, 80.0]  # on dtau: X, Y [1/N^2], N [1/(N m)^2]

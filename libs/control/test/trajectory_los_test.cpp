@@ -61,6 +61,41 @@ TEST(LosGuidance, SteersBackTowardsThePathAtTheLookaheadAngle) {
   EXPECT_NEAR(on.heading_ref_rad, 0.0, 1e-12);
 }
 
+// A corner 0.5 m ahead: at rest the 0.2 m preview still sees the northbound leg; at
+// 0.5 m/s the preview grows to 0.75 m and the heading reference already points east.
+TEST(LosGuidance, AnticipatesATurnFurtherAheadTheFasterTheVesselGoes) {
+  const hc::Trajectory corner(0, {{0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, {20.0, 2.0, 2.0}});
+  hc::LosParams p;
+  p.lookahead_time_s = 0.0;  // a fixed 0.5 m look-ahead, on the path: no cross-track term
+  p.min_speed_for_sideslip_mps = 10.0;
+  hc::LosGuidance slow(p), fast(p);
+  EXPECT_NEAR(slow.update(corner, 1.5, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 0.0, 1e-12);
+  EXPECT_NEAR(fast.update(corner, 1.5, 0.0, 0.5, 0.0, 0.05).heading_ref_rad, kPi / 2.0, 1e-12);
+  p.tangent_preview_time_s = 0.0;  // the fixed distance of before
+  hc::LosGuidance fixed(p);
+  EXPECT_NEAR(fixed.update(corner, 1.5, 0.0, 0.5, 0.0, 0.05).heading_ref_rad, 0.0, 1e-12);
+  p.tangent_preview_time_s = -1.0;
+  EXPECT_THROW(hc::LosGuidance{p}, std::invalid_argument);
+}
+
+// A refined plan's kink: 1 m north, a 3.6 cm segment running back east-south-east (106
+// degrees), then north again. The look-ahead point lands on the kink: its own direction
+// would swing the heading reference 106 degrees for the time it takes to pass; the chord
+// over +-0.2 m about it keeps within 6 degrees of north.
+TEST(LosGuidance, AKinkInThePathDoesNotSwingTheHeadingReference) {
+  const hc::Trajectory kinked(
+      0, {{0.0, 0.0, 0.0}, {5.0, 1.0, 0.0}, {5.2, 0.99, 0.035}, {10.0, 2.0, 0.035}});
+  EXPECT_NEAR(kinked.chord_direction(0.2, 0.8), 0.0, 1e-12);
+  EXPECT_NEAR(kinked.chord_direction(0.815, 1.215), std::atan2(0.035, 0.354), 2e-3);
+  hc::LosParams p;
+  p.lookahead_time_s = 0.0;
+  hc::LosGuidance chord(p);
+  EXPECT_NEAR(chord.update(kinked, 0.815, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 0.0, 0.1);
+  p.tangent_chord_m = 0.0;  // the segment at the look-ahead point, as before
+  hc::LosGuidance segment(p);
+  EXPECT_GT(segment.update(kinked, 0.815, 0.0, 0.0, 0.0, 0.05).heading_ref_rad, 1.5);
+}
+
 TEST(LosGuidance, CompensatesSideslip) {
   hc::LosGuidance los({});
   const auto t = north_line();
