@@ -25,6 +25,9 @@ pid:
   heading_integral_gain_per_s2: 0.0  # integral on heading error [rad/(rad s)]
   lookahead_m: 0.5            # LOS look-ahead distance, the least [m]
   lookahead_time_s: 3.0       # ... growing to this many seconds at the vessel's speed [s]
+  tangent_preview_m: 0.2      # path direction read at least this far ahead of the closest point [m]
+  tangent_preview_time_s: 1.5 # ... and this many seconds ahead at the vessel's speed (turns anticipated) [s]
+  tangent_chord_m: 0.2        # ... as the chord over +- this about that point (a kink swings no heading) [m]
   los_integral_gain_per_s: 0.0  # ILOS cross-track integral rate [1/s], 0 = plain LOS
   speed_preview_s: 2.0        # reference speed taken this far ahead [s]
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]

@@ -45,6 +45,10 @@ void read_pid(config::Reader& r, const vessel::VesselParams& vessel, control::Pi
       r.number_or("heading_integral_gain_per_s2", p.autopilot.integral_gain_per_s2, {0.0, 10.0});
   p.los.lookahead_m = r.number_or("lookahead_m", p.los.lookahead_m, {0.05, 50.0});
   p.los.lookahead_time_s = r.number_or("lookahead_time_s", p.los.lookahead_time_s, {0.0, 60.0});
+  p.los.tangent_preview_m = r.number_or("tangent_preview_m", p.los.tangent_preview_m, {0.0, 10.0});
+  p.los.tangent_preview_time_s =
+      r.number_or("tangent_preview_time_s", p.los.tangent_preview_time_s, {0.0, 30.0});
+  p.los.tangent_chord_m = r.number_or("tangent_chord_m", p.los.tangent_chord_m, {0.0, 5.0});
   p.los.integral_gain_per_s =
       r.number_or("los_integral_gain_per_s", p.los.integral_gain_per_s, {0.0, 10.0});
   p.speed_preview_s = r.number_or("speed_preview_s", p.speed_preview_s, {0.0, 30.0});

@@ -32,6 +32,7 @@ nlohmann::json result_json(const ScenarioResult& r, const std::string& controlle
                    {"steady_state_error_m", k.steady_state_error_m},
                    {"final_goal_error_m", finite_or_null(r.final_goal_error_m)},
                    {"heading_overshoot_pct", k.heading_overshoot_pct},
+                   {"heading_overshoot_turns", k.heading_overshoot_turns},
                    {"arrival_time_s",
                     r.goal_reached ? nlohmann::json(r.arrival_time_s) : nlohmann::json(nullptr)},
                    {"hold_steps", r.hold_steps},
