@@ -28,6 +28,13 @@ receding:
   max_reference_lead_m: 4.0   # the reference keeps the schedule up to this far ahead of a delayed vessel [m]
   terminal_weight: 5.0        # the last sample's deviation counts this many times (tail cost) [-]
   max_fallback_offset_m: 0.5  # the shifted previous plan is a fallback only this near the vessel [m]
+  colregs: false              # COLREGs mode: encounters (Rules 13-15) restrict the passing side
+  colregs_cpa_m: 4.0          # risk of collision: closest approach nearer; also the wrong side's berth [m]
+  colregs_horizon_s: 60.0     # ... within this time [s]
+  colregs_head_on_course_deg: 10.0   # head-on: courses reciprocal within this [deg]
+  colregs_head_on_bearing_deg: 10.0  # ... and the target within this of own bow [deg]
+  colregs_min_speed_mps: 0.05 # slower vessels are not under way: no encounter [m/s]
+  colregs_overtaking_side: any  # side of the overtaken vessel to pass on: any | port | starboard
 limits:
   max_speed_mps: 0.5          # own ship speed limit [m/s]
   max_accel_mps2: 0.1         # acceleration limit [m/s^2]; 0 switches it off

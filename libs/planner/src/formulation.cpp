@@ -57,6 +57,17 @@ std::pair<double, double> dot_range(Vec2 n, const StepBox& b) {
   return {lo, hi};
 }
 
+// A face as the obstacle's COLREGs restriction has it: one whose normal lies within 60 deg
+// of the forbidden direction (with a rectangle exactly the face on that side, even when
+// the orientation is off the course by up to 30 deg) demands the wide berth, or is gone.
+std::optional<HalfPlane> permitted(const Obstacle& o, HalfPlane face) {
+  constexpr double kCos60 = 0.5;
+  if (!o.forbidden_direction || dot(face.normal, *o.forbidden_direction) <= kCos60) return face;
+  if (!std::isfinite(o.forbidden_berth_m)) return std::nullopt;
+  face.offset += o.forbidden_berth_m;
+  return face;
+}
+
 std::vector<HalfPlane> faces_at(const PlanningProblem& p, const Obstacle& o, int k,
                                 const ModelOptions& opt) {
   return faces_at_time(p, o, time_of(p, k), opt);
@@ -397,8 +408,10 @@ class Builder {
       for (int e : unit.endpoints) per_endpoint.push_back(faces_at(p_, obstacle, e, o_));
       for (std::size_t face = 0; face < per_endpoint[0].size(); ++face) {
         std::vector<HalfPlane> across;
-        for (const auto& faces : per_endpoint) across.push_back(faces[face]);
-        unit.faces.push_back(across);
+        for (const auto& faces : per_endpoint) {
+          if (auto h = permitted(obstacle, faces[face])) across.push_back(*h);
+        }
+        if (across.size() == per_endpoint.size()) unit.faces.push_back(across);
       }
       if (o_.tight) {
         add_tight_unit(std::move(unit));
@@ -581,8 +594,8 @@ std::vector<std::vector<char>> violated_units(const PlanningProblem& p, const Mo
       for (std::size_t f = 0; f < faces[0].size() && !cleared; ++f) {
         cleared = true;
         for (int k : units[u]) {
-          const HalfPlane& h = faces[k][f];
-          cleared = cleared && dot(h.normal, path[k]) >= h.offset - kTol;
+          const auto h = permitted(p.obstacles[i], faces[k][f]);
+          cleared = cleared && h && dot(h->normal, path[k]) >= h->offset - kTol;
         }
       }
       out[i][u] = cleared ? 0 : 1;

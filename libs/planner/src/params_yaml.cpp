@@ -33,6 +33,24 @@ void read_milp(config::Reader& r, PlannerParams& p) {
   r.finish();
 }
 
+// COLREGs mode: keys colregs and colregs_* of the receding section.
+void read_colregs(config::Reader& r, RecedingParams& p) {
+  ColregsParams& c = p.colregs_rules;
+  p.colregs = r.boolean_or("colregs", p.colregs);
+  c.cpa_distance_m = r.number_or("colregs_cpa_m", c.cpa_distance_m, Range{0.01, 1000.0});
+  c.horizon_s = r.number_or("colregs_horizon_s", c.horizon_s, Range{0.1, 3600.0});
+  c.head_on_course_deg =
+      r.number_or("colregs_head_on_course_deg", c.head_on_course_deg, Range{0.0, 45.0});
+  c.head_on_bearing_deg =
+      r.number_or("colregs_head_on_bearing_deg", c.head_on_bearing_deg, Range{0.0, 45.0});
+  c.min_speed_mps = r.number_or("colregs_min_speed_mps", c.min_speed_mps, Range{0.0, 10.0});
+  const std::string side =
+      r.choice_or("colregs_overtaking_side", "any", {"any", "port", "starboard"});
+  c.overtaking_side = side == "port"        ? TargetSide::port
+                      : side == "starboard" ? TargetSide::starboard
+                                            : TargetSide::any;
+}
+
 void read_receding(config::Reader& r, RecedingParams& p) {
   p.horizon_steps = static_cast<int>(r.integer_or("horizon_steps", p.horizon_steps, 2, 500));
   p.dt_s = r.number_or("dt_s", p.dt_s, kPositive);
@@ -48,6 +66,7 @@ void read_receding(config::Reader& r, RecedingParams& p) {
   p.terminal_weight = r.number_or("terminal_weight", p.terminal_weight, Range{1.0, 1000.0});
   p.max_fallback_offset_m =
       r.number_or("max_fallback_offset_m", p.max_fallback_offset_m, kPositive);
+  read_colregs(r, p);
   r.finish();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <utility>
 
 #include "geometric_seed.hpp"
@@ -32,6 +33,12 @@ Vec2 position_at(const std::vector<PlanPoint>& points, double t) {
     }
   }
   return points.back().position_m;
+}
+
+Vec2 centroid(const ConvexPolygon& shape) {
+  Vec2 sum;
+  for (const Vec2& v : shape.vertices) sum = sum + v;
+  return (1.0 / static_cast<double>(std::max<std::size_t>(1, shape.vertices.size()))) * sum;
 }
 
 }  // namespace
@@ -119,11 +126,66 @@ Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
   advance_lead(input, problem_for(input));
   const PlanningProblem problem = problem_for(input);
   const auto warm = shifted_previous(input.now_s, problem.steps);
-  Plan plan = planner_.plan(problem, warm);
+  Plan plan = receding_.colregs ? colregs_plan(problem, warm) : planner_.plan(problem, warm);
   if (!(is_usable(plan.status) && plan.verified)) plan = fallback(problem, input, std::move(plan));
   if (is_usable(plan.status)) previous_ = Previous{input.now_s, plan.points};
   if (clock_) plan.solve_time_s = clock_() - t0;
   return plan;
+}
+
+Plan RecedingHorizonPlanner::colregs_plan(const PlanningProblem& problem,
+                                          const std::optional<std::vector<Vec2>>& warm) {
+  PlanningProblem ruled = problem;
+  if (apply_colregs(ruled) == 0) return planner_.plan(problem, warm);
+  Plan plan = planner_.plan(ruled, warm);
+  if (is_usable(plan.status) && plan.verified) return plan;
+  // Never hold for the rules: what is safe without them beats standing in the way.
+  Plan free = planner_.plan(problem, warm);
+  free.colregs_relaxed = true;
+  free.reason = "COLREGs relaxed: within the rules " + std::string(to_string(plan.status)) + " (" +
+                plan.reason + ")" + (free.reason.empty() ? "" : "; " + free.reason);
+  return free;
+}
+
+int RecedingHorizonPlanner::apply_colregs(PlanningProblem& p) {
+  constexpr double kSameCourse = 0.8;  // [rad] a target turned more is a new encounter
+  const ColregsParams& rules = receding_.colregs_rules;
+  // The own ship's course is the reference's, not the measured velocity, which the
+  // avoidance itself turns: the encounter is judged as if the vessel kept to its route.
+  const VesselMotion own{p.start_m, (1.0 / p.dt_s) * (p.reference_at(1) - p.reference_at(0))};
+  std::map<int, Remembered> kept;
+  int restricted = 0;
+  for (Obstacle& o : p.obstacles) {
+    if (!o.is_moving()) continue;
+    const EncounterAssessment fresh =
+        classify_encounter(own, {centroid(o.shape), o.velocity_mps}, rules);
+    const double course = std::atan2(o.velocity_mps.y, o.velocity_mps.x);
+    Encounter encounter = fresh.encounter;
+    // Once classified, an encounter keeps its rule until the closest approach has passed
+    // (the manoeuvre itself opens the CPA and turns the bearings).
+    const auto it = encounters_.find(o.id);
+    const bool approaching = fresh.tcpa_s > 0.0 && fresh.tcpa_s <= rules.horizon_s;
+    if (it != encounters_.end() && approaching &&
+        std::abs(std::remainder(course - it->second.course_rad, 2.0 * std::numbers::pi)) <
+            kSameCourse) {
+      encounter = it->second.encounter;
+    }
+    if (encounter == Encounter::none) continue;
+    kept[o.id] = {encounter, course};
+    const auto side = forbidden_direction(manoeuvre_for(encounter, rules), o.velocity_mps);
+    if (!side) continue;
+    o.forbidden_direction = side;
+    o.forbidden_berth_m = rules.cpa_distance_m;
+    ++restricted;
+  }
+  encounters_ = std::move(kept);
+  return restricted;
+}
+
+std::map<int, Encounter> RecedingHorizonPlanner::encounters() const {
+  std::map<int, Encounter> out;
+  for (const auto& [id, e] : encounters_) out[id] = e.encounter;
+  return out;
 }
 
 Plan RecedingHorizonPlanner::fallback(const PlanningProblem& problem, const ReplanInput& input,

@@ -2,6 +2,7 @@
 // Planner input and output types. Times are seconds relative to the problem's start
 // (k * dt); the caller maps them to its own clock.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ struct Obstacle {
   // planner refusing the start [m, m/s].
   double margin_deficit_m = 0.0;
   double margin_recovery_mps = 0.0;
+  // COLREGs (receding mode): the side the plan must not pass the obstacle on, an outward
+  // direction (unit, NED). The faces of its inflated footprint whose outward normal lies
+  // within 60 deg of it demand forbidden_berth_m more clearance (passing that far off is
+  // no close-quarters situation any more), or with an infinite berth are left out of the
+  // MILP. Moving obstacles only (a static rectangle passed once ignores it). The
+  // PathChecker ignores both: they are rules, not safety.
+  std::optional<Vec2> forbidden_direction;
+  double forbidden_berth_m = std::numeric_limits<double>::infinity();  // [m]
 
   static Obstacle rectangle(int id, Vec2 centre, double psi_rad, double length_m, double width_m,
                             Vec2 velocity_mps = {});
@@ -98,6 +107,9 @@ struct Plan {
   bool verified = false;         // the PathChecker accepted the points
   double min_clearance_m = 0.0;  // checker: least (distance - demanded clearance)
   std::string formulation;
+  // COLREGs mode: no plan kept the passing sides the encounters demand, so this one was
+  // made without them (reason says why); safety first, never a hold for the rules.
+  bool colregs_relaxed = false;
   // Diagnostics only: a solver path the checker refused (never to be followed).
   std::vector<PlanPoint> rejected_points;
 };

@@ -4,9 +4,11 @@
 // the best verified plan found in time; else the previous plan shifted in time if it is
 // still safe against the current obstacles; else stop and hold position.
 
+#include <map>
 #include <optional>
 #include <vector>
 
+#include "helmsman/planner/colregs.hpp"
 #include "helmsman/planner/milp_planner.hpp"
 
 namespace helmsman::planner {
@@ -37,6 +39,13 @@ struct RecedingParams {
   // The previous plan, shifted in time, is a fallback only while the vessel is within this
   // of where that plan puts it now [m].
   double max_fallback_offset_m = 0.5;
+  // COLREGs mode (off: planning exactly as without it): each moving vessel's encounter is
+  // classified (Rules 13-15) against the own ship on its reference course, kept until the
+  // closest approach has passed, and the passing side it demands restricts the MILP's
+  // faces (a wide berth of colregs_rules.cpa_distance_m on the wrong side). No plan within
+  // the rules: the plan is made without them and says so (Plan::colregs_relaxed).
+  bool colregs = false;
+  ColregsParams colregs_rules;
 };
 
 struct VesselLimits {
@@ -72,9 +81,19 @@ class RecedingHorizonPlanner {
     previous_.reset();
     lead_m_ = 0.0;
     lead_at_s_.reset();
+    encounters_.clear();
   }
+  // COLREGs mode: the encounter of every vessel in one (by obstacle id) at the last replan.
+  std::map<int, Encounter> encounters() const;
 
  private:
+  struct Remembered {
+    Encounter encounter;
+    double course_rad;  // the target's course when classified
+  };
+  // Sets the passing-side restrictions on p's obstacles; returns how many got one.
+  int apply_colregs(PlanningProblem& p);
+  Plan colregs_plan(const PlanningProblem& problem, const std::optional<std::vector<Vec2>>& warm);
   std::optional<std::vector<Vec2>> shifted_previous(double now_s, int steps) const;
   void forgive_start_deficits(PlanningProblem& p) const;
   void advance_lead(const ReplanInput& input, const PlanningProblem& p);
@@ -91,6 +110,7 @@ class RecedingHorizonPlanner {
   std::optional<Previous> previous_;
   double lead_m_ = 0.0;              // reference ahead of the vessel [m]
   std::optional<double> lead_at_s_;  // when lead_m_ was last advanced
+  std::map<int, Remembered> encounters_;
 };
 
 }  // namespace helmsman::planner

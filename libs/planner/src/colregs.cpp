@@ -1,0 +1,137 @@
+#include "helmsman/planner/colregs.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace helmsman::planner {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double radians(double deg) { return deg * kPi / 180.0; }
+
+// Angle into (-pi, pi].
+double wrapped(double a) {
+  a = std::remainder(a, 2.0 * kPi);
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+double course_of(Vec2 v) { return std::atan2(v.y, v.x); }
+
+// The rules' geometry once a risk of collision exists.
+Encounter by_geometry(const EncounterAssessment& a, double own_course, double target_course,
+                      const ColregsParams& params) {
+  // Rule 13 first: an overtaking vessel keeps out of the way whatever the bearing says.
+  if (std::abs(a.aspect_rad) > kOvertakingSectorRad) return Encounter::overtaking;
+  if (std::abs(a.relative_bearing_rad) > kOvertakingSectorRad) return Encounter::overtaken;
+  const double reciprocity = std::abs(wrapped(target_course - own_course + kPi));
+  if (reciprocity <= radians(params.head_on_course_deg) &&
+      std::abs(a.relative_bearing_rad) <= radians(params.head_on_bearing_deg)) {
+    return Encounter::head_on;
+  }
+  // Dead ahead on a crossing course counts as starboard: giving way is the safe doubt.
+  return a.relative_bearing_rad >= 0.0 ? Encounter::crossing_give_way
+                                       : Encounter::crossing_stand_on;
+}
+
+}  // namespace
+
+EncounterAssessment classify_encounter(const VesselMotion& own, const VesselMotion& target,
+                                       const ColregsParams& params) {
+  EncounterAssessment a;
+  const Vec2 r = target.position_m - own.position_m;
+  const Vec2 w = target.velocity_mps - own.velocity_mps;
+  const double closing = dot(w, w);
+  a.tcpa_s = closing > 1e-12 ? -dot(r, w) / closing : 0.0;
+  a.dcpa_m = norm(r + a.tcpa_s * w);
+  const bool under_way = norm(own.velocity_mps) >= params.min_speed_mps &&
+                         norm(target.velocity_mps) >= params.min_speed_mps;
+  const bool all_finite = is_finite(r) && is_finite(w);
+  if (!under_way || !all_finite || closing <= 1e-12) return a;
+  const double own_course = course_of(own.velocity_mps);
+  const double target_course = course_of(target.velocity_mps);
+  a.relative_bearing_rad = wrapped(course_of(r) - own_course);
+  a.aspect_rad = wrapped(course_of(-1.0 * r) - target_course);
+  const bool risk =
+      a.tcpa_s > 0.0 && a.tcpa_s <= params.horizon_s && a.dcpa_m < params.cpa_distance_m;
+  if (!risk) return a;
+  a.encounter = by_geometry(a, own_course, target_course, params);
+  a.manoeuvre = manoeuvre_for(a.encounter, params);
+  return a;
+}
+
+Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params) {
+  switch (encounter) {
+    case Encounter::head_on:
+      return Manoeuvre::pass_port_to_port;
+    case Encounter::crossing_give_way:
+      return Manoeuvre::pass_astern;
+    case Encounter::overtaking:
+      if (params.overtaking_side == TargetSide::port) return Manoeuvre::pass_target_port;
+      if (params.overtaking_side == TargetSide::starboard) return Manoeuvre::pass_target_starboard;
+      return Manoeuvre::unrestricted;
+    default:
+      return Manoeuvre::unrestricted;
+  }
+}
+
+std::optional<Vec2> forbidden_direction(Manoeuvre manoeuvre, Vec2 target_velocity_mps) {
+  const double speed = norm(target_velocity_mps);
+  if (manoeuvre == Manoeuvre::unrestricted || !(speed > 0.0) || !std::isfinite(speed)) {
+    return std::nullopt;
+  }
+  const Vec2 bow = (1.0 / speed) * target_velocity_mps;
+  const Vec2 starboard{-bow.y, bow.x};
+  switch (manoeuvre) {
+    case Manoeuvre::pass_port_to_port:
+    case Manoeuvre::pass_target_port:
+      return starboard;
+    case Manoeuvre::pass_target_starboard:
+      return -1.0 * starboard;
+    case Manoeuvre::pass_astern:
+      return bow;
+    default:
+      return std::nullopt;
+  }
+}
+
+const char* to_string(Encounter e) {
+  switch (e) {
+    case Encounter::none:
+      return "none";
+    case Encounter::head_on:
+      return "head_on";
+    case Encounter::crossing_give_way:
+      return "crossing_give_way";
+    case Encounter::crossing_stand_on:
+      return "crossing_stand_on";
+    case Encounter::overtaking:
+      return "overtaking";
+    case Encounter::overtaken:
+      return "overtaken";
+  }
+  return "?";
+}
+
+const char* to_string(TargetSide s) {
+  return s == TargetSide::port ? "port" : s == TargetSide::starboard ? "starboard" : "any";
+}
+
+const char* to_string(Manoeuvre m) {
+  switch (m) {
+    case Manoeuvre::unrestricted:
+      return "unrestricted";
+    case Manoeuvre::pass_port_to_port:
+      return "pass_port_to_port";
+    case Manoeuvre::pass_astern:
+      return "pass_astern";
+    case Manoeuvre::pass_target_port:
+      return "pass_target_port";
+    case Manoeuvre::pass_target_starboard:
+      return "pass_target_starboard";
+  }
+  return "?";
+}
+
+}  // namespace helmsman::planner

@@ -1,0 +1,434 @@
+#include "helmsman/planner/colregs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+
+#include "formulation.hpp"
+#include "helmsman/planner/milp_planner.hpp"
+#include "helmsman/planner/params_yaml.hpp"
+#include "helmsman/planner/path_checker.hpp"
+#include "helmsman/planner/receding_planner.hpp"
+
+namespace helmsman::planner {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Vec2 heading(double course_deg, double speed) {
+  const double c = course_deg * kPi / 180.0;
+  return {speed * std::cos(c), speed * std::sin(c)};
+}
+
+// Own ship at the origin heading north at 0.5 m/s.
+const VesselMotion kOwn{{0.0, 0.0}, {0.5, 0.0}};
+
+// A target on course_deg that meets the own ship (CPA 0) after t_s.
+VesselMotion collision_course(double course_deg, double speed, double t_s) {
+  const Vec2 v = heading(course_deg, speed);
+  return {t_s * kOwn.velocity_mps - t_s * v, v};
+}
+
+// A target on course_deg at relative bearing bearing_deg (from own north-going bow).
+VesselMotion at_bearing(double bearing_deg, double range_m, double course_deg, double speed) {
+  return {heading(bearing_deg, range_m), heading(course_deg, speed)};
+}
+
+void expect_near(Vec2 a, Vec2 b) {
+  EXPECT_NEAR(a.x, b.x, 1e-9);
+  EXPECT_NEAR(a.y, b.y, 1e-9);
+}
+
+TEST(Colregs, HeadOnPassesPortToPort) {
+  const ColregsParams params;
+  const EncounterAssessment a =
+      classify_encounter(kOwn, collision_course(180.0, 0.5, 20.0), params);
+  EXPECT_EQ(a.encounter, Encounter::head_on);
+  EXPECT_EQ(a.manoeuvre, Manoeuvre::pass_port_to_port);
+  EXPECT_NEAR(a.tcpa_s, 20.0, 1e-9);
+  EXPECT_NEAR(a.dcpa_m, 0.0, 1e-9);
+  // The target heads south: its starboard side is west, where the own ship must not be.
+  const auto side = forbidden_direction(a.manoeuvre, {-0.5, 0.0});
+  ASSERT_TRUE(side);
+  expect_near(*side, {0.0, -1.0});
+}
+
+TEST(Colregs, HeadOnCourseToleranceIsTheBoundary) {
+  const ColregsParams params;  // 10 deg
+  EXPECT_EQ(classify_encounter(kOwn, collision_course(189.9, 0.5, 20.0), params).encounter,
+            Encounter::head_on);
+  EXPECT_EQ(classify_encounter(kOwn, collision_course(170.1, 0.5, 20.0), params).encounter,
+            Encounter::head_on);
+  // 10.1 deg off reciprocal, coming from a little to starboard: a crossing.
+  EXPECT_EQ(classify_encounter(kOwn, collision_course(190.1, 0.5, 20.0), params).encounter,
+            Encounter::crossing_give_way);
+  EXPECT_EQ(classify_encounter(kOwn, collision_course(169.9, 0.5, 20.0), params).encounter,
+            Encounter::crossing_stand_on);
+  ColregsParams wide = params;
+  wide.head_on_course_deg = 15.0;
+  EXPECT_EQ(classify_encounter(kOwn, collision_course(190.1, 0.5, 20.0), wide).encounter,
+            Encounter::head_on);
+}
+
+TEST(Colregs, HeadOnNeedsTheTargetNearlyAhead) {
+  ColregsParams params;
+  params.cpa_distance_m = 100.0;  // the bearing decides, not the CPA
+  EXPECT_EQ(classify_encounter(kOwn, at_bearing(9.9, 20.0, 180.0, 0.5), params).encounter,
+            Encounter::head_on);
+  EXPECT_EQ(classify_encounter(kOwn, at_bearing(10.1, 20.0, 180.0, 0.5), params).encounter,
+            Encounter::crossing_give_way);
+  EXPECT_EQ(classify_encounter(kOwn, at_bearing(-10.1, 20.0, 180.0, 0.5), params).encounter,
+            Encounter::crossing_stand_on);
+}
+
+TEST(Colregs, CrossingFromStarboardGivesWayAstern) {
+  const ColregsParams params;
+  // Heading west, so it comes from the east: own starboard side.
+  const VesselMotion target = collision_course(270.0, 0.5, 20.0);
+  const EncounterAssessment a = classify_encounter(kOwn, target, params);
+  EXPECT_EQ(a.encounter, Encounter::crossing_give_way);
+  EXPECT_EQ(a.manoeuvre, Manoeuvre::pass_astern);
+  EXPECT_NEAR(a.relative_bearing_rad, kPi / 4.0, 1e-9);
+  EXPECT_NEAR(a.aspect_rad, -kPi / 4.0, 1e-9);  // own ship on the target's port bow
+  const auto side = forbidden_direction(a.manoeuvre, target.velocity_mps);
+  ASSERT_TRUE(side);
+  expect_near(*side, {0.0, -1.0});  // its bow
+}
+
+TEST(Colregs, CrossingFromPortStandsOn) {
+  const EncounterAssessment a =
+      classify_encounter(kOwn, collision_course(90.0, 0.5, 20.0), ColregsParams{});
+  EXPECT_EQ(a.encounter, Encounter::crossing_stand_on);
+  EXPECT_EQ(a.manoeuvre, Manoeuvre::unrestricted);
+  EXPECT_FALSE(forbidden_direction(a.manoeuvre, {0.0, 0.5}));
+}
+
+TEST(Colregs, OvertakingLeavesTheSideFreeUnlessConfigured) {
+  ColregsParams params;
+  const VesselMotion slow{{10.0, 0.2}, {0.2, 0.0}};
+  const EncounterAssessment a = classify_encounter(kOwn, slow, params);
+  EXPECT_EQ(a.encounter, Encounter::overtaking);
+  EXPECT_EQ(a.manoeuvre, Manoeuvre::unrestricted);
+  params.overtaking_side = TargetSide::port;
+  const EncounterAssessment port = classify_encounter(kOwn, slow, params);
+  EXPECT_EQ(port.manoeuvre, Manoeuvre::pass_target_port);
+  expect_near(*forbidden_direction(port.manoeuvre, slow.velocity_mps), {0.0, 1.0});
+  params.overtaking_side = TargetSide::starboard;
+  const EncounterAssessment stbd = classify_encounter(kOwn, slow, params);
+  EXPECT_EQ(stbd.manoeuvre, Manoeuvre::pass_target_starboard);
+  expect_near(*forbidden_direction(stbd.manoeuvre, slow.velocity_mps), {0.0, -1.0});
+}
+
+// The own ship 20 m from a north-going target at `aspect_deg` from its bow, heading
+// straight at it (the target is dead ahead of the own ship).
+EncounterAssessment coming_up_from(double aspect_deg) {
+  ColregsParams params;
+  params.cpa_distance_m = 100.0;
+  const VesselMotion target{{0.0, 0.0}, {0.1, 0.0}};
+  const Vec2 own_position = heading(aspect_deg, 20.0);
+  const VesselMotion own{own_position, heading(aspect_deg + 180.0, 0.5)};
+  return classify_encounter(own, target, params);
+}
+
+TEST(Colregs, OvertakingStartsAt22Point5DegreesAbaftTheBeam) {
+  EXPECT_EQ(coming_up_from(112.6).encounter, Encounter::overtaking);
+  EXPECT_EQ(coming_up_from(-112.6).encounter, Encounter::overtaking);
+  EXPECT_EQ(coming_up_from(180.0).encounter, Encounter::overtaking);
+  // Forward of that sector it is a crossing; dead ahead of the own ship counts as starboard.
+  EXPECT_EQ(coming_up_from(112.4).encounter, Encounter::crossing_give_way);
+  EXPECT_NEAR(coming_up_from(112.4).aspect_rad, 112.4 * kPi / 180.0, 1e-9);
+}
+
+TEST(Colregs, BeingOvertakenStandsOn) {
+  const VesselMotion fast{{-10.0, 0.3}, {1.0, 0.0}};
+  const EncounterAssessment a = classify_encounter(kOwn, fast, ColregsParams{});
+  EXPECT_EQ(a.encounter, Encounter::overtaken);
+  EXPECT_EQ(a.manoeuvre, Manoeuvre::unrestricted);
+}
+
+TEST(Colregs, NoRiskOfCollisionIsNoEncounter) {
+  const ColregsParams params;  // CPA 4 m within 60 s
+  // Reciprocal courses 6 m apart: passes clear.
+  const EncounterAssessment wide =
+      classify_encounter(kOwn, at_bearing(15.0, 23.2, 180.0, 0.5), params);
+  EXPECT_EQ(wide.encounter, Encounter::none);
+  EXPECT_GT(wide.dcpa_m, 4.0);
+  EXPECT_GT(wide.tcpa_s, 0.0);
+  // Just inside the CPA distance it is one.
+  EXPECT_EQ(classify_encounter(kOwn, {{20.0, 3.9}, {-0.5, 0.0}}, params).encounter,
+            Encounter::crossing_give_way);
+  // Already past: opening.
+  const EncounterAssessment past = classify_encounter(kOwn, {{-5.0, 0.5}, {-0.5, 0.0}}, params);
+  EXPECT_EQ(past.encounter, Encounter::none);
+  EXPECT_LT(past.tcpa_s, 0.0);
+  // Meeting beyond the horizon.
+  const EncounterAssessment far =
+      classify_encounter(kOwn, collision_course(180.0, 0.5, 61.0), params);
+  EXPECT_EQ(far.encounter, Encounter::none);
+  EXPECT_NEAR(far.tcpa_s, 61.0, 1e-9);
+  // A target not under way is an obstacle, not a vessel to apply the rules to.
+  EXPECT_EQ(classify_encounter(kOwn, {{10.0, 0.0}, {0.01, 0.0}}, params).encounter,
+            Encounter::none);
+  // The same speeds: nothing closes.
+  EXPECT_EQ(classify_encounter(kOwn, {{10.0, 0.0}, {0.5, 0.0}}, params).encounter, Encounter::none);
+  // NaN in: no encounter, no restriction.
+  const EncounterAssessment nan =
+      classify_encounter(kOwn, {{std::nan(""), 0.0}, {-0.5, 0.0}}, params);
+  EXPECT_EQ(nan.encounter, Encounter::none);
+  EXPECT_FALSE(forbidden_direction(Manoeuvre::pass_astern, {std::nan(""), 0.0}));
+}
+
+// Own ship east along x = 0 from the origin (as the scenarios), 20 s horizon.
+PlanningProblem eastward(Obstacle target) {
+  PlanningProblem p;
+  p.start_m = {0.0, 0.0};
+  p.goal_m = {0.0, 30.0};
+  p.start_velocity_mps = Vec2{0.0, 0.5};
+  p.nominal_speed_mps = 0.5;
+  p.max_speed_mps = 0.6;
+  p.max_accel_mps2 = 0.3;
+  p.dt_s = 0.5;
+  p.steps = 40;
+  p.safety_margin_m = 1.0;
+  p.obstacles = {std::move(target)};
+  return p;
+}
+
+PlannerParams generous() {
+  PlannerParams params;
+  params.time_limit_s = 3.0;     // a plan within the rules is compliant, optimal or not
+  params.terminal_weight = 5.0;  // as in receding mode: waiting in front is no way out
+  return params;
+}
+
+// Restricts the problem's only obstacle as its encounter with the own ship demands (own
+// course: the reference's, as the receding planner judges it).
+Encounter restrict_by_rules(PlanningProblem& p) {
+  Obstacle& o = p.obstacles[0];
+  Vec2 centre;
+  for (const Vec2& v : o.shape.vertices) centre = centre + 0.25 * v;
+  const VesselMotion own{p.start_m, (1.0 / p.dt_s) * (p.reference_at(1) - p.reference_at(0))};
+  const ColregsParams rules;
+  const EncounterAssessment a = classify_encounter(own, {centre, o.velocity_mps}, rules);
+  o.forbidden_direction = forbidden_direction(a.manoeuvre, o.velocity_mps);
+  o.forbidden_berth_m = rules.cpa_distance_m;
+  return a.encounter;
+}
+
+// Where the own ship is in the target's frame (bow, starboard) at every plan point.
+struct TargetFrame {
+  double along, lateral;
+};
+std::vector<TargetFrame> in_target_frame(const Plan& plan, const Obstacle& o) {
+  const double speed = norm(o.velocity_mps);
+  const Vec2 bow = (1.0 / speed) * o.velocity_mps;
+  const Vec2 starboard{-bow.y, bow.x};
+  Vec2 centre;
+  for (const Vec2& v : o.shape.vertices) centre = centre + 0.25 * v;
+  std::vector<TargetFrame> out;
+  for (const PlanPoint& q : plan.points) {
+    const Vec2 rel = q.position_m - (centre + q.t_s * o.velocity_mps);
+    out.push_back({dot(rel, bow), dot(rel, starboard)});
+  }
+  return out;
+}
+
+// The target's side the plan passes it on: lateral where the own ship crosses its beam
+// (> 0: the target's starboard side); NaN if it does not within the horizon.
+double lateral_at_beam(const Plan& plan, const Obstacle& o) {
+  const auto f = in_target_frame(plan, o);
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    if (f[k - 1].along > 0.0 && f[k].along <= 0.0) return f[k].lateral;
+  }
+  return std::nan("");
+}
+
+// Where along the target's course the plan crosses its track line (> 0: ahead of it);
+// NaN if it does not within the horizon.
+double along_at_track(const Plan& plan, const Obstacle& o) {
+  const auto f = in_target_frame(plan, o);
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    if ((f[k - 1].lateral < 0.0) != (f[k].lateral < 0.0)) return f[k].along;
+  }
+  return std::nan("");
+}
+
+// A tug on a reciprocal course 0.4 m to the own ship's starboard (south): the short way
+// round is north, starboard to starboard.
+Obstacle tug_head_on() {
+  return Obstacle::rectangle(7, {-0.4, 9.0}, -kPi / 2.0, 1.0, 0.4, {0.0, -0.25});
+}
+
+TEST(ColregsPlanning, HeadOnPassesPortToPortAgainstTheCheaperSide) {
+  PlanningProblem p = eastward(tug_head_on());
+  const Plan free = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(free.status) && free.verified) << free.reason;
+  // Without the rules: the target's starboard side (north), the cheaper way.
+  EXPECT_GT(lateral_at_beam(free, p.obstacles[0]), 1.2);
+
+  ASSERT_EQ(restrict_by_rules(p), Encounter::head_on);
+  const Plan ruled = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(ruled.status) && ruled.verified) << ruled.reason;
+  EXPECT_LT(lateral_at_beam(ruled, p.obstacles[0]), -1.2);  // its port side: own to starboard
+  EXPECT_GT(ruled.objective, free.objective);
+  // The lazy rounds saw the restriction too: no step of the plan uses the forbidden side
+  // nearer than the berth while beside the target.
+  for (const TargetFrame& f : in_target_frame(ruled, p.obstacles[0])) {
+    if (std::abs(f.along) < 1.5) {
+      EXPECT_LT(f.lateral, 0.0);
+    }
+  }
+}
+
+// An offshore vessel from the south (own starboard) heading north; the own ship gets to
+// its track first, so crossing ahead is the cheaper way.
+Obstacle osv_from_starboard() {
+  return Obstacle::rectangle(8, {-5.0, 6.0}, 0.0, 1.0, 0.4, {0.35, 0.0});
+}
+
+TEST(ColregsPlanning, GiveWayCrossingPassesAstern) {
+  PlanningProblem p = eastward(osv_from_starboard());
+  const Plan free = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(free.status) && free.verified) << free.reason;
+  EXPECT_GT(along_at_track(free, p.obstacles[0]), 0.0);  // ahead of its bow
+
+  ASSERT_EQ(restrict_by_rules(p), Encounter::crossing_give_way);
+  const Plan ruled = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(ruled.status) && ruled.verified) << ruled.reason;
+  EXPECT_LT(along_at_track(ruled, p.obstacles[0]), 0.0);  // astern
+}
+
+// The lazy rounds add the units a round's solution violates: a path on the wrong side
+// must count as violating them, or a round could slip past between its active units.
+TEST(ColregsPlanning, TheWrongSideViolatesTheRestrictedUnits) {
+  PlanningProblem p = eastward(tug_head_on());
+  const Plan free = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(free.status) && free.verified) << free.reason;
+  std::vector<Vec2> path;
+  for (const PlanPoint& q : free.points) path.push_back(q.position_m);
+  const detail::ModelOptions options = detail::options_for(generous());
+  auto count = [&](const PlanningProblem& problem) {
+    const auto violated = detail::violated_units(problem, options, path);
+    return std::count(violated[0].begin(), violated[0].end(), 1);
+  };
+  EXPECT_EQ(count(p), 0);
+  restrict_by_rules(p);
+  EXPECT_GT(count(p), 0);
+}
+
+TEST(ColregsPlanning, TheWrongSideStaysOpenBeyondTheBerth) {
+  PlanningProblem p = eastward(tug_head_on());
+  restrict_by_rules(p);
+  // A berth of 0.1 m barely costs: the cheaper north side again, 0.1 m wider.
+  p.obstacles[0].forbidden_berth_m = 0.1;
+  const Plan plan = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(plan.status) && plan.verified) << plan.reason;
+  EXPECT_GT(lateral_at_beam(plan, p.obstacles[0]), 1.3);
+}
+
+RecedingParams colregs_receding(bool on) {
+  RecedingParams rp;
+  rp.solver_time_limit_s = 0.25;
+  rp.colregs = on;
+  return rp;
+}
+
+VesselLimits scenario_limits() {
+  VesselLimits limits;
+  limits.safety_margin_m = 1.0;
+  limits.nominal_speed_mps = 0.5;
+  limits.max_speed_mps = 0.6;
+  return limits;
+}
+
+// Follows receding plans for 24 s against the head-on tug; the least lateral offset
+// (target frame) while beside it, signed by side (> 0: its starboard side).
+double receding_head_on_pass(bool colregs, std::map<int, Encounter>* seen) {
+  RecedingHorizonPlanner planner(generous(), colregs_receding(colregs), scenario_limits());
+  const Obstacle tug = tug_head_on();
+  ReplanInput in;
+  in.position_m = {0.0, 0.0};
+  in.velocity_mps = Vec2{0.0, 0.5};
+  in.goal_m = {0.0, 30.0};
+  double beside = std::nan("");
+  for (int i = 0; i < 48; ++i) {
+    in.now_s = 0.5 * i;
+    Obstacle now = tug;
+    now.shape = translated(tug.shape, in.now_s * tug.velocity_mps);
+    in.obstacles = {now};
+    const Plan plan = planner.replan(in);
+    EXPECT_TRUE(is_usable(plan.status) && plan.verified) << i << ": " << plan.reason;
+    EXPECT_FALSE(plan.colregs_relaxed) << plan.reason;
+    if (i == 0 && seen) *seen = planner.encounters();
+    in.position_m = plan.points[1].position_m;
+    in.velocity_mps = plan.points[0].velocity_mps;
+    const Vec2 rel = in.position_m - (Vec2{-0.4, 9.0} + (in.now_s + 0.5) * tug.velocity_mps);
+    if (std::abs(rel.y) < 1.0) beside = rel.x;  // the tug heads west: starboard is north
+  }
+  return beside;
+}
+
+TEST(ColregsPlanning, RecedingHeadOnPortToPortOnlyWhenOn) {
+  std::map<int, Encounter> seen;
+  EXPECT_GT(receding_head_on_pass(false, &seen), 0.0);
+  EXPECT_TRUE(seen.empty());
+  EXPECT_LT(receding_head_on_pass(true, &seen), 0.0);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen.at(7), Encounter::head_on);
+}
+
+TEST(ColregsPlanning, NoCompliantPlanRelaxesInsteadOfHolding) {
+  RecedingParams rp = colregs_receding(true);
+  RecedingHorizonPlanner planner(generous(), rp, scenario_limits());
+  ReplanInput in;
+  in.position_m = {0.0, 0.0};
+  in.velocity_mps = Vec2{0.0, 0.5};
+  in.goal_m = {0.0, 30.0};
+  in.obstacles = {tug_head_on()};
+  ASSERT_TRUE(is_usable(planner.replan(in).status));
+  ASSERT_EQ(planner.encounters().at(7), Encounter::head_on);
+  // Then the tug is reported 1.6 m to the south, just ahead of the own ship's beam: the own
+  // ship is on its starboard side with no room to leave it by the berth in time.
+  in.now_s = 0.5;
+  in.obstacles = {Obstacle::rectangle(7, {-1.6, 0.5}, -kPi / 2.0, 1.0, 0.4, {0.0, -0.25})};
+  const Plan plan = planner.replan(in);
+  EXPECT_TRUE(plan.colregs_relaxed);
+  EXPECT_NE(plan.reason.find("COLREGs relaxed"), std::string::npos) << plan.reason;
+  ASSERT_TRUE(is_usable(plan.status)) << plan.reason;
+  EXPECT_TRUE(plan.verified);
+  EXPECT_EQ(planner.encounters().at(7), Encounter::head_on);  // still the same encounter
+}
+
+TEST(ColregsPlanning, ConfigReadsTheKeysAndRefusesBadValues) {
+  auto r = config::Reader::from_string(R"(
+receding: {colregs: true, colregs_cpa_m: 6.0, colregs_horizon_s: 30.0,
+           colregs_head_on_course_deg: 6.0, colregs_head_on_bearing_deg: 8.0,
+           colregs_min_speed_mps: 0.1, colregs_overtaking_side: port}
+)",
+                                       "t.yaml");
+  const PlannerConfig c = read_planner_config(r);
+  EXPECT_TRUE(c.receding.colregs);
+  EXPECT_EQ(c.receding.colregs_rules.cpa_distance_m, 6.0);
+  EXPECT_EQ(c.receding.colregs_rules.horizon_s, 30.0);
+  EXPECT_EQ(c.receding.colregs_rules.head_on_course_deg, 6.0);
+  EXPECT_EQ(c.receding.colregs_rules.head_on_bearing_deg, 8.0);
+  EXPECT_EQ(c.receding.colregs_rules.min_speed_mps, 0.1);
+  EXPECT_EQ(c.receding.colregs_rules.overtaking_side, TargetSide::port);
+  auto off = config::Reader::from_string("receding: {horizon_steps: 30}\n", "t.yaml");
+  EXPECT_FALSE(read_planner_config(off).receding.colregs);
+  for (const char* bad :
+       {"receding: {colregs: maybe}\n", "receding: {colregs: 1.5}\n",
+        "receding: {colregs_overtaking_side: left}\n", "receding: {colregs_cpa_m: -1.0}\n",
+        "receding: {colregs_head_on_course_deg: .nan}\n",
+        "receding: {colregs_head_on_bearing_deg: 90.0}\n"}) {
+    auto reader = config::Reader::from_string(bad, "t.yaml");
+    EXPECT_THROW(read_planner_config(reader), config::ConfigError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace helmsman::planner
