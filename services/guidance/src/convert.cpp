@@ -58,12 +58,22 @@ std::optional<OwnShip> own_ship(const msg::VesselState& s) {
   return out;
 }
 
+int TrackIds::id_for(const std::string& track) {
+  if (track.empty()) return next_++;
+  const auto [it, added] = ids_.try_emplace(track, next_);
+  if (added) ++next_;
+  return it->second;
+}
+
 ObstacleConversion obstacles_now(const msg::ObstacleList& list, double age_s,
-                                 double margin_growth_mps, double static_speed_mps) {
+                                 double margin_growth_mps, double static_speed_mps,
+                                 TrackIds* track_ids) {
   ObstacleConversion out;
-  int id = 0;
+  int index = 0;
   for (const auto& o : list.obstacles()) {
-    if (auto ob = convert(o, id++, std::max(0.0, age_s), margin_growth_mps, static_speed_mps)) {
+    const int id = track_ids ? track_ids->id_for(o.id()) : index;
+    ++index;
+    if (auto ob = convert(o, id, std::max(0.0, age_s), margin_growth_mps, static_speed_mps)) {
       out.obstacles.push_back(std::move(*ob));
     } else {
       ++out.rejected;

@@ -52,8 +52,10 @@ void GuidanceService::activate(node::Context& ctx) {
         inputs_.obstacles = l;
         inputs_.obstacles_received = Clock::now();
       }));
-  spdlog::info("guidance: {} mode, formulation {}", settings_.receding ? "receding" : "global",
-               planner::to_string(settings_.planner.milp.formulation));
+  spdlog::info("guidance: {} mode, formulation {}, COLREGs {}",
+               settings_.receding ? "receding" : "global",
+               planner::to_string(settings_.planner.milp.formulation),
+               settings_.receding && settings_.planner.receding.colregs ? "on" : "off");
 }
 
 GuidanceService::Inputs GuidanceService::snapshot() {
@@ -106,8 +108,8 @@ std::optional<planner::ReplanInput> GuidanceService::replan_input(const Inputs& 
       diagnostics_->report("obstacles_stale", node::Level::kWarn,
                            "obstacle list older than obstacle_timeout_s, predicted forward");
     }
-    auto conv =
-        obstacles_now(*in.obstacles, age, settings_.margin_growth_mps, settings_.static_speed_mps);
+    auto conv = obstacles_now(*in.obstacles, age, settings_.margin_growth_mps,
+                              settings_.static_speed_mps, &track_ids_);
     if (conv.rejected > 0) {
       diagnostics_->report("obstacle_rejected", node::Level::kWarn,
                            std::to_string(conv.rejected) + " non-finite or degenerate");
@@ -169,6 +171,10 @@ void GuidanceService::publish(const planner::Plan& plan, std::int64_t now_ns) {
   trajectory_writer_->write(
       to_trajectory(plan, settings_.vessel_id, now_ns, plan_id_, settings_.receding));
   status_writer_->write(to_status(plan, settings_.vessel_id, now_ns, plan_id_));
+  if (plan.colregs_relaxed) {
+    diagnostics_->report("colregs_relaxed", node::Level::kWarn, plan.reason);
+    spdlog::warn("plan {}: {}", plan_id_, plan.reason);
+  }
   if (!planner::is_usable(plan.status)) {
     diagnostics_->report("plan_" + std::string(planner::to_string(plan.status)), node::Level::kWarn,
                          plan.reason);

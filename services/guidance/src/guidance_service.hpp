@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 
+#include "convert.hpp"
 #include "helmsman/node/service.hpp"
 #include "helmsman/planner/params_yaml.hpp"
 #include "helmsman/planner/receding_planner.hpp"
@@ -55,6 +56,7 @@ class GuidanceService final : public node::Service {
   Inputs inputs_;
   std::string mission_id_;
   std::optional<planner::RecedingHorizonPlanner> receding_;
+  TrackIds track_ids_;  // stable obstacle ids across obstacle lists
   bool global_done_ = false;
   std::uint64_t plan_id_ = 0;
   Clock::time_point epoch_ = Clock::now();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace helmsman::guidance {
 namespace {
@@ -77,6 +78,33 @@ TEST(GuidanceConvert, SlowObstaclesArePlannedAsMoored) {
   EXPECT_NEAR(conv.obstacles[0].margin_growth_mps, 0.0, 1e-12);
   EXPECT_TRUE(conv.obstacles[1].is_moving());
   EXPECT_NEAR(conv.obstacles[1].margin_growth_mps, 0.05, 1e-12);
+}
+
+// The planner keeps a vessel's COLREGs encounter by obstacle id: the id must follow the
+// track when the list reorders, drops or adds tracks.
+TEST(GuidanceConvert, TrackIdsStayWithTheirTracks) {
+  auto named = [](const std::string& id, double x) {
+    auto o = box(x, 0, 0.2);
+    o.id(id);
+    return o;
+  };
+  TrackIds ids;
+  msg::ObstacleList first;
+  first.obstacles() = {named("tug", 1), named("osv", 2)};
+  msg::ObstacleList later;
+  later.obstacles() = {named("new", 3), named("bad", std::nan("")), named("osv", 2),
+                       named("tug", 1)};
+  const auto a = obstacles_now(first, 0.0, 0.05, 0.0, &ids);
+  const auto b = obstacles_now(later, 0.0, 0.05, 0.0, &ids);
+  ASSERT_EQ(a.obstacles.size(), 2u);
+  ASSERT_EQ(b.obstacles.size(), 3u);
+  EXPECT_EQ(b.obstacles[2].id, a.obstacles[0].id);  // tug
+  EXPECT_EQ(b.obstacles[1].id, a.obstacles[1].id);  // osv
+  EXPECT_NE(b.obstacles[0].id, a.obstacles[0].id);
+  EXPECT_NE(b.obstacles[0].id, a.obstacles[1].id);
+  // Untracked entries never share an id; without TrackIds the place in the list.
+  EXPECT_NE(ids.id_for(""), ids.id_for(""));
+  EXPECT_EQ(obstacles_now(later, 0.0, 0.05).obstacles[2].id, 3);
 }
 
 TEST(GuidanceConvert, TrajectoryTimesHeadingsAndHoldMode) {
