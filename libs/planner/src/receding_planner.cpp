@@ -136,31 +136,48 @@ Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
 Plan RecedingHorizonPlanner::colregs_plan(const PlanningProblem& problem,
                                           const std::optional<std::vector<Vec2>>& warm) {
   PlanningProblem ruled = problem;
-  if (apply_colregs(ruled) == 0) return planner_.plan(problem, warm);
-  Plan plan = planner_.plan(ruled, warm);
-  if (is_usable(plan.status) && plan.verified) return plan;
-  // Never hold for the rules: what is safe without them beats standing in the way.
-  Plan free = planner_.plan(problem, warm);
-  free.colregs_relaxed = true;
-  free.reason = "COLREGs relaxed: within the rules " + std::string(to_string(plan.status)) + " (" +
-                plan.reason + ")" + (free.reason.empty() ? "" : "; " + free.reason);
-  return free;
+  bool given_up = false;
+  const std::vector<int> restricted = apply_colregs(ruled, given_up);
+  if (!restricted.empty()) {
+    Plan plan = planner_.plan(ruled, warm);
+    if (is_usable(plan.status) && plan.verified) {
+      plan.colregs_relaxed = given_up;
+      if (given_up)
+        plan.reason = "COLREGs relaxed: an encounter given up earlier is still unrestricted";
+      return plan;
+    }
+    for (int id : restricted) encounters_.at(id).relaxed = true;
+    // Never hold for the rules: what is safe without them beats standing in the way.
+    Plan free = planner_.plan(problem, warm);
+    free.colregs_relaxed = true;
+    free.reason = "COLREGs relaxed: within the rules " + std::string(to_string(plan.status)) +
+                  " (" + plan.reason + ")" + (free.reason.empty() ? "" : "; " + free.reason);
+    return free;
+  }
+  Plan plan = planner_.plan(problem, warm);
+  if (given_up) {
+    plan.colregs_relaxed = true;
+    plan.reason = "COLREGs relaxed: an encounter given up earlier is still unrestricted" +
+                  (plan.reason.empty() ? "" : "; " + plan.reason);
+  }
+  return plan;
 }
 
-int RecedingHorizonPlanner::apply_colregs(PlanningProblem& p) {
+std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool& any_relaxed) {
   constexpr double kSameCourse = 0.8;  // [rad] a target turned more is a new encounter
   const ColregsParams& rules = receding_.colregs_rules;
   // The own ship's course is the reference's, not the measured velocity, which the
   // avoidance itself turns: the encounter is judged as if the vessel kept to its route.
   const VesselMotion own{p.start_m, (1.0 / p.dt_s) * (p.reference_at(1) - p.reference_at(0))};
   std::map<int, Remembered> kept;
-  int restricted = 0;
+  std::vector<int> restricted;
+  any_relaxed = false;
   for (Obstacle& o : p.obstacles) {
     if (!o.is_moving()) continue;
     const EncounterAssessment fresh =
         classify_encounter(own, {centroid(o.shape), o.velocity_mps}, rules);
     const double course = std::atan2(o.velocity_mps.y, o.velocity_mps.x);
-    Encounter encounter = fresh.encounter;
+    Remembered now{fresh.encounter, course};
     // Once classified, an encounter keeps its rule until the closest approach has passed
     // (the manoeuvre itself opens the CPA and turns the bearings).
     const auto it = encounters_.find(o.id);
@@ -168,15 +185,16 @@ int RecedingHorizonPlanner::apply_colregs(PlanningProblem& p) {
     if (it != encounters_.end() && approaching &&
         std::abs(std::remainder(course - it->second.course_rad, 2.0 * std::numbers::pi)) <
             kSameCourse) {
-      encounter = it->second.encounter;
+      now = it->second;
     }
-    if (encounter == Encounter::none) continue;
-    kept[o.id] = {encounter, course};
-    const auto side = forbidden_direction(manoeuvre_for(encounter, rules), o.velocity_mps);
-    if (!side) continue;
+    if (now.encounter == Encounter::none) continue;
+    kept[o.id] = now;
+    any_relaxed = any_relaxed || now.relaxed;
+    const auto side = forbidden_direction(manoeuvre_for(now.encounter, rules), o.velocity_mps);
+    if (!side || now.relaxed) continue;
     o.forbidden_direction = side;
     o.forbidden_berth_m = rules.cpa_distance_m;
-    ++restricted;
+    restricted.push_back(o.id);
   }
   encounters_ = std::move(kept);
   return restricted;

@@ -401,6 +401,14 @@ TEST(ColregsPlanning, NoCompliantPlanRelaxesInsteadOfHolding) {
   ASSERT_TRUE(is_usable(plan.status)) << plan.reason;
   EXPECT_TRUE(plan.verified);
   EXPECT_EQ(planner.encounters().at(7), Encounter::head_on);  // still the same encounter
+  // Given up for the rest of the encounter: no later replan cuts back across its bow.
+  in.now_s = 1.0;
+  in.position_m = plan.points[1].position_m;
+  in.obstacles = {Obstacle::rectangle(7, {-1.6, 0.375}, -kPi / 2.0, 1.0, 0.4, {0.0, -0.25})};
+  const Plan later = planner.replan(in);
+  ASSERT_TRUE(is_usable(later.status)) << later.reason;
+  EXPECT_TRUE(later.colregs_relaxed);
+  EXPECT_NE(later.reason.find("given up earlier"), std::string::npos) << later.reason;
 }
 
 TEST(ColregsPlanning, ConfigReadsTheKeysAndRefusesBadValues) {

@@ -43,7 +43,9 @@ struct RecedingParams {
   // classified (Rules 13-15) against the own ship on its reference course, kept until the
   // closest approach has passed, and the passing side it demands restricts the MILP's
   // faces (a wide berth of colregs_rules.cpa_distance_m on the wrong side). No plan within
-  // the rules: the plan is made without them and says so (Plan::colregs_relaxed).
+  // the rules: the plan is made without them and says so (Plan::colregs_relaxed), and the
+  // encounters restricted then stay unrestricted until they are over (a later replan must
+  // not cut back across the target's bow to the side the rules wanted).
   bool colregs = false;
   ColregsParams colregs_rules;
 };
@@ -89,10 +91,12 @@ class RecedingHorizonPlanner {
  private:
   struct Remembered {
     Encounter encounter;
-    double course_rad;  // the target's course when classified
+    double course_rad;     // the target's course when classified
+    bool relaxed = false;  // no plan kept its rule: unrestricted until it is over
   };
-  // Sets the passing-side restrictions on p's obstacles; returns how many got one.
-  int apply_colregs(PlanningProblem& p);
+  // Sets the passing-side restrictions on p's obstacles; returns the ids restricted and
+  // sets any_relaxed when an ongoing encounter was given up.
+  std::vector<int> apply_colregs(PlanningProblem& p, bool& any_relaxed);
   Plan colregs_plan(const PlanningProblem& problem, const std::optional<std::vector<Vec2>>& warm);
   std::optional<std::vector<Vec2>> shifted_previous(double now_s, int steps) const;
   void forgive_start_deficits(PlanningProblem& p) const;
