@@ -60,11 +60,14 @@ std::pair<double, double> dot_range(Vec2 n, const StepBox& b) {
 // A face as the obstacle's COLREGs restriction has it: one whose normal lies within 60 deg
 // of the forbidden direction (with a rectangle exactly the face on that side, even when
 // the orientation is off the course by up to 30 deg) demands the wide berth, or is gone.
+// Bad values never loosen a face: a non-finite direction restricts nothing, a negative
+// berth counts as none, a NaN one drops the face.
 std::optional<HalfPlane> permitted(const Obstacle& o, HalfPlane face) {
   constexpr double kCos60 = 0.5;
-  if (!o.forbidden_direction || dot(face.normal, *o.forbidden_direction) <= kCos60) return face;
+  const auto& side = o.forbidden_direction;
+  if (!side || !is_finite(*side) || dot(face.normal, *side) <= kCos60) return face;
   if (!std::isfinite(o.forbidden_berth_m)) return std::nullopt;
-  face.offset += o.forbidden_berth_m;
+  face.offset += std::max(0.0, o.forbidden_berth_m);
   return face;
 }
 

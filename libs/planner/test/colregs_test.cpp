@@ -330,6 +330,25 @@ TEST(ColregsPlanning, TheWrongSideStaysOpenBeyondTheBerth) {
   EXPECT_GT(lateral_at_beam(plan, p.obstacles[0]), 1.3);
 }
 
+TEST(ColregsPlanning, BadRestrictionValuesNeverLoosenSafety) {
+  PlanningProblem p = eastward(tug_head_on());
+  const Plan free = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(free.status) && free.verified) << free.reason;
+  p.obstacles[0].forbidden_direction = Vec2{std::nan(""), 0.0};  // restricts nothing
+  const Plan nan_side = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(nan_side.status) && nan_side.verified) << nan_side.reason;
+  EXPECT_NEAR(nan_side.objective, free.objective, 1e-6 * free.objective);
+  restrict_by_rules(p);
+  p.obstacles[0].forbidden_berth_m = -5.0;  // counts as no berth, not as less margin
+  const Plan negative = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(negative.status) && negative.verified) << negative.reason;
+  EXPECT_NEAR(negative.objective, free.objective, 1e-6 * free.objective);
+  p.obstacles[0].forbidden_berth_m = std::nan("");  // drops the wrong side
+  const Plan dropped = MilpPlanner(generous()).plan(p);
+  ASSERT_TRUE(is_usable(dropped.status) && dropped.verified) << dropped.reason;
+  EXPECT_LT(lateral_at_beam(dropped, p.obstacles[0]), -1.2);
+}
+
 RecedingParams colregs_receding(bool on) {
   RecedingParams rp;
   rp.solver_time_limit_s = 0.25;
