@@ -351,7 +351,7 @@ TEST(ColregsPlanning, BadRestrictionValuesNeverLoosenSafety) {
 
 RecedingParams colregs_receding(bool on) {
   RecedingParams rp;
-  rp.solver_time_limit_s = 0.25;
+  rp.solver_time_limit_s = 0.5;  // CBC's own clock: room for slow (sanitizer) builds
   rp.colregs = on;
   return rp;
 }
@@ -364,8 +364,8 @@ VesselLimits scenario_limits() {
   return limits;
 }
 
-// Follows receding plans for 24 s against the head-on tug; the least lateral offset
-// (target frame) while beside it, signed by side (> 0: its starboard side).
+// Follows receding plans for 17 s against the head-on tug (abeam at about 12 s); the
+// own ship's lateral offset in the tug's frame while abeam (> 0: its starboard side).
 double receding_head_on_pass(bool colregs, std::map<int, Encounter>* seen) {
   RecedingHorizonPlanner planner(generous(), colregs_receding(colregs), scenario_limits());
   const Obstacle tug = tug_head_on();
@@ -374,7 +374,7 @@ double receding_head_on_pass(bool colregs, std::map<int, Encounter>* seen) {
   in.velocity_mps = Vec2{0.0, 0.5};
   in.goal_m = {0.0, 30.0};
   double beside = std::nan("");
-  for (int i = 0; i < 48; ++i) {
+  for (int i = 0; i < 34; ++i) {
     in.now_s = 0.5 * i;
     Obstacle now = tug;
     now.shape = translated(tug.shape, in.now_s * tug.velocity_mps);
