@@ -41,6 +41,15 @@ Vec2 centroid(const ConvexPolygon& shape) {
   return (1.0 / static_cast<double>(std::max<std::size_t>(1, shape.vertices.size()))) * sum;
 }
 
+// A plan made while an encounter given up earlier is still on says so.
+Plan still_given_up(Plan plan, bool given_up) {
+  if (!given_up) return plan;
+  plan.colregs_relaxed = true;
+  plan.reason = "COLREGs relaxed: an encounter given up earlier is still unrestricted" +
+                (plan.reason.empty() ? "" : "; " + plan.reason);
+  return plan;
+}
+
 }  // namespace
 
 void RecedingHorizonPlanner::forgive_start_deficits(PlanningProblem& p) const {
@@ -138,29 +147,16 @@ Plan RecedingHorizonPlanner::colregs_plan(const PlanningProblem& problem,
   PlanningProblem ruled = problem;
   bool given_up = false;
   const std::vector<int> restricted = apply_colregs(ruled, given_up);
-  if (!restricted.empty()) {
-    Plan plan = planner_.plan(ruled, warm);
-    if (is_usable(plan.status) && plan.verified) {
-      plan.colregs_relaxed = given_up;
-      if (given_up)
-        plan.reason = "COLREGs relaxed: an encounter given up earlier is still unrestricted";
-      return plan;
-    }
-    for (int id : restricted) encounters_.at(id).relaxed = true;
-    // Never hold for the rules: what is safe without them beats standing in the way.
-    Plan free = planner_.plan(problem, warm);
-    free.colregs_relaxed = true;
-    free.reason = "COLREGs relaxed: within the rules " + std::string(to_string(plan.status)) +
-                  " (" + plan.reason + ")" + (free.reason.empty() ? "" : "; " + free.reason);
-    return free;
-  }
-  Plan plan = planner_.plan(problem, warm);
-  if (given_up) {
-    plan.colregs_relaxed = true;
-    plan.reason = "COLREGs relaxed: an encounter given up earlier is still unrestricted" +
-                  (plan.reason.empty() ? "" : "; " + plan.reason);
-  }
-  return plan;
+  if (restricted.empty()) return still_given_up(planner_.plan(problem, warm), given_up);
+  Plan plan = planner_.plan(ruled, warm);
+  if (is_usable(plan.status) && plan.verified) return still_given_up(std::move(plan), given_up);
+  for (int id : restricted) encounters_.at(id).relaxed = true;
+  // Never hold for the rules: what is safe without them beats standing in the way.
+  Plan free = planner_.plan(problem, warm);
+  free.colregs_relaxed = true;
+  free.reason = "COLREGs relaxed: within the rules " + std::string(to_string(plan.status)) + " (" +
+                plan.reason + ")" + (free.reason.empty() ? "" : "; " + free.reason);
+  return free;
 }
 
 std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool& any_relaxed) {
