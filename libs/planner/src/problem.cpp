@@ -6,7 +6,11 @@ namespace helmsman::planner {
 
 Obstacle Obstacle::rectangle(int id, Vec2 centre, double psi_rad, double length_m, double width_m,
                              Vec2 velocity_mps) {
-  return {id, rotated_rectangle(centre, psi_rad, length_m, width_m), velocity_mps, 0.0};
+  Obstacle o;
+  o.id = id;
+  o.shape = rotated_rectangle(centre, psi_rad, length_m, width_m);
+  o.velocity_mps = velocity_mps;
+  return o;
 }
 
 ConvexPolygon Obstacle::shape_at(double t_s) const { return translated(shape, t_s * velocity_mps); }

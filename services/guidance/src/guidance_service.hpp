@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 
+#include "convert.hpp"
 #include "helmsman/node/service.hpp"
 #include "helmsman/planner/params_yaml.hpp"
 #include "helmsman/planner/receding_planner.hpp"
@@ -60,6 +61,7 @@ class GuidanceService final : public node::Service {
   Inputs inputs_;
   std::string mission_id_;
   std::optional<planner::RecedingHorizonPlanner> receding_;
+  TrackIds track_ids_;  // stable obstacle ids across obstacle lists
   // Global mode: the usable plan being followed, its times from global_start_s_ (seconds_now).
   std::optional<planner::Plan> global_plan_;
   double global_start_s_ = 0.0;
