@@ -176,8 +176,9 @@ Vec2 advance(const Plan& plan, double dt) {
   return pts.back().position_m;
 }
 
-json bench_receding(int replans, int threads) {
+json bench_receding(int replans, int threads, bool colregs) {
   RecedingParams rp;  // N = 30, dt 0.5 s, 2 Hz, 80 ms solver limit
+  rp.colregs = colregs;
   VesselLimits limits;
   limits.safety_margin_m = 1.0;
   RecedingHorizonPlanner planner(params_with(Formulation::ours, threads, 1, false), rp, limits,
@@ -189,13 +190,21 @@ json bench_receding(int replans, int threads) {
   in.goal_m = {0.0, 40.0};
   std::vector<double> ms;
   std::map<std::string, int> statuses;
-  int unsafe_steps = 0, goals = 0;
+  int unsafe_steps = 0, goals = 0, relaxed = 0, restricted_replans = 0;
+  std::map<std::string, int> encounter_counts;
   for (int i = 0; i < replans; ++i) {
     in.now_s = rp.replan_period_s * i;
     in.obstacles = moving_traffic(5, in.now_s);
     const Plan plan = planner.replan(in);
     ms.push_back(1e3 * plan.solve_time_s);
     ++statuses[to_string(plan.status)];
+    relaxed += plan.colregs_relaxed ? 1 : 0;
+    bool restricting = false;
+    for (const auto& [id, e] : planner.encounters()) {
+      ++encounter_counts[to_string(e)];
+      restricting = restricting || manoeuvre_for(e, rp.colregs_rules) != Manoeuvre::unrestricted;
+    }
+    restricted_replans += restricting ? 1 : 0;
     const Vec2 next = advance(plan, rp.replan_period_s);
     // Judge the executed step against the obstacles as they really move (t from now).
     const auto step = timed_points({in.position_m, next}, rp.replan_period_s);
@@ -222,7 +231,11 @@ json bench_receding(int replans, int threads) {
           {"solver_time_limit_s", rp.solver_time_limit_s},
           {"statuses", st},
           {"unsafe_executed_steps", unsafe_steps},
-          {"legs_completed", goals}};
+          {"legs_completed", goals},
+          {"colregs", rp.colregs},
+          {"colregs_relaxed", relaxed},
+          {"colregs_restricted_replans", restricted_replans},
+          {"colregs_encounters", encounter_counts}};
 }
 
 PlanningProblem scaling_problem(int steps, int obstacles) {
@@ -274,7 +287,7 @@ int run_bench(const Args& args) {
                out["machine"]["cpu"].get<std::string>().c_str(), out["machine"]["cores"].get<int>(),
                threads);
   out["global"] = bench_global(runs, threads);
-  out["receding"] = bench_receding(replans, threads);
+  out["receding"] = bench_receding(replans, threads, args.has("--colregs"));
   if (args.has("--scaling")) out["scaling"] = bench_scaling(threads);
   if (args.has("--json")) std::cout << out.dump() << std::endl;
   const std::string ours = out["global"]["ours_status"];

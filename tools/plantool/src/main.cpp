@@ -11,9 +11,10 @@ namespace helmsman::plantool {
 namespace {
 
 constexpr const char* kUsage = R"(usage:
-  helmsman-plantool bench [--json] [--runs N] [--threads T] [--replans N] [--scaling]
+  helmsman-plantool bench [--json] [--runs N] [--threads T] [--replans N] [--scaling] [--colregs]
       Paper scenario global plan (ours vs the paper's formulation, same run), receding
-      horizon with 5 moving vessels (N = 30), optional scaling table (steps x obstacles).
+      horizon with 5 moving vessels (N = 30; --colregs: with the COLREGs mode), optional
+      scaling table (steps x obstacles).
   helmsman-plantool plan --scenario FILE [--mode global|receding] [--formulation ours|paper]
                          [--steps N] [--config FILE] [--json] [--csv OUT]
       Plan a scenario; prints status, timing and the plan; --csv writes it.
@@ -36,8 +37,8 @@ int dispatch(int argc, char** argv) {
     }
   }
   if (command == "bench") {
-    auto args =
-        Args::parse(argc, argv, 2, {"--json", "--scaling"}, {"--runs", "--threads", "--replans"});
+    auto args = Args::parse(argc, argv, 2, {"--json", "--scaling", "--colregs"},
+                            {"--runs", "--threads", "--replans"});
     return args ? run_bench(*args) : kExitUsage;
   }
   if (command == "plan") {
