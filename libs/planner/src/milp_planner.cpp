@@ -106,9 +106,13 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
   std::vector<std::vector<Vec2>> seeds;
   if (warm_start && !warm_start->empty()) seeds.push_back(fit_to_horizon(*warm_start, p));
   if (!params.use_geometric_seed) return seeds;
-  // Chords between samples may cut the graph's corners by up to half a step.
+  // Chords between samples may cut the graph's corners by up to half a step. With long
+  // steps that allowance can close the gaps between obstacles; the graph without it still
+  // gives the faces to pass by (the seed's LP is exact either way).
   const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
-  if (auto path = detail::geometric_seed(p, extra)) seeds.push_back(std::move(*path));
+  auto free_path = detail::geometric_seed(p, extra);
+  if (!free_path) free_path = detail::geometric_seed(p, 2.0 * params.clearance_buffer_m);
+  if (free_path) seeds.push_back(std::move(*free_path));
   if (has_traffic(p)) {
     seeds.push_back(sidestep(p, 1.0));
     seeds.push_back(sidestep(p, -1.0));

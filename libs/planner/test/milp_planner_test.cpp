@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "helmsman/planner/path_checker.hpp"
+#include "helmsman/planner/reference_problems.hpp"
 
 namespace helmsman::planner {
 namespace {
@@ -70,6 +71,18 @@ TEST(MilpPlanner, SetsOffWithinTheStartCone) {
   EXPECT_GT(std::abs(std::atan2(free_step.y, free_step.x) - 1.0), 0.5);  // north without it
   p.start_heading_rad = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(MilpPlanner(params_for(Formulation::ours)).plan(p).status, PlanStatus::invalid_input);
+}
+
+// With 4 s steps the seed's chord allowance (half a step at full speed) closes the 1.25 m
+// gaps between the paper's boxes: the graph without it still gives the faces to pass by,
+// so there is a verified plan even when CBC has no time at all.
+TEST(MilpPlanner, SeedsWhenTheChordAllowanceClosesTheGaps) {
+  PlannerParams params;
+  params.time_limit_s = 1e-3;
+  const PlanningProblem p = paper_problem(30);
+  const Plan plan = MilpPlanner(params).plan(p);
+  EXPECT_TRUE(is_usable(plan.status)) << to_string(plan.status) << ": " << plan.reason;
+  EXPECT_TRUE(plan.verified);
 }
 
 TEST(MilpPlanner, NeverExceedsSpeedOrAcceleration) {
