@@ -259,17 +259,20 @@ PlanningProblem scaling_problem(int steps, int obstacles) {
 
 json bench_scaling(int threads) {
   json rows = json::array();
-  std::fprintf(stderr, "scaling (ours, 5 s limit): steps x obstacles -> seconds status\n");
+  std::fprintf(stderr,
+               "scaling (ours, 5 s limit): steps x obstacles -> seconds status objective gap\n");
   for (int steps : {20, 40, 60, 80, 100, 120}) {
     for (int obstacles : {1, 2, 5, 10}) {
       const Series s = run_global(scaling_problem(steps, obstacles),
                                   params_with(Formulation::ours, threads, 5.0, false), 1);
-      std::fprintf(stderr, "  %3d x %2d: %7.3f s %s\n", steps, obstacles, s.seconds[0],
-                   to_string(s.last.status));
+      std::fprintf(stderr, "  %3d x %2d: %7.3f s %s %.3f %.3f\n", steps, obstacles, s.seconds[0],
+                   to_string(s.last.status), s.last.objective, s.last.gap);
       rows.push_back({{"steps", steps},
                       {"obstacles", obstacles},
                       {"seconds", s.seconds[0]},
                       {"status", to_string(s.last.status)},
+                      {"objective", s.last.objective},
+                      {"gap", s.last.gap},
                       {"binaries", s.last.binaries}});
     }
   }
