@@ -50,3 +50,12 @@ foreach(_scenario ${_dds_scenarios})
   set_tests_properties(dds_scenario_${_scenario} PROPERTIES LABELS "integration;dds_scenario"
     TIMEOUT 300 RUN_SERIAL TRUE)
 endforeach()
+# The paper's way: one global plan, perception reporting the far boxes late (the plan
+# gives way to receding horizon once one blocks it).
+if(_dds_scenarios)
+  add_test(NAME dds_scenario_paper_global COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_scenario.sh
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/config/scenarios/paper.yaml
+    230 --planner global)
+  set_tests_properties(dds_scenario_paper_global PROPERTIES LABELS "integration;dds_scenario"
+    TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

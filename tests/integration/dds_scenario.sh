@@ -2,9 +2,10 @@
 # One scenario over the real DDS services at real time (./helmsman scenario run FILE without
 # --fast: up, the evaluation's verdict, down) on a private domain and a temporary run
 # folder; passes when the mission succeeded (exit 0 and kpis.json success, complete).
-# usage: dds_scenario.sh REPO_ROOT BUILD_DIR SCENARIO_FILE [TIMEOUT_S]
+# usage: dds_scenario.sh REPO_ROOT BUILD_DIR SCENARIO_FILE [TIMEOUT_S [RUN OPTIONS...]]
 set -u
 root="$1" build="$2" scenario="$3" timeout_s="${4:-230}"
+shift $(($# < 4 ? $# : 4))
 runs=$(mktemp -d)
 domain=$((100 + $$ % 40))
 export HELMSMAN_BUILD_DIR="$build" HELMSMAN_RUNS="$runs"
@@ -15,7 +16,7 @@ fail() {
   exit 1
 }
 start=$SECONDS
-"$root/helmsman" scenario run "$scenario" --domain "$domain" --timeout "$timeout_s" --json >"$out"
+"$root/helmsman" scenario run "$scenario" --domain "$domain" --timeout "$timeout_s" "$@" --json >"$out"
 rc=$?
 echo "scenario run exited $rc after $((SECONDS - start)) s; run folder $(readlink -f "$runs/current")"
 cat "$out"
