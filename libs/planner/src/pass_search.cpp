@@ -202,11 +202,10 @@ class Worker {
   // threshold: the incumbent's value less the gap; nodes at or above it are pruned.
   Evaluated evaluate(const Node& node, double threshold) {
     Evaluated out;
-    if (!switch_rows(shared_faces(node.windows, fm_.steps))) return out;
-    const SolveOutcome lp = lp_.resolve();
-    if (lp.result != SolveResult::optimal || lp.objective >= threshold) return out;
-    out.objective = lp.objective;
-    out.positions = positions_of(fm_.base, lp.values);
+    auto lp = solve(node.windows);
+    if (!lp || lp->first >= threshold) return out;
+    out.objective = lp->first;
+    out.positions = std::move(lp->second);
     int worst = -1;
     for (int i = 0; i < static_cast<int>(node.windows.size()); ++i) {
       if (fits(clear_faces(fm_, i, out.positions), node.windows[i], fm_.steps)) continue;
@@ -217,12 +216,13 @@ class Worker {
     if (worst < 0) {
       out.solution = true;
     } else if (width(node.windows[worst], fm_.steps) > 0) {
-      out.children = split(node, lp.objective, worst);
+      out.children = split(node, out.objective, worst);
     }
     return out;
   }
 
-  // The LP of fully decided windows: exactly the MILP with those switches and sides.
+  // The LP of the faces every choice in the windows shares: a relaxation, and for fully
+  // decided windows exactly the MILP with those switches and sides.
   std::optional<std::pair<double, std::vector<Vec2>>> solve(const std::vector<Window>& windows) {
     if (!switch_rows(shared_faces(windows, fm_.steps))) return std::nullopt;
     const SolveOutcome lp = lp_.resolve();

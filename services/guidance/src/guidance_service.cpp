@@ -180,6 +180,7 @@ void GuidanceService::step_global(const Inputs& in, const planner::ReplanInput& 
   if (planner::is_usable(plan.status) && plan.verified) {
     global_plan_ = plan;
     global_start_s_ = input.now_s + planning_s;
+    global_margin_m_ = problem.safety_margin_m;
   }
 }
 
@@ -194,10 +195,9 @@ std::optional<std::string> GuidanceService::global_plan_unsafe(
     rest.push_back(q);
   }
   if (rest.size() < 2 || input.obstacles.empty()) return std::nullopt;
-  const double margin = receding_->problem_for(input).safety_margin_m;
   const planner::PathChecker clearance(
       {std::numeric_limits<double>::infinity(), std::nullopt,
-       std::max(0.0, margin - settings_.global_replan_tolerance_m)});
+       std::max(0.0, global_margin_m_ - settings_.global_replan_tolerance_m)});
   const planner::CheckResult check = clearance.check(rest, input.obstacles);
   if (check.ok) return std::nullopt;
   return "unsafe against the obstacles known now (" + check.violation + ")";

@@ -65,6 +65,7 @@ class GuidanceService final : public node::Service {
   // Global mode: the usable plan being followed, its times from global_start_s_ (seconds_now).
   std::optional<planner::Plan> global_plan_;
   double global_start_s_ = 0.0;
+  double global_margin_m_ = 0.0;   // the margin it was planned with [m]
   bool global_abandoned_ = false;  // an obstacle reported later blocked it: receding since
   bool receding_now() const { return settings_.receding || global_abandoned_; }
   std::uint64_t plan_id_ = 0;
