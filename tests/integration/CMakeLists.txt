@@ -61,6 +61,19 @@ if(_dds_scenarios)
     TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
+# Two three-target Imazu encounters (three tugs converging from starboard; 14: courses 270,
+# 350 and 315 deg, 18: 225, 345 and 330 deg) over the whole stack, perception from the
+# synthetic bow and side cameras (the scenario's camera.side_yaw_rad): about 2 min each.
+if(_dds_scenarios)
+  foreach(_situation 14 18)
+    add_test(NAME dds_scenario_imazu_${_situation} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_scenario.sh
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR}/config/scenarios/imazu/imazu_${_situation}.yaml 230)
+    set_tests_properties(dds_scenario_imazu_${_situation} PROPERTIES
+      LABELS "integration;dds_scenario" TIMEOUT 300 RUN_SERIAL TRUE)
+  endforeach()
+endif()
+
 # Every shipped config/*.yaml is read whole by its loader: each service starts on its own
 # file (the strict reader rejects any key no loader consumed, exit 2) and stops by itself;
 # planner.yaml is the guidance service's planner_file (and libs/planner's test compares it

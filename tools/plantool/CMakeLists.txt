@@ -1,7 +1,8 @@
 # helmsman-plantool: offline planning and the planner benchmark (no DDS).
-add_executable(helmsman-plantool src/main.cpp src/bench.cpp src/plan_command.cpp src/support.cpp)
+add_executable(helmsman-plantool src/main.cpp src/bench.cpp src/receding_bench.cpp
+  src/plan_command.cpp src/support.cpp)
 target_link_libraries(helmsman-plantool PRIVATE helmsman::cli helmsman::planner helmsman::scenario
-  helmsman::lockstep helmsman::machine helmsman::support nlohmann_json::nlohmann_json)
+  helmsman::lockstep helmsman::guidance helmsman::machine helmsman::support nlohmann_json::nlohmann_json)
 helmsman_warnings(helmsman-plantool)
 
 if(HELMSMAN_TESTS)

@@ -15,6 +15,8 @@ Machine describe_machine() {
       m.cpu_model = line.substr(line.find_first_not_of(" \t", colon + 1));
     break;
   }
+  std::ifstream loadavg("/proc/loadavg");
+  if (double load = 0.0; loadavg >> load) m.load_1min = load;
   return m;
 }
 

@@ -177,12 +177,18 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
     if (j >= 0) {
       correct(tracks_[i], ms[std::size_t(j)], stamp_ns);
       used[std::size_t(j)] = 1;
-    } else if (!tracks_[i].unobservable) {
+    } else if (!tracks_[i].unobservable &&
+               (!observable || observable(tracks_[i].state.head<2>()))) {
+      // A miss only where this frame could have seen it: with several cameras a vessel in
+      // one view is not missed by the others.
       ++tracks_[i].misses;
     }
   }
   std::erase_if(tracks_, [&](const Track& t) {
-    if (!t.confirmed) return t.misses > params_.max_tentative_misses;
+    if (!t.confirmed) {
+      return t.misses > params_.max_tentative_misses ||
+             double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_coast_s;
+    }
     if (double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_unseen_coast_s) return true;
     return double(stamp_ns - t.accountable_ns) * 1e-9 > params_.max_coast_s;
   });

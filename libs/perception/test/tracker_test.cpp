@@ -172,6 +172,25 @@ TEST(Tracker, InViewMissesStillDropATrack) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+// Two cameras taking turns: the vessel is in the first one's view only. The other's frames
+// are no misses, so its track is confirmed; unseen by both for max_coast_s it is dropped.
+TEST(Tracker, AVesselInAnotherCamerasViewIsNotMissed) {
+  MultiObjectTracker tracker;
+  const auto east_only = [](const Eigen::Vector2d& p) { return p.y() > 0.0; };
+  const auto west_only = [](const Eigen::Vector2d& p) { return p.y() < 0.0; };
+  for (int k = 0; k < 6; k += 2) {
+    tracker.update(k * kPeriodNs, {at(3, 2)}, east_only);
+    tracker.update((k + 1) * kPeriodNs, {}, west_only);
+  }
+  ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
+  tracker.update(6 * kPeriodNs, {at(5, -2)}, west_only);  // a tentative one in the other view
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  for (int k = 7; k < 7 + 40; ++k) tracker.update(k * kPeriodNs, {}, [](const auto&) {
+    return false;
+  });
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
 TEST(Tracker, ATruncatedViewOfAnEstablishedMooredVesselKeepsItsPose) {
   MultiObjectTracker tracker = confirmed_at(3, 0);
   for (int i = 25; i < 30; ++i) tracker.update(i * kPeriodNs, {at(3, 0)});

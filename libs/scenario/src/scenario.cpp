@@ -170,6 +170,7 @@ CameraMount read_camera(std::optional<Reader> r) {
   c.z_m = r->number_or("z_m", c.z_m, {-10.0, 10.0});
   c.yaw_rad = r->number_or("yaw_rad", c.yaw_rad, {-kPi, kPi});
   c.pitch_rad = r->number_or("pitch_rad", c.pitch_rad, {-kPi / 2, kPi / 2});
+  c.side_yaw_rad = r->number_or("side_yaw_rad", c.side_yaw_rad, {0.0, kPi});
   r->finish();
   return c;
 }

@@ -29,9 +29,14 @@ void PerceptionService::activate(node::Context& ctx) {
       [this](const msg::VesselState& s, const bus::SampleMeta&) { on_state(s); }));
   frame_reader_.emplace(ctx.bus.reader<msg::CameraFrame>(
       "helmsman/camera_frame", [this](const msg::CameraFrame& m, const bus::SampleMeta&) {
-        if (frames_.put(m)) {
+        const PutResult r = frames_.put(m.camera_id(), m);
+        if (r == PutResult::kReplaced) {
           diagnostics_->report("camera_frame_dropped_stale", node::Level::kWarn,
                                "pipeline slower than the camera: an older frame was skipped");
+        } else if (r == PutResult::kRefused) {
+          diagnostics_->report("camera_frame_too_many_cameras", node::Level::kWarn,
+                               "frame of camera '" + m.camera_id() +
+                                   "' dropped: more cameras than the mailbox keeps");
         }
       }));
   worker_ = std::thread([this] { run_worker(); });  // last: frames wait in the slot until then
@@ -64,7 +69,7 @@ void PerceptionService::drop(const std::string& diagnostic, const std::string& w
 
 bool PerceptionService::is_fresh(const msg::CameraFrame& m) {
   const std::int64_t stamp = m.header().stamp_ns();
-  if (stamp <= last_stamp_ns_) {
+  if (stamp <= last_stamp_ns_[m.camera_id()]) {
     drop("camera_frame_out_of_order", "stamp not after the previous frame's");
     return false;
   }
@@ -105,7 +110,7 @@ void PerceptionService::process(const msg::CameraFrame& m) {
   auto pose = pose_for(m);
   if (!pose) return;
   to_frame(m, *pose, frame_);
-  last_stamp_ns_ = frame_.stamp_ns;
+  last_stamp_ns_[m.camera_id()] = frame_.stamp_ns;
   const std::int64_t start_ns = clock_->steady_ns();
   try {
     const auto& tracks = pipeline_->step(frame_);

@@ -3,10 +3,12 @@
 // vision and tracking is libs/perception; this class owns the DDS endpoints, the worker
 // thread, the clock and the turning of bad input into a dropped frame and a diagnostic.
 //
-// Threads: the DDS callback only copies the newest frame into a one-slot mailbox (an
-// unprocessed frame it overwrites is counted as camera_frame_dropped_stale); the worker
-// runs the pipeline and publishes one ObstacleList per processed frame.
+// Threads: the DDS callback only copies the newest frame of each camera (camera_id) into
+// its slot of the mailbox (an unprocessed frame it overwrites is counted as
+// camera_frame_dropped_stale); the worker runs the pipeline, one tracker over every
+// camera's frames, and publishes one ObstacleList per processed frame.
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -44,7 +46,7 @@ class PerceptionService final : public node::Service {
   const support::Clock* clock_ = nullptr;
   std::unique_ptr<perception::PerceptionPipeline> pipeline_;  // worker thread only
   camera::Frame frame_;                                       // worker thread only
-  std::int64_t last_stamp_ns_ = 0;                            // worker thread only
+  std::map<std::string, std::int64_t> last_stamp_ns_;         // per camera; worker only
   std::uint64_t seq_ = 0;                                     // worker thread only
 
   std::mutex state_mutex_;

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 #include "helmsman/contract/contract.hpp"
 #include "scene_builder.hpp"
@@ -37,10 +39,19 @@ void SimulatorService::configure(config::Reader& config) {
                                 "ThrusterCommand assumes");
   }
   layout_ = *layout;
-  camera_params_.mount = to_camera_mount(scenario_.camera);
-  camera_params_.depth.max_range_m = settings_.camera.max_range_m;
+  camera::RgbdRendererParams bow;
+  bow.mount = to_camera_mount(scenario_.camera);
+  bow.depth.max_range_m = settings_.camera.max_range_m;
+  camera_setups_ = {{settings_.camera.camera_id, bow}};
+  if (const double side = scenario_.camera.side_yaw_rad; side > 0.0) {
+    for (const auto& [suffix, yaw] : {std::pair{"_starboard", side}, std::pair{"_port", -side}}) {
+      camera::RgbdRendererParams p = bow;
+      p.mount.yaw_rad = std::remainder(bow.mount.yaw_rad + yaw, 2.0 * std::numbers::pi);
+      camera_setups_.push_back({settings_.camera.camera_id + suffix, p});
+    }
+  }
   try {
-    camera::validate(camera_params_);
+    for (const auto& c : camera_setups_) camera::validate(c.params);
   } catch (const std::invalid_argument& e) {
     config.fail("camera", std::string("scenario camera mount or camera settings: ") + e.what());
   }
@@ -70,10 +81,11 @@ void SimulatorService::activate(node::Context& ctx) {
   // Reliable + transient local: a guidance started later still gets it; written once.
   mission_writer_.emplace(ctx.bus.writer<msg::Mission>("helmsman/mission"));
   mission_writer_->write(mission(scenario_, settings_.goal_tolerance_m, epoch_ns_));
-  if (settings_.camera.enabled) {
-    camera_ = std::make_unique<CameraWorker>(
-        camera_params_, scenario_.seed, settings_.camera.camera_id,
-        ctx.bus.writer<msg::CameraFrame>("helmsman/camera_frame"), ctx.diagnostics);
+  for (std::size_t i = 0; settings_.camera.enabled && i < camera_setups_.size(); ++i) {
+    // Each camera its own noise (seed), writer and render thread.
+    cameras_.push_back(std::make_unique<CameraWorker>(
+        camera_setups_[i].params, scenario_.seed + i, camera_setups_[i].id,
+        ctx.bus.writer<msg::CameraFrame>("helmsman/camera_frame"), ctx.diagnostics));
   }
   if (!serial) {
     command_reader_.emplace(ctx.bus.reader<msg::ThrusterCommand>(
@@ -83,7 +95,9 @@ void SimulatorService::activate(node::Context& ctx) {
   spdlog::info("scenario '{}' ({}), vessel {}, {} obstacles, {} traffic; camera {}", scenario_.name,
                settings_.scenario_path, vessel_params_.name, scenario_.obstacles.size(),
                scenario_.traffic.size(),
-               settings_.camera.enabled ? fmt::format("{} Hz", settings_.camera.rate_hz) : "off");
+               settings_.camera.enabled
+                   ? fmt::format("{} Hz, {} camera(s)", settings_.camera.rate_hz, cameras_.size())
+                   : "off");
 }
 
 // DDS thread: validate and hand over; the simulator itself is only touched by step().
@@ -121,7 +135,7 @@ void SimulatorService::step(std::int64_t /*now_ns*/) {
     publish_truth(epoch_ns_ + t);
     next_truth_ns_ = t + period_ns(settings_.truth_rate_hz);
   }
-  if (camera_ && t >= next_camera_ns_) {
+  if (!cameras_.empty() && t >= next_camera_ns_) {
     post_camera_frame(epoch_ns_ + t);
     next_camera_ns_ = t + period_ns(settings_.camera.rate_hz);
   }
@@ -197,12 +211,13 @@ void SimulatorService::publish_truth(std::int64_t stamp_ns) {
 void SimulatorService::post_camera_frame(std::int64_t stamp_ns) {
   const auto& s = vessel_->truth();
   const double t_s = static_cast<double>(sim_time_ns()) * 1e-9;
-  camera_->post(build_scene(scenario_, {s.x_m, s.y_m, s.psi_rad}, t_s), stamp_ns);
+  const camera::Scene scene = build_scene(scenario_, {s.x_m, s.y_m, s.psi_rad}, t_s);
+  for (auto& c : cameras_) c->post(scene, stamp_ns);
 }
 
 void SimulatorService::deactivate() {
   command_reader_.reset();  // no more callbacks into this object
-  camera_.reset();          // joins the render thread
+  cameras_.clear();         // joins the render threads
   serial_own_ship_.reset();
   mission_writer_.reset();
   truth_obstacles_writer_.reset();

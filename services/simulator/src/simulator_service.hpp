@@ -6,6 +6,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "camera_worker.hpp"
 #include "command_watchdog.hpp"
@@ -41,7 +43,11 @@ class SimulatorService final : public node::Service {
   scenario::Scenario scenario_;
   vessel::VesselParams vessel_params_;
   AzimuthLayout layout_;
-  camera::RgbdRendererParams camera_params_;
+  struct Camera {
+    std::string id;
+    camera::RgbdRendererParams params;
+  };
+  std::vector<Camera> camera_setups_;  // the bow camera, then the side cameras if any
 
   node::Diagnostics* diagnostics_ = nullptr;
   const support::Clock* clock_ = nullptr;
@@ -60,7 +66,7 @@ class SimulatorService final : public node::Service {
   std::optional<bus::Writer<msg::VesselState>> truth_vessels_writer_;
   std::optional<bus::Writer<msg::ObstacleList>> truth_obstacles_writer_;
   std::optional<bus::Writer<msg::Mission>> mission_writer_;
-  std::unique_ptr<CameraWorker> camera_;
+  std::vector<std::unique_ptr<CameraWorker>> cameras_;
   std::unique_ptr<SerialOwnShip> serial_own_ship_;  // own_ship_io: serial
 
   // Written by the DDS thread, taken by step(): the latest valid command.

@@ -1,14 +1,14 @@
-// The planner benchmark: figures for the paper scenario, receding horizon and scaling.
+// The planner benchmark: figures for the paper scenario, receding horizon (receding_bench.cpp)
+// and scaling.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 
 #include "commands.hpp"
 #include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
-#include "helmsman/planner/receding_planner.hpp"
 #include "helmsman/planner/reference_problems.hpp"
+#include "receding_bench.hpp"
 #include "support.hpp"
 
 namespace helmsman::plantool {
@@ -166,82 +166,6 @@ json bench_global(int runs, int threads) {
           {"paper", series_json(paper)}};
 }
 
-// Position after dt along a timed plan.
-geometry::Vec2 advance(const Plan& plan, double dt) {
-  const auto& pts = plan.points;
-  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-    if (dt <= pts[k + 1].t_s) {
-      const double s = (dt - pts[k].t_s) / (pts[k + 1].t_s - pts[k].t_s);
-      return pts[k].position_m + s * (pts[k + 1].position_m - pts[k].position_m);
-    }
-  }
-  return pts.back().position_m;
-}
-
-json bench_receding(int replans, int threads, bool colregs) {
-  RecedingParams rp;  // N = 30, dt 0.5 s, 2 Hz, 80 ms solver limit
-  rp.colregs = colregs;
-  // The benchmark's own problem (docs/benchmarks.md), not the deployed config/planner.yaml.
-  VesselLimits limits;
-  limits.max_speed_mps = 0.6, limits.max_accel_mps2 = 0.3, limits.nominal_speed_mps = 0.5;
-  limits.safety_margin_m = 1.0;
-  RecedingHorizonPlanner planner(params_with(Formulation::kContinuous, threads, 1, false), rp,
-                                 limits, now_s);
-  const PathChecker executed({limits.max_speed_mps, std::nullopt, limits.safety_margin_m});
-  ReplanInput in;
-  in.position_m = {0.0, -2.0};
-  in.velocity_mps = geometry::Vec2{0.0, 0.0};
-  in.goal_m = {0.0, 40.0};
-  std::vector<double> ms;
-  std::map<std::string, int> statuses;
-  int unsafe_steps = 0, goals = 0, relaxed = 0, restricted_replans = 0;
-  std::map<std::string, int> encounter_counts;
-  for (int i = 0; i < replans; ++i) {
-    in.now_s = rp.replan_period_s * i;
-    in.obstacles = moving_traffic(5, in.now_s);
-    const Plan plan = planner.replan(in);
-    ms.push_back(1e3 * plan.solve_time_s);
-    ++statuses[to_string(plan.status)];
-    relaxed += plan.colregs_relaxed ? 1 : 0;
-    bool restricting = false;
-    for (const auto& [id, e] : planner.encounters()) {
-      ++encounter_counts[to_string(e)];
-      restricting = restricting || manoeuvre_for(e, rp.colregs_rules) != Manoeuvre::kUnrestricted;
-    }
-    restricted_replans += restricting ? 1 : 0;
-    const geometry::Vec2 next = advance(plan, rp.replan_period_s);
-    // Judge the executed step against the obstacles as they really move (t from now).
-    const auto step = timed_points({in.position_m, next}, rp.replan_period_s);
-    unsafe_steps += executed.check(step, in.obstacles).ok ? 0 : 1;
-    in.velocity_mps = (1.0 / rp.replan_period_s) * (next - in.position_m);
-    in.position_m = next;
-    if (norm(in.goal_m - in.position_m) < 0.5) {
-      in.goal_m = in.goal_m.y > 20.0 ? geometry::Vec2{0.0, 0.0} : geometry::Vec2{0.0, 40.0};
-      ++goals;
-    }
-  }
-  json st = statuses;
-  std::fprintf(stderr,
-               "receding: %d replans, N = %d, 5 moving vessels: p50 %.1f ms, p99 %.1f ms, "
-               "max %.1f ms, unsafe executed steps %d, legs completed %d\n",
-               replans, rp.horizon_steps, quantile(ms, 0.5), quantile(ms, 0.99), quantile(ms, 1.0),
-               unsafe_steps, goals);
-  std::fprintf(stderr, "  statuses: %s\n", st.dump().c_str());
-  return {{"p50_ms", quantile(ms, 0.5)},
-          {"p99_ms", quantile(ms, 0.99)},
-          {"max_ms", quantile(ms, 1.0)},
-          {"replans", replans},
-          {"horizon_steps", rp.horizon_steps},
-          {"solver_time_limit_s", rp.solver_time_limit_s},
-          {"statuses", st},
-          {"unsafe_executed_steps", unsafe_steps},
-          {"legs_completed", goals},
-          {"colregs", rp.colregs},
-          {"colregs_relaxed", relaxed},
-          {"colregs_restricted_replans", restricted_replans},
-          {"colregs_encounters", encounter_counts}};
-}
-
 PlanningProblem scaling_problem(int steps, int obstacles) {
   PlanningProblem p =
       route_problem({0.0, 0.0}, {0.0, 60.0}, {0.5, 0.7, 0.2}, 180.0 / steps, steps, 1.0);
@@ -281,18 +205,17 @@ json bench_scaling(int threads) {
 int run_bench(const BenchArgs& args) {
   const int runs = args.runs;
   const int threads = args.threads;
-  const int replans = args.replans;
   json out{{"machine", machine_info()}, {"threads", threads}};
   std::fprintf(stderr, "machine: %s, %d cores; CBC threads %d\n",
                out["machine"]["cpu"].get<std::string>().c_str(), out["machine"]["cores"].get<int>(),
                threads);
-  out["global"] = bench_global(runs, threads);
-  out["receding"] = bench_receding(replans, threads, args.colregs);
+  if (!args.receding_only) out["global"] = bench_global(runs, threads);
+  out["receding"] = bench_receding(args);
   if (args.scaling) out["scaling"] = bench_scaling(threads);
   if (args.json) std::cout << out.dump() << std::endl;
-  const std::string ours = out["global"]["ours_status"];
+  const std::string ours = args.receding_only ? "optimal" : out["global"]["ours_status"];
   const bool ok = (ours == "optimal" || ours == "feasible_time_limit") &&
-                  out["receding"]["unsafe_executed_steps"] == 0;
+                  out["receding"]["collision_steps"] == 0;
   return ok ? kExitOk : kExitFailed;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace helmsman::plantool {
@@ -7,8 +8,10 @@ namespace helmsman::plantool {
 struct BenchArgs {
   int runs = 5;
   int threads = 1;
-  int replans = 240;
-  bool scaling = false, colregs = false, json = false;
+  int replans = 1000;      // receding: per target count
+  std::uint64_t seed = 1;  // receding: the encounters' variation
+  std::string config;      // receding: planner config; empty as for `plan`
+  bool scaling = false, colregs = false, receding_only = false, json = false;
 };
 
 struct PlanArgs {

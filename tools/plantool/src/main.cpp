@@ -17,13 +17,19 @@ int dispatch(int argc, char** argv) {
   auto* b = app.add_subcommand(
       "bench",
       "Paper scenario global plan (ours vs the paper's formulation, same run), receding horizon "
-      "with 5 moving vessels (N = 30; --colregs: with the COLREGs mode), optional scaling table "
-      "(steps x obstacles).");
+      "through the three-target Imazu encounters with 3 and with 5 targets (config/planner.yaml; "
+      "--colregs: with the COLREGs mode), optional scaling table (steps x obstacles).");
   b->add_option("--runs", bench.runs, "runs per figure (default 5)")->check(cli::integer(1, 1000));
   b->add_option("--threads", bench.threads, "solver threads (default 1)")
       ->check(cli::integer(1, 256));
-  b->add_option("--replans", bench.replans, "receding replans (default 240)")
+  b->add_option("--replans", bench.replans, "receding replans per target count (default 1000)")
       ->check(cli::integer(1, 100'000));
+  b->add_option("--seed", bench.seed, "receding: seed of the encounters' variation (default 1)")
+      ->check(cli::integer(0, 1'000'000'000));
+  b->add_option("--config", bench.config,
+                "receding: planner config (default as for plan: config/planner.yaml)")
+      ->type_name("FILE");
+  b->add_flag("--receding-only", bench.receding_only, "only the receding-horizon figures");
   b->add_flag("--scaling", bench.scaling, "also the scaling table (steps x obstacles)");
   b->add_flag("--colregs", bench.colregs, "receding horizon with the COLREGs mode");
   cli::add_json(*b, bench.json);

@@ -1,11 +1,9 @@
 // `plan`: one scenario, global (one MILP) or receding (closed loop on ideal tracking).
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "helmsman/planner/milp_planner.hpp"
-#include "helmsman/planner/params_yaml.hpp"
 #include "helmsman/planner/path_checker.hpp"
 #include "support.hpp"
 
@@ -14,16 +12,6 @@ namespace {
 
 using nlohmann::json;
 using namespace helmsman::planner;
-
-// config/planner.yaml from the working directory or one of its parents, else the shipped one.
-PlannerConfig load_config(const PlanArgs& args) {
-  if (!args.config.empty()) return load_planner_config(args.config);
-  for (auto dir = std::filesystem::current_path();; dir = dir.parent_path()) {
-    const auto candidate = dir / "config" / "planner.yaml";
-    if (std::filesystem::exists(candidate)) return load_planner_config(candidate.string());
-    if (dir == dir.parent_path()) return load_planner_config(shipped_planner_config());
-  }
-}
 
 double route_length(const PlanningProblem& p) {
   double length = 0.0;
@@ -104,7 +92,7 @@ int plan_receding(const scenario::Scenario& s, const PlannerConfig& cfg, const P
 int run_plan(const PlanArgs& args) {
   const std::string& mode = args.mode;
   const std::string& formulation = args.formulation;
-  PlannerConfig cfg = load_config(args);
+  PlannerConfig cfg = planner_config(args.config);
   if (!formulation.empty()) {
     cfg.milp.formulation = formulation == "paper" ? Formulation::kPaper : Formulation::kContinuous;
   }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -15,9 +17,24 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 nlohmann::json machine_info() {
   const auto m = machine::describe_machine();
-  return {{"cpu", m.cpu_model}, {"cores", m.logical_cores}};
+  return {{"cpu", m.cpu_model}, {"cores", m.logical_cores}, {"load_1min", m.load_1min}};
+}
+
+planner::PlannerConfig planner_config(const std::string& file) {
+  if (!file.empty()) return planner::load_planner_config(file);
+  for (auto dir = std::filesystem::current_path();; dir = dir.parent_path()) {
+    const auto candidate = dir / "config" / "planner.yaml";
+    if (std::filesystem::exists(candidate)) return planner::load_planner_config(candidate.string());
+    if (dir == dir.parent_path()) return planner::load_planner_config(planner::shipped_planner_config());
+  }
 }
 
 nlohmann::json plan_json(const planner::Plan& plan, bool with_points) {

@@ -5,14 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "helmsman/planner/params_yaml.hpp"
 #include "helmsman/planner/problem.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/support/statistics.hpp"
 
 namespace helmsman::plantool {
 
-double now_s();  // steady clock [s]
-nlohmann::json machine_info();
+double now_s();         // steady clock [s]
+double thread_cpu_s();  // CPU time of the calling thread [s]
+nlohmann::json machine_info();  // cpu, cores, 1-minute load average
+// `file`, or when empty config/planner.yaml from the working directory or one of its
+// parents, else the shipped one.
+planner::PlannerConfig planner_config(const std::string& file);
 using support::quantile;  // nearest-rank, q in [0, 1]
 nlohmann::json plan_json(const planner::Plan& plan, bool with_points);
 void write_csv(const std::string& path, const std::vector<planner::PlanPoint>& points);

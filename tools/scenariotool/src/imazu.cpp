@@ -1,15 +1,5 @@
-// The Imazu (1987) encounter situations: own ship and one to three targets on straight
-// courses at constant speed that would all meet at one point at the same time.
-//
-// Source of the situations (targets' courses relative to the own ship's heading; the own
-// ship heads north): Imazu, H. (1987), as tabulated in Sawada, Sato and Majima (2021),
-// "Automatic ship collision avoidance using deep reinforcement learning with LSTM in
-// continuous action spaces", J. Mar. Sci. Technol. 26; read here from two public
-// reimplementations (the TUD-RL Imazu environments and an IR-SIM Imazu generator's
-// "Table 4"), which agree on every situation except 12 and 22, where the first repeats
-// situation 15 as 22; we follow the table. Situations 5 and 8 are the same in both
-// (head-on plus crossing from starboard). Overtaken targets sail at 0.7 of the own ship's
-// speed in both; the others at the own ship's speed (speed_ratio 1).
+// The Imazu encounter situations (libs/scenario imazu.hpp, with their source) written as
+// scenario files, and the helmsman-scenario imazu command.
 #include "imazu.hpp"
 
 #include <cmath>
@@ -17,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,7 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr int kOk = 0, kFailed = 1, kUsage = 2;
-constexpr double kDeg = std::numbers::pi / 180.0;
+// Side cameras at +-1.2 rad besides the bow camera (69.4 deg wide): a target on a collision
+// course keeps its bearing, 45-85 deg off the bow for every crossing target from starboard
+// at equal speed, outside the bow camera's view all the way in; the three views together
+// cover +-104 deg. Only the DDS runs render them (lockstep plans from the ground truth).
+constexpr double kSideCameraYawRad = 1.2;
 
 constexpr const char* kHelp = R"(usage: helmsman-scenario imazu (--out DIR | --check DIR) [options]
 
@@ -42,7 +35,7 @@ The 22 Imazu encounter situations as scenario files DIR/imazu_01.yaml ... imazu_
   --all                  the standard set plus variants (no other option then)
   --own-speed MPS        own ship's nominal speed (default 0.3)
   --speed-ratio R        target speed / own speed (default 1)
-  --overtaken-ratio R    overtaken target speed / own speed (default 0.7)
+  --overtaken-ratio R    overtaken target speed / own speed (default 0.5)
   --meet-s S             time every vessel reaches the meeting point (default 40)
   --margin M             safety margin (default 1)
   --offset M             each target's track shifted M to its starboard (default 0)
@@ -56,12 +49,6 @@ std::string number(double v, int decimals = 3) {
   std::string s = buf;
   if (s == "-0.000" || s == "-0.0000") s.erase(0, 1);
   return s;
-}
-
-// Position d metres along heading h from the origin (NED).
-void along(double d, double h_rad, double& x, double& y) {
-  x = d * std::cos(h_rad);
-  y = d * std::sin(h_rad);
 }
 
 struct Variant {
@@ -92,7 +79,7 @@ std::vector<Variant> variant_sets() {
 int emit_set(const fs::path& dir, const ImazuParams& p, const std::string& command, bool check) {
   int differing = 0;
   if (!check) fs::create_directories(dir);
-  for (int n = 1; n <= static_cast<int>(imazu_situations().size()); ++n) {
+  for (int n = 1; n <= static_cast<int>(scenario::imazu_situations().size()); ++n) {
     const fs::path file = dir / imazu_file_name(n);
     const std::string text = imazu_yaml(n, p, command);
     if (!check) {
@@ -114,34 +101,6 @@ int emit_set(const fs::path& dir, const ImazuParams& p, const std::string& comma
 
 }  // namespace
 
-const std::vector<std::vector<ImazuTarget>>& imazu_situations() {
-  static const std::vector<std::vector<ImazuTarget>> s{
-      {{180}},                    // 1 head-on
-      {{-90}},                    // 2 crossing from starboard
-      {{0, true}},                // 3 overtaking
-      {{45}},                     // 4 crossing from port
-      {{180}, {-90}},             // 5
-      {{-10}, {-45}},             // 6
-      {{0, true}, {-45}},         // 7
-      {{180}, {-90}},             // 8 (as 5 in the source)
-      {{-90}, {-30}},             // 9
-      {{-90}, {15}},              // 10
-      {{90}, {-30}},              // 11
-      {{180}, {10}, {-45}},       // 12
-      {{180}, {10}, {45}},        // 13
-      {{-90}, {-10}, {-45}},      // 14
-      {{0, true}, {-90}, {-45}},  // 15
-      {{90}, {-90}, {45}},        // 16
-      {{0, true}, {10}, {-45}},   // 17
-      {{-135}, {-15}, {-30}},     // 18
-      {{-135}, {15}, {-15}},      // 19
-      {{0, true}, {-90}, {-15}},  // 20
-      {{-90}, {15}, {-15}},       // 21
-      {{0, true}, {-90}, {-30}},  // 22
-  };
-  return s;
-}
-
 std::string imazu_file_name(int situation) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "imazu_%02d.yaml", situation);
@@ -149,23 +108,16 @@ std::string imazu_file_name(int situation) {
 }
 
 std::string imazu_yaml(int situation, const ImazuParams& p, const std::string& command) {
-  const auto& targets = imazu_situations().at(static_cast<std::size_t>(situation - 1));
-  const double own_heading = p.heading_deg * kDeg;
-  const double run_m = p.own_speed_mps * p.meet_s;  // start to meeting point
-  double mx = 0.0, my = 0.0, gx = 0.0, gy = 0.0;
-  along(run_m, own_heading, mx, my);
-  along(2.0 * run_m, own_heading, gx, gy);
-  char name[64];
-  std::snprintf(name, sizeof name, "imazu_%02d%s", situation, p.suffix.c_str());
-  const double duration = std::ceil((2.0 * run_m / p.own_speed_mps + 60.0) / 10.0) * 10.0;
+  const auto& targets = scenario::imazu_situations().at(static_cast<std::size_t>(situation - 1));
+  const scenario::ImazuEncounter e = scenario::imazu_encounter(situation, p);
   std::ostringstream o;
   o << "# Imazu situation " << situation << " (" << targets.size()
     << (targets.size() == 1 ? " target" : " targets")
     << "): every vessel on a straight course at constant speed\n"
-    << "# reaches the meeting point " << number(run_m, 1) << " m ahead of the own ship at "
-    << number(p.meet_s, 0) << " s.\n"
+    << "# reaches the meeting point " << number(p.own_speed_mps * p.meet_s, 1)
+    << " m ahead of the own ship at " << number(p.meet_s, 0) << " s.\n"
     << "# Generated by `" << command << "`: do not edit.\n"
-    << "name: " << name << "\n"
+    << "name: " << e.name << "\n"
     << "description: Imazu situation " << situation
     << ", target courses relative to own heading [deg]";
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -173,32 +125,25 @@ std::string imazu_yaml(int situation, const ImazuParams& p, const std::string& c
       << (targets[i].overtaken ? " (overtaken)" : "");
   }
   o << ".\n"
-    << "start: {x_m: 0.0, y_m: 0.0, psi_rad: " << number(own_heading, 4) << "}\n"
-    << "goal: {x_m: " << number(gx) << ", y_m: " << number(gy) << "}\n"
+    << "start: {x_m: 0.0, y_m: 0.0, psi_rad: " << number(e.start.psi, 4) << "}\n"
+    << "goal: {x_m: " << number(e.goal_m.x) << ", y_m: " << number(e.goal_m.y) << "}\n"
     << "nominal_speed_mps: " << number(p.own_speed_mps, 2) << "\n"
     << "safety_margin_m: " << number(p.margin_m, 2) << "\n"
-    << "duration_s: " << number(duration, 0) << "\n"
+    << "duration_s: " << number(e.duration_s, 0) << "\n"
     << "seed: " << situation << "\n"
     << "traffic:\n";
-  int i = 0;
-  for (const auto& t : targets) {
-    const double course = own_heading + t.course_deg * kDeg;
-    const double speed = p.own_speed_mps * (t.overtaken ? p.overtaken_ratio : p.speed_ratio);
-    double sx = 0.0, sy = 0.0;
-    along(-speed * p.meet_s, course, sx, sy);  // back along its course from the meeting point
-    sx += mx - p.offset_m * std::sin(course);  // starboard of course c: (-sin c, cos c)
-    sy += my + p.offset_m * std::cos(course);
-    const double psi = std::remainder(course, 2.0 * std::numbers::pi);
-    o << "  - id: target" << ++i << "\n"
+  for (const auto& t : e.traffic) {
+    o << "  - id: " << t.id << "\n"
       << "    class: tugboat\n"
-      << "    start: {x_m: " << number(sx) << ", y_m: " << number(sy)
-      << ", psi_rad: " << number(psi, 4) << "}\n"
-      << "    velocity: {north_mps: " << number(speed * std::cos(course), 4)
-      << ", east_mps: " << number(speed * std::sin(course), 4) << "}\n";
+      << "    start: {x_m: " << number(t.start.x) << ", y_m: " << number(t.start.y)
+      << ", psi_rad: " << number(t.start.psi, 4) << "}\n"
+      << "    velocity: {north_mps: " << number(t.velocity_north_mps, 4)
+      << ", east_mps: " << number(t.velocity_east_mps, 4) << "}\n";
   }
   o << "environment:\n"
     << "  waves: {force_amplitude_n: 0.05, moment_amplitude_nm: 0.01, time_constant_s: 2.0}\n"
-    << "camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1}\n";
+    << "camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1, side_yaw_rad: "
+    << number(kSideCameraYawRad, 1) << "}\n";
   return o.str();
 }
 

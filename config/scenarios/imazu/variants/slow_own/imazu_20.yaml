@@ -24,4 +24,4 @@ traffic:
     velocity: {north_mps: 0.2898, east_mps: -0.0776}
 environment:
   waves: {force_amplitude_n: 0.05, moment_amplitude_nm: 0.01, time_constant_s: 2.0}
-camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1}
+camera: {x_m: 0.3, y_m: 0.0, z_m: -0.25, yaw_rad: 0.0, pitch_rad: -0.1, side_yaw_rad: 1.2}

@@ -36,7 +36,7 @@ struct Track {
   double length_m = 0.0, beam_m = 0.0, height_m = 0.0;       // smoothed, m
   bool confirmed = false;
   int hits = 0;    // measurements associated, count
-  int misses = 0;  // consecutive frames without one, count
+  int misses = 0;  // consecutive frames that could have seen it without one, count
   std::int64_t last_update_ns = 0;
   // Last time the track was hit or could not be seen (outside the camera's view): misses
   // count only from here, so a moored vessel the ship passes is not forgotten.
@@ -51,6 +51,7 @@ struct TrackerParams {
   double gate_chi2 = 11.8;               // Mahalanobis gate, 2 dof (99.7 %), dimensionless
   int confirm_hits = 3;                  // hits that confirm a tentative track, count
   int max_tentative_misses = 1;          // a tentative track missed this often is dropped, count
+                                         // (or unhit for max_coast_s, out of view)
   double max_coast_s = 1.0;              // a confirmed track without a hit this long is dropped, s
   // A slow established track outside the camera's view is held (no prediction) and dropped
   // only after this long without a hit, s.

@@ -107,6 +107,9 @@ struct CameraMount {
   double z_m = -0.25;
   double yaw_rad = 0.0;
   double pitch_rad = 0.0;
+  // > 0: two more cameras like this one, yawed this far to starboard and to port (the
+  // beam sectors a bow camera does not see); 0: the one camera [rad].
+  double side_yaw_rad = 0.0;
 };
 
 struct Scenario {
