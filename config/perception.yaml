@@ -107,6 +107,7 @@ pipeline:
     max_tentative_misses: 1     # a tentative track missed this often is dropped [count]
     max_coast_s: 1.0            # a confirmed track without a hit this long is dropped [s]
     max_unseen_coast_s: 120.0   # a slow established track out of view is held this long [s]
+    max_unseen_moving_coast_s: 20.0  # one under way out of view coasts on its velocity this long [s]
     established_hits: 20        # hits that establish a slow track (held out of view) [count]
     fragment_pad_m: 0.3         # a detection within an established footprint + this is a fragment [m]
     heading_gain: 0.4           # weight of a new heading measurement [0..1]

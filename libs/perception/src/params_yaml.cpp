@@ -102,6 +102,7 @@ void tracker_fields(Fields& f, TrackerParams& p) {
   f.integer("max_tentative_misses", p.max_tentative_misses, 0, 100);
   f.number("max_coast_s", p.max_coast_s, kPositive);
   f.number("max_unseen_coast_s", p.max_unseen_coast_s, kPositive);
+  f.number("max_unseen_moving_coast_s", p.max_unseen_moving_coast_s, kPositive);
   f.integer("established_hits", p.established_hits, 1, 100000);
   f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
   f.number("heading_gain", p.heading_gain, kUnit);

@@ -157,11 +157,15 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
     const bool slow = t.state.tail<2>().norm() < params_.min_speed_for_course_m_s;
     // Only established tracks: a fragment confirmed from a few hits is not remembered.
     const bool established = t.confirmed && t.hits >= params_.established_hits;
-    t.unobservable = observable && established && slow && !observable(t.state.head<2>());
+    const bool out_of_view = observable && !observable(t.state.head<2>());
+    t.unobservable = established && slow && out_of_view;
     if (t.unobservable) {
       t.accountable_ns = stamp_ns;  // held: a moored vessel stays where it was seen
     } else {
       predict(t, dt);
+      // A vessel under way that left the view (passing abeam or astern, where no camera
+      // looks) coasts on its velocity, its covariance growing, until max_unseen_moving_coast_s.
+      if (established && out_of_view) t.accountable_ns = stamp_ns;
     }
   }
   Eigen::MatrixXd cost(Eigen::Index(tracks_.size()), Eigen::Index(ms.size()));
@@ -189,7 +193,10 @@ void MultiObjectTracker::update(std::int64_t stamp_ns, const std::vector<TrackMe
       return t.misses > params_.max_tentative_misses ||
              double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_coast_s;
     }
-    if (double(stamp_ns - t.last_update_ns) * 1e-9 > params_.max_unseen_coast_s) return true;
+    const double unseen_s = double(stamp_ns - t.last_update_ns) * 1e-9;
+    if (unseen_s > params_.max_unseen_coast_s) return true;
+    const bool moving = t.state.tail<2>().norm() >= params_.min_speed_for_course_m_s;
+    if (moving && unseen_s > params_.max_unseen_moving_coast_s) return true;
     return double(stamp_ns - t.accountable_ns) * 1e-9 > params_.max_coast_s;
   });
   for (std::size_t j = 0; j < ms.size(); ++j) {

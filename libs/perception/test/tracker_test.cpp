@@ -165,6 +165,23 @@ TEST(Tracker, AMooredVesselOutOfViewIsHeldNotDropped) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+// A vessel under way passing out of every view (abeam, astern) is predicted on, not
+// forgotten after the 1 s coast; dropped once unseen for max_unseen_moving_coast_s.
+TEST(Tracker, AMovingVesselOutOfViewCoastsOnItsVelocity) {
+  MultiObjectTracker tracker;
+  for (int i = 0; i < 25; ++i) tracker.update(i * kPeriodNs, {at(3 + 0.01 * i, 0)});
+  ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
+  const double x = tracker.tracks()[0].state(0), vx = tracker.tracks()[0].state(2);
+  ASSERT_NEAR(vx, 0.3, 0.05);  // 0.01 m per 1/30 s
+  const auto nowhere = [](const Eigen::Vector2d&) { return false; };
+  const std::int64_t last = 24 * kPeriodNs;
+  tracker.update(last + 10'000'000'000LL, {}, nowhere);
+  ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
+  EXPECT_NEAR(tracker.tracks()[0].state(0), x + 10.0 * vx, 1e-9);
+  tracker.update(last + 21'000'000'000LL, {}, nowhere);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
 TEST(Tracker, InViewMissesStillDropATrack) {
   MultiObjectTracker tracker = confirmed_at(3, 0);
   const auto everywhere = [](const Eigen::Vector2d&) { return true; };

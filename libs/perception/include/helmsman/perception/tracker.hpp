@@ -56,6 +56,9 @@ struct TrackerParams {
   // A slow established track outside the camera's view is held (no prediction) and dropped
   // only after this long without a hit, s.
   double max_unseen_coast_s = 120.0;
+  // An established track under way that leaves the view coasts on its velocity (covariance
+  // growing) and is dropped after this long without a hit, s.
+  double max_unseen_moving_coast_s = 20.0;
   // From this many hits a slow track is established: out of view it is held, and its pose
   // is no longer updated from truncated detections.
   int established_hits = 20;
