@@ -28,5 +28,14 @@ if(HELMSMAN_TESTS)
         "plan.objective<${_hi}"
       LABEL slow TIMEOUT 600)
   endforeach()
+  # The receding benchmark's shape: both target counts, the replans asked for, the five-
+  # target encounters with five, the executed steps clear of every target (no figure is
+  # judged). Label slow: the solver works to its wall-clock limit.
+  helmsman_json_test(plantool.bench_receding_shape
+    COMMAND helmsman-plantool bench --receding-only --replans 12 --seed 3 --json
+    CHECKS "receding.targets_3.replans==12" "receding.targets_5.replans==12"
+      "receding.targets_3.targets==3" "receding.targets_5.targets==5"
+      "receding.collision_steps==0" "receding.seed==3"
+    LABEL slow TIMEOUT 240)
 endif()
 helmsman_cli_check(helmsman-plantool PREFIX plan --scenario paper.yaml VALUE --steps 5x)

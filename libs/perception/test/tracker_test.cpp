@@ -202,9 +202,8 @@ TEST(Tracker, AVesselInAnotherCamerasViewIsNotMissed) {
   ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);
   tracker.update(6 * kPeriodNs, {at(5, -2)}, west_only);  // a tentative one in the other view
   ASSERT_EQ(tracker.tracks().size(), 2u);
-  for (int k = 7; k < 7 + 40; ++k) tracker.update(k * kPeriodNs, {}, [](const auto&) {
-    return false;
-  });
+  const auto nowhere = [](const Eigen::Vector2d&) { return false; };
+  for (int k = 7; k < 7 + 40; ++k) tracker.update(k * kPeriodNs, {}, nowhere);
   EXPECT_TRUE(tracker.tracks().empty());
 }
 

@@ -2,6 +2,7 @@
 // three targets and with five, the own ship following each plan exactly.
 #include "receding_bench.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -115,6 +116,7 @@ struct Tally {
   std::map<std::string, int> statuses, encounter_counts;
   int episodes = 0, arrivals = 0, unsafe_steps = 0, collision_steps = 0;
   int relaxed = 0, restricted_replans = 0;
+  std::size_t fewest_targets = 1000;  // targets of the episode with the fewest
   double min_clearance_m = 1e300;  // own ship (point) to any target's footprint [m]
   std::vector<std::string> situations;
 };
@@ -150,6 +152,7 @@ void run_episode(const scenario::ImazuEncounter& e, const PlannerConfig& cfg,
   in.goal_m = e.goal_m;
   ++t.episodes;
   t.situations.push_back(e.name);
+  t.fewest_targets = std::min(t.fewest_targets, e.traffic.size());
   for (int k = 0; k < budget && rp.replan_period_s * k < e.duration_s; ++k) {
     in.now_s = rp.replan_period_s * k;
     in.obstacles = lockstep::traffic_obstacles(world, in.now_s, kFirstObstacleId, growth);
@@ -177,8 +180,8 @@ void run_episode(const scenario::ImazuEncounter& e, const PlannerConfig& cfg,
   }
 }
 
-json tally_json(const Tally& t, int targets) {
-  return {{"targets", targets},
+json tally_json(const Tally& t) {
+  return {{"targets", t.fewest_targets},
           {"p50_ms", quantile(t.ms, 0.5)},
           {"p99_ms", quantile(t.ms, 0.99)},
           {"max_ms", quantile(t.ms, 1.0)},
@@ -204,15 +207,15 @@ json bench_targets(int targets, const BenchArgs& args, const PlannerConfig& cfg,
     const int budget = args.replans - static_cast<int>(t.ms.size());
     run_episode(encounter_for(episode, targets, args.seed), cfg, rp, classes, budget, t);
   }
-  const json j = tally_json(t, targets);
+  const json j = tally_json(t);
   std::fprintf(stderr,
                "  %d targets: %zu replans in %d episodes (%d arrived): p50 %.1f ms, p99 %.1f ms, "
                "max %.1f ms (CPU p50 %.1f ms, p99 %.1f ms); executed steps within the margin "
                "broken %d, in contact %d, least clearance %.3f m\n    statuses %s\n",
                targets, t.ms.size(), t.episodes, t.arrivals, quantile(t.ms, 0.5),
                quantile(t.ms, 0.99), quantile(t.ms, 1.0), quantile(t.cpu_ms, 0.5),
-               quantile(t.cpu_ms, 0.99), t.unsafe_steps, t.collision_steps,
-               t.min_clearance_m, j["statuses"].dump().c_str());
+               quantile(t.cpu_ms, 0.99), t.unsafe_steps, t.collision_steps, t.min_clearance_m,
+               j["statuses"].dump().c_str());
   return j;
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -33,7 +33,8 @@ planner::PlannerConfig planner_config(const std::string& file) {
   for (auto dir = std::filesystem::current_path();; dir = dir.parent_path()) {
     const auto candidate = dir / "config" / "planner.yaml";
     if (std::filesystem::exists(candidate)) return planner::load_planner_config(candidate.string());
-    if (dir == dir.parent_path()) return planner::load_planner_config(planner::shipped_planner_config());
+    if (dir == dir.parent_path())
+      return planner::load_planner_config(planner::shipped_planner_config());
   }
 }
 

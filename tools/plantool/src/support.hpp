@@ -12,8 +12,8 @@
 
 namespace helmsman::plantool {
 
-double now_s();         // steady clock [s]
-double thread_cpu_s();  // CPU time of the calling thread [s]
+double now_s();                 // steady clock [s]
+double thread_cpu_s();          // CPU time of the calling thread [s]
 nlohmann::json machine_info();  // cpu, cores, 1-minute load average
 // `file`, or when empty config/planner.yaml from the working directory or one of its
 // parents, else the shipped one.

@@ -6,8 +6,8 @@
 namespace helmsman::machine {
 
 struct Machine {
-  std::string cpu_model;  // "model name" from /proc/cpuinfo, or "unknown"
-  int logical_cores = 0;  // processors the OS reports
+  std::string cpu_model;    // "model name" from /proc/cpuinfo, or "unknown"
+  int logical_cores = 0;    // processors the OS reports
   double load_1min = -1.0;  // 1-minute load average (/proc/loadavg); -1: unknown
 };
 
