@@ -54,5 +54,8 @@ target_include_directories(helmsman_msgs_cyclone SYSTEM PUBLIC ${CMAKE_CURRENT_B
 target_link_libraries(helmsman_msgs_cyclone PUBLIC CycloneDDS::ddsc)
 target_compile_options(helmsman_msgs_cyclone PRIVATE -w)
 
+# The IDL files in dependency order, for libs/bus's embedded schema text (bus::idl_text()).
+set(HELMSMAN_IDL_FILES ${_idl_files} CACHE INTERNAL "")
+
 # The contract file itself, for tools that need its path at run time.
 set(HELMSMAN_CONTRACT_FILE ${CMAKE_CURRENT_SOURCE_DIR}/topics.yaml CACHE INTERNAL "")

@@ -9,7 +9,7 @@
 # A subscriber entry may be a service name or {service: NAME, qos: {...}} to request a
 # weaker QoS than the topic's default (for example a monitor that accepts best effort).
 version: 1
-services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, supervisor]
+services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, recorder, supervisor]
 
 topics:
   - name: helmsman/vessel_state
@@ -18,7 +18,7 @@ topics:
     qos: {reliability: best_effort, durability: volatile, history_depth: 1, deadline_s: 0.5,
           liveliness: automatic, liveliness_lease_s: 2.0}
     publishers: [simulator, vessel_gateway]
-    subscribers: [guidance, control, perception, monitor]
+    subscribers: [guidance, control, perception, monitor, {service: recorder, qos: {deadline_s: 0}}]
 
   - name: helmsman/thruster_command
     type: helmsman::msg::ThrusterCommand
@@ -27,7 +27,7 @@ topics:
           liveliness: automatic, liveliness_lease_s: 1.0}
     publishers: [control]
     subscribers: [simulator, vessel_gateway, {service: monitor, qos: {reliability: best_effort}},
-                  {service: evaluation, qos: {deadline_s: 0}}]
+                  {service: evaluation, qos: {deadline_s: 0}}, {service: recorder, qos: {deadline_s: 0}}]
 
   # The vessel gateway does not subscribe: the Tito Neri's firmware takes actuator references
   # (rpm, degrees), so the gateway drives it from thruster_command; allocating a force there
@@ -39,68 +39,68 @@ topics:
     qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 0.25,
           liveliness: automatic, liveliness_lease_s: 1.0}
     publishers: [control]
-    subscribers: [{service: monitor, qos: {reliability: best_effort}}]
+    subscribers: [{service: monitor, qos: {reliability: best_effort}}, {service: recorder, qos: {deadline_s: 0}}]
 
   - name: helmsman/mission
     type: helmsman::msg::Mission
     description: Goal, way-points, nominal speed and safety margin of the current mission.
     qos: {reliability: reliable, durability: transient_local, history_depth: 1}
     publishers: [simulator, monitor]
-    subscribers: [guidance, monitor, evaluation]
+    subscribers: [guidance, monitor, evaluation, recorder]
 
   - name: helmsman/trajectory
     type: helmsman::msg::Trajectory
     description: Planned timed positions and velocities; a restarted controller gets the current plan.
     qos: {reliability: reliable, durability: transient_local, history_depth: 1}
     publishers: [guidance]
-    subscribers: [control, {service: monitor, qos: {reliability: best_effort, durability: volatile}}, evaluation]
+    subscribers: [control, {service: monitor, qos: {reliability: best_effort, durability: volatile}}, evaluation, recorder]
 
   - name: helmsman/plan_status
     type: helmsman::msg::PlanStatus
     description: Solver status, objective, gap, solve time and problem size of every plan.
     qos: {reliability: reliable, durability: volatile, history_depth: 10}
     publishers: [guidance]
-    subscribers: [monitor, evaluation]
+    subscribers: [monitor, evaluation, recorder]
 
   - name: helmsman/obstacles
     type: helmsman::msg::ObstacleList
     description: Tracked obstacles (pose, size, velocity, covariance); expire after their lifespan.
     qos: {reliability: reliable, durability: volatile, history_depth: 1, deadline_s: 1.0, lifespan_s: 1.0}
     publishers: [perception]
-    subscribers: [guidance, monitor, {service: evaluation, qos: {deadline_s: 0}}]
+    subscribers: [guidance, monitor, {service: evaluation, qos: {deadline_s: 0}}, {service: recorder, qos: {deadline_s: 0}}]
 
   - name: helmsman/camera_frame
     type: helmsman::msg::CameraFrame
     description: Aligned RGB-D frame (848x480, about 2 MB); same host only.
     qos: {reliability: best_effort, durability: volatile, history_depth: 1, deadline_s: 0.5}
     publishers: [simulator]
-    subscribers: [perception]
+    subscribers: [perception, {service: recorder, qos: {deadline_s: 0}}]
 
   - name: helmsman/control_status
     type: helmsman::msg::ControlStatus
     description: Controller mode, tracking errors, saturation and solve time.
     qos: {reliability: best_effort, durability: volatile, history_depth: 5}
     publishers: [control]
-    subscribers: [monitor, evaluation]
+    subscribers: [monitor, evaluation, recorder]
 
   - name: helmsman/service_status
     type: helmsman::msg::ServiceStatus
     description: Heartbeat of every service (lifecycle state, diagnostics), one instance per service.
     qos: {reliability: reliable, durability: transient_local, history_depth: 1, deadline_s: 2.0,
           liveliness: automatic, liveliness_lease_s: 3.0}
-    publishers: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation]
-    subscribers: [supervisor, monitor]
+    publishers: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, recorder]
+    subscribers: [supervisor, monitor, {service: recorder, qos: {deadline_s: 0}}]
 
   - name: helmsman/truth/vessels
     type: helmsman::msg::VesselState
     description: Ground truth of own ship and traffic, for evaluation only.
     qos: {reliability: best_effort, durability: volatile, history_depth: 8}
     publishers: [simulator]
-    subscribers: [evaluation]
+    subscribers: [evaluation, recorder]
 
   - name: helmsman/truth/obstacles
     type: helmsman::msg::ObstacleList
     description: Ground-truth obstacle list, for evaluation only.
     qos: {reliability: best_effort, durability: volatile, history_depth: 1}
     publishers: [simulator]
-    subscribers: [evaluation]
+    subscribers: [evaluation, recorder]

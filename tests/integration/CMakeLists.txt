@@ -87,3 +87,13 @@ endforeach()
 service_test(gateway_integration_test SOURCE gateway_test.cpp TIMEOUT 120
   SERVICES simulator gateway)
 target_link_libraries(gateway_integration_test PRIVATE helmsman::vessel_io)
+
+# The recorder over real DDS, its file read by an independent reader (node, @mcap/core), and
+# replayed onto the bus by helmsman-replay.
+find_program(HELMSMAN_NODE_PROGRAM node REQUIRED)
+service_test(recorder_integration_test SOURCE recorder_test.cpp TIMEOUT 120 SERVICES recorder)
+target_link_libraries(recorder_integration_test PRIVATE helmsman_test_samples helmsman::recording
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(recorder_integration_test PRIVATE
+  HELMSMAN_NODE="${HELMSMAN_NODE_PROGRAM}" HELMSMAN_REPLAY="$<TARGET_FILE:helmsman-replay>")
+add_dependencies(recorder_integration_test helmsman-replay)

@@ -244,6 +244,11 @@ dds::Topic* topic_for(dds::DomainParticipant* p,
     throw std::invalid_argument("topic '" + t.name + "' carries " + t.type + ", not " +
                                 type.get_type_name());
   }
+  if (auto it = types.find(t.type);
+      it != types.end() && is_serialized_type(it->second.get()) != is_serialized_type(type.get())) {
+    throw std::invalid_argument("type " + t.type +
+                                " is already registered the other way (typed / serialized)");
+  }
   if (!types.contains(t.type)) {
     type.register_type(p);
     types.emplace(t.type, type);
@@ -291,6 +296,30 @@ std::unique_ptr<ReaderCore> Participant::make_reader(
   auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
   return std::make_unique<ReaderImpl>(entities_->subscriber, dt, to_reader_qos(qos),
                                       entities_->types.at(t.type), std::move(handler), on_event_);
+}
+
+namespace {
+
+dds::TopicDataType* serialized_type_of(const contract::Contract& c, std::string_view topic) {
+  const auto& t = contract_topic(c, topic);
+  auto* type = make_serialized_type(t.type);
+  if (type == nullptr) throw std::invalid_argument("no type support for " + t.type);
+  return type;
+}
+
+}  // namespace
+
+Writer<SerializedSample> Participant::serialized_writer(std::string_view topic) {
+  return Writer<SerializedSample>(make_writer(topic, serialized_type_of(contract_, topic)));
+}
+
+Reader<SerializedSample> Participant::serialized_reader(std::string_view topic,
+                                                        SampleHandler<SerializedSample> handler) {
+  auto raw = [h = std::move(handler)](const void* s, const SampleMeta& m) {
+    h(*static_cast<const SerializedSample*>(s), m);
+  };
+  return Reader<SerializedSample>(
+      make_reader(topic, serialized_type_of(contract_, topic), std::move(raw)));
 }
 
 const char* to_string(Event::Kind k) {

@@ -223,7 +223,7 @@ int run(int argc, char** argv, Service& service, std::string_view summary) {
                                  event_logger(diagnostics));
     Heartbeat heartbeat(participant, std::string(service.name()), diagnostics);
     heartbeat.publish("inactive");
-    Context context{participant, diagnostics, host_clock()};
+    Context context{participant, diagnostics, host_clock(), common.dds};
     service.activate(context);
     spdlog::info("active on DDS domain {}", common.dds.domain);
     loop(service, heartbeat, diagnostics, signals, common.heartbeat_period_s, options.run_for_s);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "helmsman/bus/event.hpp"
+#include "helmsman/bus/serialized.hpp"
 #include "helmsman/bus/types.hpp"
 #include "helmsman/contract/contract.hpp"
 
@@ -91,6 +92,13 @@ class Participant {
     };
     return Reader<T>(make_reader(topic, MessageTraits<T>::make_type(), std::move(raw)));
   }
+
+  // The same endpoints carrying samples as serialized on the wire (recorder, replay), for
+  // any contract topic whose type this build knows. A participant carries a type either
+  // typed or serialized, not both (invalid_argument).
+  Writer<SerializedSample> serialized_writer(std::string_view topic);
+  Reader<SerializedSample> serialized_reader(std::string_view topic,
+                                             SampleHandler<SerializedSample> handler);
 
   const std::string& service() const { return service_; }
   const contract::Contract& contract() const { return contract_; }

@@ -41,6 +41,9 @@ struct Context {
   // The process clock: system time for message stamps, steady time for every timeout,
   // staleness check and watchdog (services read no clock themselves).
   const support::Clock& clock;
+  // How `bus` was made (domain, peers, interfaces), for a service that needs a second
+  // participant (the recorder's serialized endpoints).
+  const bus::ParticipantConfig& bus_config;
 };
 
 // The host's clocks (std::chrono::system_clock and steady_clock).
