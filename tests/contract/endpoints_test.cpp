@@ -130,11 +130,11 @@ INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                                            ServiceBinary{"evaluation",
                                                          HELMSMAN_EVALUATION,
                                                          {"--set", "run_dir=" HELMSMAN_RUN_DIR}},
-                                           ServiceBinary{"recorder",
-                                                         HELMSMAN_RECORDER,
-                                                         {"--set", "camera=true", "--set",
-                                                          "output=" HELMSMAN_RUN_DIR
-                                                          "/endpoints.mcap"}}),
+                                           ServiceBinary{
+                                               "recorder",
+                                               HELMSMAN_RECORDER,
+                                               {"--set", "camera=true", "--set",
+                                                "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

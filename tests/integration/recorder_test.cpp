@@ -10,8 +10,8 @@
 #include <cfloat>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -90,8 +90,8 @@ TEST(Recorder, EveryTopicDecodesIndependentlyToWhatWasPublished) {
     auto plan_status = p.guidance.writer<msg::PlanStatus>("helmsman/plan_status");
     auto obstacles = p.perception.writer<msg::ObstacleList>("helmsman/obstacles");
     ASSERT_TRUE(matched(state) && matched(mission) && matched(camera) && matched(truth) &&
-                matched(command) && matched(force) && matched(control_status) &&
-                matched(plan) && matched(plan_status) && matched(obstacles))
+                matched(command) && matched(force) && matched(control_status) && matched(plan) &&
+                matched(plan_status) && matched(obstacles))
         << read_file(temp_path("recorder.err"));
     for (int i = 0; i < 20; ++i) {
       msg::VesselState s = full_vessel_state();
@@ -176,18 +176,36 @@ TEST(Recorder, EveryTopicDecodesIndependentlyToWhatWasPublished) {
   EXPECT_EQ(ours.messages, message_count);
 }
 
+// The messages of one topic, in file order (allow_truncated: a file left by a kill).
+std::vector<recording::Message> messages_on(const std::string& file, const std::string& topic,
+                                            bool allow_truncated = false) {
+  std::map<std::uint16_t, std::string> topics;
+  std::vector<recording::Message> out;
+  recording::ReadVisitor v;
+  v.on_channel = [&](const recording::Channel& c) { topics[c.id] = c.topic; };
+  v.on_message = [&](const recording::Message& m) {
+    if (topics[m.channel_id] == topic) out.push_back(m);
+  };
+  std::ifstream in(file, std::ios::binary);
+  recording::ReadOptions options;
+  options.allow_truncated = allow_truncated;
+  recording::read_mcap(in, v, options);
+  return out;
+}
+
 TEST(Recorder, AKilledRecorderLeavesEveryFlushedChunkReadable) {
   const int domain = test_domain(1);
   const std::string file = temp_path("killed.mcap");
   std::filesystem::remove(file);
   ChildProcess recorder = start_recorder(domain, file, temp_path("killed.err"));
-  bus::Participant sim(on_domain(domain), contract(), "simulator", {});
-  auto mission = sim.writer<msg::Mission>("helmsman/mission");
-  ASSERT_TRUE(matched(mission)) << read_file(temp_path("killed.err"));
+  // plan_status: reliable with depth 10, so every sample reaches the recorder.
+  bus::Participant planner(on_domain(domain), contract(), "guidance", {});
+  auto status = planner.writer<msg::PlanStatus>("helmsman/plan_status");
+  ASSERT_TRUE(matched(status)) << read_file(temp_path("killed.err"));
   for (int i = 0; i < 10; ++i) {
-    msg::Mission m = full_mission();
-    m.nominal_speed(0.1 * i);
-    mission.write(m);
+    msg::PlanStatus p = full_plan_status();
+    p.plan_id(static_cast<std::uint64_t>(i));
+    status.write(p);
     std::this_thread::sleep_for(20ms);
   }
   std::this_thread::sleep_for(1500ms);  // several flush periods (0.2 s)
@@ -199,26 +217,14 @@ TEST(Recorder, AKilledRecorderLeavesEveryFlushedChunkReadable) {
   std::ifstream in(file, std::ios::binary);
   recording::ReadOptions lenient;
   lenient.allow_truncated = true;
-  const auto summary = recording::read_mcap(in, {}, lenient);
-  EXPECT_FALSE(summary.complete);
-  EXPECT_EQ(summary.messages, 10u);
-}
-
-std::vector<recording::Message> messages_on(const std::string& file, const std::string& topic) {
-  std::map<std::uint16_t, std::string> topics;
-  std::vector<recording::Message> out;
-  recording::ReadVisitor v;
-  v.on_channel = [&](const recording::Channel& c) { topics[c.id] = c.topic; };
-  v.on_message = [&](const recording::Message& m) {
-    if (topics[m.channel_id] == topic) out.push_back(m);
-  };
-  std::ifstream in(file, std::ios::binary);
-  recording::read_mcap(in, v);
-  return out;
+  EXPECT_FALSE(recording::read_mcap(in, {}, lenient).complete);
+  EXPECT_EQ(messages_on(file, "helmsman/plan_status", true).size(), 10u)
+      << "every sample sent before the last flush";
 }
 
 double span_s(const std::vector<recording::Message>& m) {
-  return m.size() < 2 ? 0.0 : static_cast<double>(m.back().log_time_ns - m.front().log_time_ns) * 1e-9;
+  return m.size() < 2 ? 0.0
+                      : static_cast<double>(m.back().log_time_ns - m.front().log_time_ns) * 1e-9;
 }
 
 // Record, replay onto another domain, record again: the same bytes, the same spacing.
@@ -248,9 +254,9 @@ TEST(Replay, PublishesTheRecordingAgainAsItWasOnTheWire) {
   ChildProcess recorder = start_recorder(other, again, temp_path("replayed.err"));
   std::this_thread::sleep_for(1s);  // the recorder's readers exist before replay waits
   const std::string out = temp_path("replay.json");
-  support::ChildProcess replay({HELMSMAN_REPLAY, original, "--domain", std::to_string(other),
-                                "--wait", "5", "--json"},
-                               support::SpawnOptions{"", out, temp_path("replay.err")});
+  support::ChildProcess replay(
+      {HELMSMAN_REPLAY, original, "--domain", std::to_string(other), "--wait", "5", "--json"},
+      support::SpawnOptions{"", out, temp_path("replay.err")});
   ASSERT_EQ(replay.wait_for_exit(60s), 0) << read_file(temp_path("replay.err"));
   std::this_thread::sleep_for(500ms);
   recorder.signal(SIGTERM);
@@ -280,10 +286,10 @@ TEST(Recorder, BadSettingsExitWithAClearError) {
   ChildProcess bad({HELMSMAN_RECORDER, "--set", "compression=bz2", "--run-for", "1"}, err);
   EXPECT_EQ(bad.wait_for_exit(20s), 2);
   EXPECT_NE(read_file(err).find("compression"), std::string::npos) << read_file(err);
-  ChildProcess unknown({HELMSMAN_RECORDER, "--domain", std::to_string(test_domain(1)), "--set",
-                        "topics=[helmsman/nothing]", "--set", "output=" + temp_path("x.mcap"),
-                        "--run-for", "2"},
-                       err);
+  ChildProcess unknown(
+      {HELMSMAN_RECORDER, "--domain", std::to_string(test_domain(1)), "--set",
+       "topics=[helmsman/nothing]", "--set", "output=" + temp_path("x.mcap"), "--run-for", "2"},
+      err);
   EXPECT_NE(unknown.wait_for_exit(20s), 0);
   EXPECT_NE(read_file(err).find("helmsman/nothing"), std::string::npos) << read_file(err);
 }

@@ -77,7 +77,8 @@ class SerializedType final : public dds::TopicDataType {
     std::memcpy(payload.data, bytes.data(), bytes.size());
     payload.length = static_cast<std::uint32_t>(bytes.size());
     void* typed = typed_->createData();
-    const bool ok = typed_->deserialize(&payload, typed) && typed_->getKey(typed, handle, force_md5);
+    const bool ok =
+        typed_->deserialize(&payload, typed) && typed_->getKey(typed, handle, force_md5);
     typed_->deleteData(typed);
     return ok;
   }

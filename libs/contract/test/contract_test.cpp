@@ -91,10 +91,14 @@ TEST(EmbeddedContract, EveryPairIsCompatibleAndEveryServiceKnown) {
   }
 }
 
-TEST(EmbeddedContract, GroundTruthOnlyForEvaluation) {
+// Only observers that feed nothing back into the stack (scoring, recording) see the truth.
+TEST(EmbeddedContract, GroundTruthOnlyForEvaluationAndRecording) {
   for (const auto& t : hc::embedded().topics) {
     if (t.name.find("/truth/") == std::string::npos) continue;
-    for (const auto& s : t.subscribers) EXPECT_EQ(s.service, "evaluation") << t.name;
+    for (const auto& s : t.subscribers) {
+      EXPECT_TRUE(s.service == "evaluation" || s.service == "recorder")
+          << t.name << ": " << s.service;
+    }
   }
 }
 

@@ -95,14 +95,16 @@ Bytes lz4_decompress(std::span<const std::byte> in, std::uint64_t size) {
   while (hint != 0) {
     std::size_t src = in.size() - in_pos;
     std::size_t dst = out.size() - out_pos;
-    hint = LZ4F_decompress(ctx.get(), out.data() + out_pos, &dst, in.data() + in_pos, &src,
-                           nullptr);
-    if (LZ4F_isError(hint)) throw McapError(std::string("mcap: lz4 chunk: ") + LZ4F_getErrorName(hint));
+    hint =
+        LZ4F_decompress(ctx.get(), out.data() + out_pos, &dst, in.data() + in_pos, &src, nullptr);
+    if (LZ4F_isError(hint))
+      throw McapError(std::string("mcap: lz4 chunk: ") + LZ4F_getErrorName(hint));
     in_pos += src;
     out_pos += dst;
     if (hint != 0 && src == 0 && dst == 0) throw McapError("mcap: lz4 chunk ends early");
   }
-  if (out_pos != size) throw McapError("mcap: lz4 chunk decompresses to a size other than declared");
+  if (out_pos != size)
+    throw McapError("mcap: lz4 chunk decompresses to a size other than declared");
   return out;
 }
 

@@ -40,7 +40,9 @@ class Encoder {
       out_.push_back(static_cast<std::byte>((static_cast<std::uint64_t>(value) >> (8 * i)) & 0xFF));
     }
   }
-  void raw(std::span<const std::byte> bytes) { out_.insert(out_.end(), bytes.begin(), bytes.end()); }
+  void raw(std::span<const std::byte> bytes) {
+    out_.insert(out_.end(), bytes.begin(), bytes.end());
+  }
   void string(std::string_view s) {
     integer(static_cast<std::uint32_t>(s.size()));
     raw(std::as_bytes(std::span(s.data(), s.size())));

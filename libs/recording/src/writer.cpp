@@ -289,9 +289,8 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, std::string topic
   return id;
 }
 
-void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence,
-                       std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-                       std::span<const std::byte> data) {
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                       std::uint64_t publish_time_ns, std::span<const std::byte> data) {
   auto& s = *state_;
   if (s.closed) throw McapError("mcap: write after close");
   if (channel_id == 0 || channel_id > s.channels.size()) {
@@ -312,8 +311,8 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence,
   s.chunk_end_ns = std::max(s.chunk_end_ns, log_time_ns);
 
   auto& st = s.stats;
-  st.message_start_time_ns = st.message_count == 0 ? log_time_ns
-                                                   : std::min(st.message_start_time_ns, log_time_ns);
+  st.message_start_time_ns =
+      st.message_count == 0 ? log_time_ns : std::min(st.message_start_time_ns, log_time_ns);
   st.message_end_time_ns = std::max(st.message_end_time_ns, log_time_ns);
   ++st.message_count;
   ++st.channel_message_counts[channel_id];

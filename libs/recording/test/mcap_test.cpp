@@ -1,3 +1,5 @@
+#include "helmsman/recording/mcap.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -5,8 +7,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include "helmsman/recording/mcap.hpp"
 
 namespace helmsman::recording {
 namespace {
@@ -16,7 +16,8 @@ std::vector<std::byte> payload(std::size_t n, unsigned seed) {
   std::vector<std::byte> out(n);
   // Half random, half repeating: compressible enough for zstd/lz4 to matter.
   for (std::size_t i = 0; i < n; ++i) {
-    out[i] = std::byte(i % 2 == 0 ? static_cast<unsigned char>(rng()) : static_cast<unsigned char>(i % 7));
+    out[i] = std::byte(i % 2 == 0 ? static_cast<unsigned char>(rng())
+                                  : static_cast<unsigned char>(i % 7));
   }
   return out;
 }

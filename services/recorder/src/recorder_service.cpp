@@ -63,7 +63,8 @@ std::vector<TopicSpec> select_topics(const contract::Contract& contract,
   std::vector<TopicSpec> out;
   for (const auto& name : settings.topics) {
     const auto* t = contract.find(name);
-    if (t == nullptr) throw std::invalid_argument("recorder: topic '" + name + "' is not in the contract");
+    if (t == nullptr)
+      throw std::invalid_argument("recorder: topic '" + name + "' is not in the contract");
     out.push_back({t->name, t->type});
   }
   if (!settings.topics.empty()) return out;
@@ -78,8 +79,9 @@ void RecorderService::activate(node::Context& ctx) {
   context_ = &ctx;
   const auto topics = select_topics(ctx.bus.contract(), settings_);
   const std::string first = settings_.output;
-  session_.emplace(settings_.session, topics, std::string(bus::idl_text()),
-                   [first](int part) { return std::make_unique<FileSink>(part_path(first, part)); });
+  session_.emplace(settings_.session, topics, std::string(bus::idl_text()), [first](int part) {
+    return std::make_unique<FileSink>(part_path(first, part));
+  });
   wire_.emplace(ctx.bus_config, ctx.bus.contract(), "recorder", [&ctx](const bus::Event& e) {
     if (bus::is_fault(e.kind)) {
       ctx.diagnostics.report(std::string("dds_") + bus::to_string(e.kind), node::Level::kWarn,
@@ -113,8 +115,8 @@ void RecorderService::deactivate() {
   if (!session_) return;
   session_->close();
   const SessionStats s = session_->stats();
-  spdlog::info("recorded {} messages ({} bytes, {} part(s)) into {}", s.messages,
-               s.bytes_written, s.parts, settings_.output);
+  spdlog::info("recorded {} messages ({} bytes, {} part(s)) into {}", s.messages, s.bytes_written,
+               s.parts, settings_.output);
   for (const auto& t : s.topics) spdlog::info("  {}: {} messages", t.topic, t.messages);
 }
 

@@ -55,9 +55,9 @@ void Session::open_next_part(std::int64_t first_log_ns) {
 }
 
 void Session::maybe_split(std::int64_t log_time_ns) {
-  const bool by_size = options_.split_bytes > 0 && writer_->bytes_written() +
-                                                           writer_->open_chunk_bytes() >=
-                                                       options_.split_bytes;
+  const bool by_size =
+      options_.split_bytes > 0 &&
+      writer_->bytes_written() + writer_->open_chunk_bytes() >= options_.split_bytes;
   const bool by_time = options_.split_s > 0 && writer_->statistics().message_count > 0 &&
                        static_cast<double>(log_time_ns - part_start_ns_) * 1e-9 >= options_.split_s;
   if (by_size || by_time) open_next_part(log_time_ns);
@@ -69,7 +69,9 @@ void Session::record(std::size_t topic_index, std::int64_t log_time_ns,
   if (closed_ || topic_index >= topics_.size()) return;
   if (writer_->statistics().message_count == 0) part_start_ns_ = log_time_ns;
   maybe_split(log_time_ns);
-  const auto stamp = [](std::int64_t ns) { return static_cast<std::uint64_t>(std::max<std::int64_t>(ns, 0)); };
+  const auto stamp = [](std::int64_t ns) {
+    return static_cast<std::uint64_t>(std::max<std::int64_t>(ns, 0));
+  };
   writer_->write(channels_[topic_index], sequences_[topic_index]++, stamp(log_time_ns),
                  stamp(publish_time_ns), cdr);
   ++messages_;

@@ -73,8 +73,8 @@ class Session {
   mutable std::mutex mutex_;
   std::unique_ptr<recording::ByteSink> sink_;
   std::unique_ptr<recording::McapWriter> writer_;
-  std::vector<std::uint16_t> channels_;    // per topic, in the current part
-  std::vector<std::uint32_t> sequences_;   // per topic, over the recording
+  std::vector<std::uint16_t> channels_;   // per topic, in the current part
+  std::vector<std::uint32_t> sequences_;  // per topic, over the recording
   std::vector<TopicCount> counts_;
   std::uint64_t closed_parts_bytes_ = 0;
   std::uint64_t messages_ = 0;

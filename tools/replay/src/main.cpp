@@ -46,8 +46,8 @@ class Outlets {
     if (!schedule_.wanted(channel.topic)) return;
     if (topic == nullptr || topic->type != schema_name || topic->publishers.empty() ||
         channel.message_encoding != "cdr") {
-      spdlog::warn("not replayed: {} ({}, {}): not a contract topic of that type",
-                   channel.topic, schema_name, channel.message_encoding);
+      spdlog::warn("not replayed: {} ({}, {}): not a contract topic of that type", channel.topic,
+                   schema_name, channel.message_encoding);
       return;
     }
     auto& p = participant(topic->publishers.front().service);
@@ -135,7 +135,9 @@ int replay_file(const Args& a) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   spdlog::info("replayed {} messages in {:.1f} s", total, seconds);
   if (a.json) {
-    std::cout << nlohmann::json{{"file", a.file}, {"messages", total}, {"topics", sent},
+    std::cout << nlohmann::json{{"file", a.file},
+                                {"messages", total},
+                                {"topics", sent},
                                 {"seconds", seconds}}
                      .dump()
               << "\n";

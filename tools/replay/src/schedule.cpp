@@ -18,7 +18,8 @@ std::optional<std::int64_t> Schedule::due_ns(std::string_view topic, std::uint64
   if (!wanted(topic) || since_start_s < options_.start_s) return std::nullopt;
   if (!replay_start_ns_) replay_start_ns_ = log_time_ns;
   const std::uint64_t base = std::min(*replay_start_ns_, log_time_ns);
-  return static_cast<std::int64_t>(std::llround(static_cast<double>(log_time_ns - base) / options_.rate));
+  return static_cast<std::int64_t>(
+      std::llround(static_cast<double>(log_time_ns - base) / options_.rate));
 }
 
 }  // namespace helmsman::replay

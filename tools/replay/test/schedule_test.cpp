@@ -22,7 +22,7 @@ TEST(ReplaySchedule, SkipsTheStartAndTheTopicsNotAskedFor) {
   o.topics = {"helmsman/vessel_state"};
   Schedule s(o);
   EXPECT_FALSE(s.due_ns("helmsman/vessel_state", 10 * kS));  // fixes the start, too early
-  EXPECT_FALSE(s.due_ns("helmsman/trajectory", 14 * kS));     // not asked for
+  EXPECT_FALSE(s.due_ns("helmsman/trajectory", 14 * kS));    // not asked for
   EXPECT_EQ(s.due_ns("helmsman/vessel_state", 13 * kS), 0);  // first one replayed
   EXPECT_EQ(s.due_ns("helmsman/vessel_state", 15 * kS), 2 * static_cast<std::int64_t>(kS));
   EXPECT_TRUE(s.wanted("helmsman/vessel_state"));
