@@ -10,3 +10,6 @@ helmsman_library(recording
 if(HELMSMAN_TESTS)
   helmsman_test(recording_test SOURCES test/mcap_test.cpp LIBS helmsman::recording)
 endif()
+
+helmsman_benchmark(recording_bench SOURCES bench/recording_bench.cpp
+  LIBS helmsman::recording benchmark::benchmark)
