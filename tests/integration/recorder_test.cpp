@@ -46,9 +46,14 @@ struct Publishers {
   bus::Participant simulator, control, guidance, perception;
 };
 
+// A matched reader, and then a second for discovery to finish: matched() also counts a
+// reader of another test that drew the same domain, so it alone does not prove the recorder
+// sees the writer yet.
 template <class T>
 bool matched(bus::Writer<T>& w) {
-  return eventually([&] { return w.matched() > 0; }, 15s);
+  const bool ok = eventually([&] { return w.matched() > 0; }, 15s);
+  std::this_thread::sleep_for(1s);
+  return ok;
 }
 
 json read_independently(const std::string& file) {

@@ -60,17 +60,27 @@ RecorderSettings read_settings(config::Reader& c) {
 
 std::vector<TopicSpec> select_topics(const contract::Contract& contract,
                                      const RecorderSettings& settings) {
+  // The contract says which topics the recorder takes (its subscriptions).
+  const auto recordable = contract.subscribed_by("recorder");
+  const auto find = [&](std::string_view name) -> const contract::Topic* {
+    for (const auto* t : recordable) {
+      if (t->name == name) return t;
+    }
+    return nullptr;
+  };
   std::vector<TopicSpec> out;
   for (const auto& name : settings.topics) {
-    const auto* t = contract.find(name);
-    if (t == nullptr)
-      throw std::invalid_argument("recorder: topic '" + name + "' is not in the contract");
+    const auto* t = find(name);
+    if (t == nullptr) {
+      throw std::invalid_argument("recorder: topic '" + name +
+                                  "' is not among the contract's recorded topics");
+    }
     out.push_back({t->name, t->type});
   }
   if (!settings.topics.empty()) return out;
-  for (const auto& t : contract.topics) {
-    if (t.name == kCameraTopic && !settings.camera) continue;
-    out.push_back({t.name, t.type});
+  for (const auto* t : recordable) {
+    if (t->name == kCameraTopic && !settings.camera) continue;
+    out.push_back({t->name, t->type});
   }
   return out;
 }
