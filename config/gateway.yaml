@@ -4,6 +4,9 @@
 
 backend: serial             # serial (Arduino firmware + NMEA over TCP); ros2: not yet
 vessel_id: own              # vessel_state's vessel_id; thruster_command for other ids is ignored
+realtime_priority: 10       # SCHED_FIFO priority of the gateway's threads, 1..99 (root or an
+                            # rtprio limit); 0 = normal scheduler. Refused: a warning and the
+                            # diagnostic `scheduling`, the gateway runs on
 
 serial:                     # the Arduino over USB
   device: /dev/ttyACM0      # serial device path (a udev symlink by serial number is safer)
@@ -50,7 +53,11 @@ gnss:
 
 heading:
   source: magnetometer      # heading from the IMU's magnetometer (the firmware's telemetry)
+  imu_axes: z_up            # axes of the telemetry's IMU vectors: z_up (the firmware sends the
+                            # BNO055's own frame: board flat, x forward, y port, z up) |
+                            # z_down (x forward, y starboard, z down)
   offset_rad: 0.0           # calibration: magnetic -> true heading incl. mounting error [rad]
+                            # (a board with x aft: pi, what the lab's ROS bridge adds)
   std_rad: 0.02             # 1-sigma heading error reported in vessel_state [rad]
   telemetry_timeout_s: 0.5  # no telemetry (or no IMU in it) this long -> heading invalid [s]
 

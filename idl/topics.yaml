@@ -9,7 +9,7 @@
 # A subscriber entry may be a service name or {service: NAME, qos: {...}} to request a
 # weaker QoS than the topic's default (for example a monitor that accepts best effort).
 version: 1
-services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, supervisor]
+services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, supervisor, operator]
 
 topics:
   - name: helmsman/vessel_state
@@ -43,9 +43,9 @@ topics:
 
   - name: helmsman/mission
     type: helmsman::msg::Mission
-    description: Goal, way-points, nominal speed and safety margin of the current mission.
+    description: Goal, way-points, nominal speed and safety margin of the current mission; the operator replaces it on a running stack (helmsman-missiontool).
     qos: {reliability: reliable, durability: transient_local, history_depth: 1}
-    publishers: [simulator, monitor]
+    publishers: [simulator, monitor, operator]
     subscribers: [guidance, monitor, evaluation]
 
   - name: helmsman/trajectory

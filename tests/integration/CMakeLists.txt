@@ -16,8 +16,8 @@ endfunction()
 service_test(node_integration_test SOURCE node_test.cpp TIMEOUT 120 SERVICES monitor)
 service_test(simulator_integration_test SOURCE simulator_test.cpp TIMEOUT 60
   SERVICES simulator)
-service_test(guidance_integration_test SOURCE guidance_test.cpp TIMEOUT 90
-  SERVICES simulator guidance)
+service_test(guidance_integration_test SOURCE guidance_test.cpp TIMEOUT 150
+  SERVICES simulator guidance missiontool)
 target_link_libraries(guidance_integration_test PRIVATE helmsman::planner helmsman::scenario
   helmsman::lockstep)
 service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 60
@@ -59,6 +59,16 @@ if(_dds_scenarios)
     230 --planner global)
   set_tests_properties(dds_scenario_paper_global PROPERTIES LABELS "integration;dds_scenario"
     TIMEOUT 300 RUN_SERIAL TRUE)
+  # The same through the vessel gateway: the simulator behind the boat's serial and NMEA
+  # wire protocols, helmsman-gateway driving it (./helmsman up --vessel gateway-serial).
+  foreach(_vessel gateway-serial)
+    string(REPLACE "-" "_" _name ${_vessel})
+    add_test(NAME dds_scenario_paper_${_name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_scenario.sh
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR}/config/scenarios/paper.yaml 230 --vessel ${_vessel})
+    set_tests_properties(dds_scenario_paper_${_name} PROPERTIES
+      LABELS "integration;dds_scenario" TIMEOUT 300 RUN_SERIAL TRUE)
+  endforeach()
 endif()
 
 # Every shipped config/*.yaml is read whole by its loader: each service starts on its own

@@ -278,9 +278,10 @@ class FakeBoat {
       if (now >= next_telemetry) {
         vessel_io::Telemetry t;
         t.arduino_clock_ms = clock_ms += 40.0;
-        t.accelerometer_mps2 = {0.0, 0.0, -9.81};
+        // The firmware's BNO055 axes (z up): heading 0.5 rad, at rest.
+        t.accelerometer_mps2 = {0.0, 0.0, 9.81};
         t.gyro_radps = {0.0, 0.0, 0.0};
-        t.magnetometer_ut = {18.0 * std::cos(0.5), -18.0 * std::sin(0.5), 45.0};
+        t.magnetometer_ut = {18.0 * std::cos(0.5), 18.0 * std::sin(0.5), -45.0};
         std::string bytes = vessel_io::format_telemetry(t);
         {
           std::lock_guard lock(m_);

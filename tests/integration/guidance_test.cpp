@@ -244,6 +244,40 @@ TEST(Guidance, GlobalModeGivesWayToRecedingRoundAnObstacleReportedLater) {
   EXPECT_EQ(rig.guidance.stop(), 0);
 }
 
+// An operator replaces the mission on the running stack (helmsman-missiontool, as
+// ./helmsman mission send): guidance replans to the new goal; a goal inside an obstacle's
+// margin is refused before anything is sent, and the plans keep the goal they had.
+TEST(Guidance, ReplansToTheGoalAnOperatorSends) {
+  GuidanceWithSimulator rig({"--set", "mode=receding"});
+  ASSERT_TRUE(eventually([&] { return rig.watch.trajectory().has_value(); }, 30s)) << "no plan";
+  auto end_near = [&](double x, double y, double within) {
+    const auto t = rig.watch.trajectory();
+    if (!t || t->points().empty()) return false;
+    const auto& e = t->points().back().position();
+    return std::hypot(e.x() - x, e.y() - y) < within;
+  };
+  const double gx = 3.0, gy = 0.4;  // 2.3 m north of the start, clear of o1's 2 m margin
+  ASSERT_FALSE(end_near(gx, gy, 0.5)) << "the scenario's plan already ends there";
+  auto missiontool = [&](const std::string& goal, const std::string& name) {
+    ChildProcess tool({HELMSMAN_MISSIONTOOL, "send", "--goal", goal, "--scenario", kPaperScenario,
+                       "--domain", std::to_string(rig.domain), "--wait", "20"},
+                      temp_path(name));
+    return tool.wait_for_exit(30s);
+  };
+  // o1's centre: refused, exit 2, naming the obstacle.
+  EXPECT_EQ(missiontool("0.5,3.4", "mission_refused.txt"), 2);
+  EXPECT_NE(read_file(temp_path("mission_refused.txt")).find("'o1'"), std::string::npos)
+      << read_file(temp_path("mission_refused.txt"));
+  EXPECT_EQ(missiontool("nan,1", "mission_nan.txt"), 2);
+  ASSERT_EQ(missiontool(std::to_string(gx) + "," + std::to_string(gy), "mission_sent.txt"), 0)
+      << read_file(temp_path("mission_sent.txt"));
+  EXPECT_TRUE(eventually([&] { return end_near(gx, gy, 0.3); }, 20s))
+      << "the plans do not end at the operator's goal; last end ("
+      << rig.watch.trajectory()->points().back().position().x() << ", "
+      << rig.watch.trajectory()->points().back().position().y() << ")";
+  EXPECT_EQ(rig.guidance.stop(), 0);
+}
+
 TEST(Guidance, WithoutMissionNothingIsPlanned) {
   const int domain = test_domain(0);
   PlanWatcher watch(domain);

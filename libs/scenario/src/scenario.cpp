@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "helmsman/scenario/pieces.hpp"
+
 namespace helmsman::scenario {
 namespace {
 
@@ -38,11 +40,15 @@ std::string resolve(Reader& r, std::string_view key, const std::string& value) {
                   config::shipped_config_dir() + " (HELMSMAN_CONFIG_DIR)");
 }
 
+}  // namespace
+
 geometry::Vec2 read_point(Reader r) {
   geometry::Vec2 p{r.number("x_m"), r.number("y_m")};
   r.finish();
   return p;
 }
+
+namespace {
 
 geometry::Pose2 read_pose(Reader r) {
   geometry::Pose2 p{r.number("x_m"), r.number("y_m"), r.number("psi_rad", kAngle)};
@@ -85,6 +91,8 @@ Box read_box(Reader r) {
   return b;
 }
 
+}  // namespace
+
 StaticObstacle read_obstacle(Reader r) {
   StaticObstacle o;
   o.id = r.text("id");
@@ -105,6 +113,8 @@ StaticObstacle read_obstacle(Reader r) {
   r.finish();
   return o;
 }
+
+namespace {
 
 void read_traffic_motion(Reader& r, TrafficVessel& v) {
   const bool has_wp = r.has("waypoints");

@@ -139,10 +139,11 @@ void GatewayLoop::on_telemetry(GatewayStep& out, std::int64_t t_ns, const Teleme
     note(out, GatewayEvent::kTelemetryWithoutImu);
     return;
   }
-  const auto psi =
-      magnetometer_heading(t.magnetometer_ut[0], t.magnetometer_ut[1], p_.heading_offset_rad);
+  // In the body frame (z down): heading and yaw rate clockwise positive.
+  const auto m = body_from_imu(t.magnetometer_ut, p_.imu_axes);
+  const auto psi = magnetometer_heading(m[0], m[1], p_.heading_offset_rad);
   if (!psi) return;
-  estimator_.on_heading(t_ns, *psi, t.gyro_radps[2]);
+  estimator_.on_heading(t_ns, *psi, body_from_imu(t.gyro_radps, p_.imu_axes)[2]);
   heading_ns_ = t_ns;
   heading_seen_ = true;
 }

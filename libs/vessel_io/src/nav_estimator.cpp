@@ -12,6 +12,24 @@ double wrap_pi(double a) {
   return a - std::numbers::pi;
 }
 
+const char* to_string(ImuAxes a) { return a == ImuAxes::kZUp ? "z_up" : "z_down"; }
+
+std::optional<ImuAxes> parse_imu_axes(std::string_view name) {
+  if (name == "z_up") return ImuAxes::kZUp;
+  if (name == "z_down") return ImuAxes::kZDown;
+  return std::nullopt;
+}
+
+// z up -> z down: a half turn about x (y and z change sign).
+std::array<double, 3> body_from_imu(const std::array<double, 3>& v, ImuAxes axes) {
+  if (axes == ImuAxes::kZDown) return v;
+  return {v[0], -v[1], -v[2]};
+}
+
+std::array<double, 3> imu_from_body(const std::array<double, 3>& v, ImuAxes axes) {
+  return body_from_imu(v, axes);
+}
+
 std::optional<double> magnetometer_heading(double mx, double my, double offset_rad) {
   if (!std::isfinite(mx) || !std::isfinite(my) || std::hypot(mx, my) < 1e-3) return std::nullopt;
   return wrap_pi(std::atan2(-my, mx) + offset_rad);

@@ -34,13 +34,16 @@ struct Boat {
     f.hdop = hdop;
     return strip(format_gga(f));
   }
+  // The firmware's BNO055 frame (board flat, x forward: y port, z up): at heading psi
+  // (clockwise from north) the field's horizontal part is B cos psi forward and B sin psi
+  // to port, its vertical part down (-z); turning clockwise is a negative gyro z.
   std::string telemetry(double psi, double r = 0.0) {
     Telemetry t;
     arduino_ms += 40.0;
     t.arduino_clock_ms = arduino_ms;
-    t.accelerometer_mps2 = {0.0, 0.0, -9.81};
-    t.gyro_radps = {0.0, 0.0, r};
-    t.magnetometer_ut = {20.0 * std::cos(psi), -20.0 * std::sin(psi), 44.0};
+    t.accelerometer_mps2 = {0.0, 0.0, 9.81};
+    t.gyro_radps = {0.0, 0.0, -r};
+    t.magnetometer_ut = {20.0 * std::cos(psi), 20.0 * std::sin(psi), -44.0};
     return strip(format_telemetry(t));
   }
 };
@@ -134,6 +137,34 @@ TEST(GatewayLoop, DeadBandAndClampAreReported) {
   out = loop.step(kStart + 10 * kMs, with_command({90.0, 0.0, 5.0, 0.0, 0.0}, kStart, true));
   EXPECT_TRUE(counted(out, GatewayEvent::kCommandClamped));
   EXPECT_EQ(out.lines.at(0), "r300.0;3600.0;0.000;0;0\n");
+}
+
+// Known headings through the firmware's IMU axes: the boat turns clockwise at 0.1 rad/s
+// from -2.5 rad through +-pi; the state follows with the right sign of heading and rate. The
+// same lines read as z_down axes give the mirror image (why imu_axes is a setting).
+TEST(GatewayLoop, HeadingAndYawRateFromTheFirmwaresImuAxes) {
+  const double psi0 = -2.5, r = 0.1;
+  auto run = [&](ImuAxes axes) {
+    auto p = params();
+    p.imu_axes = axes;
+    GatewayLoop loop(p);
+    Boat boat;
+    for (int i = 0; i <= 50; ++i) {  // 2 s at 25 Hz
+      const std::int64_t t = kStart + i * 40 * kMs;
+      GatewayInputs in;
+      in.serial_lines.push_back({t, boat.telemetry(wrap_pi(psi0 + r * i * 0.04), r)});
+      loop.step(t, in);
+    }
+    return loop.last_state();
+  };
+  const double psi_end = wrap_pi(psi0 + r * 2.0);  // 2.98 rad, past south
+  const auto z_up = run(ImuAxes::kZUp);
+  EXPECT_TRUE(z_up.heading_valid);
+  EXPECT_NEAR(std::remainder(z_up.psi_rad - psi_end, 2.0 * M_PI), 0.0, 1e-3);
+  EXPECT_NEAR(z_up.r_radps, r, 1e-9);
+  const auto z_down = run(ImuAxes::kZDown);
+  EXPECT_NEAR(std::remainder(z_down.psi_rad + psi_end, 2.0 * M_PI), 0.0, 1e-3);
+  EXPECT_NEAR(z_down.r_radps, -r, 1e-9);
 }
 
 TEST(GatewayLoop, StateFromFixesAndMagnetometerTracksTheBoat) {

@@ -65,5 +65,20 @@ TEST(NavEstimator, MagnetometerHeadingWithOffset) {
   EXPECT_FALSE(magnetometer_heading(0.0, 0.0, 0.0));
 }
 
+TEST(NavEstimator, ImuAxesToTheBodyFrame) {
+  // The BNO055 flat, x forward (z up): y and z change sign; z down is the body frame.
+  const std::array<double, 3> v{1.0, 2.0, 3.0};
+  EXPECT_EQ(body_from_imu(v, ImuAxes::kZUp), (std::array<double, 3>{1.0, -2.0, -3.0}));
+  EXPECT_EQ(body_from_imu(v, ImuAxes::kZDown), v);
+  EXPECT_EQ(imu_from_body(body_from_imu(v, ImuAxes::kZUp), ImuAxes::kZUp), v);
+  // Heading east (pi/2) seen by a z-up magnetometer: the field's horizontal part is on the
+  // port side (+y), the vertical part on -z.
+  const auto m = body_from_imu({0.0, 18.5, -45.5}, ImuAxes::kZUp);
+  EXPECT_NEAR(*magnetometer_heading(m[0], m[1], 0.0), M_PI / 2.0, 1e-12);
+  EXPECT_EQ(parse_imu_axes("z_up"), ImuAxes::kZUp);
+  EXPECT_EQ(parse_imu_axes(to_string(ImuAxes::kZDown)), ImuAxes::kZDown);
+  EXPECT_FALSE(parse_imu_axes("z_left"));
+}
+
 }  // namespace
 }  // namespace helmsman::vessel_io

@@ -1,11 +1,14 @@
 #include "gateway_service.hpp"
 
 #include <poll.h>
+#include <sched.h>
 #include <spdlog/spdlog.h>
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 #include "convert.hpp"
 #include "helmsman/contract/contract.hpp"
@@ -18,6 +21,19 @@ constexpr const char* kCommandTopic = "helmsman/thruster_command";
 
 std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
+// SCHED_FIFO for the calling thread; every thread it starts later inherits it: DDS's (the
+// participant comes after configure) and the I/O thread. Empty when granted, else why not.
+std::string request_realtime(int priority) {
+  if (priority == 0) return "normal scheduler (realtime_priority 0)";
+  sched_param p{};
+  p.sched_priority = priority;
+  if (::sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+    return std::string("SCHED_FIFO ") + std::to_string(priority) + " refused (" +
+           std::strerror(errno) + "): normal scheduler";
+  }
+  return {};
+}
+
 }  // namespace
 
 GatewayService::~GatewayService() { deactivate(); }
@@ -27,6 +43,7 @@ void GatewayService::configure(config::Reader& c) {
       contract::embedded().reader_qos(kCommandTopic, "vessel_gateway").deadline_s;
   settings_ = read_settings(c, deadline_s);
   loop_.emplace(settings_.loop);
+  realtime_ = request_realtime(settings_.realtime_priority);
 }
 
 void GatewayService::activate(node::Context& ctx) {
@@ -46,6 +63,10 @@ void GatewayService::activate(node::Context& ctx) {
       kCommandTopic,
       [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) { on_command(c); }));
   io_ = std::thread([this] { run(); });
+  const bool granted = realtime_.empty();
+  if (granted) realtime_ = "SCHED_FIFO " + std::to_string(settings_.realtime_priority);
+  diagnostics_->report("scheduling", granted ? node::Level::kOk : node::Level::kWarn, realtime_);
+  if (!granted && settings_.realtime_priority > 0) spdlog::warn("gateway: {}", realtime_);
   spdlog::info(
       "gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}", settings_.serial.device,
       settings_.serial.baud, vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,

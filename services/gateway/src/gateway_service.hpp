@@ -48,6 +48,7 @@ class GatewayService final : public node::Service {
   int poll_timeout_ms(std::int64_t now_ns) const;
 
   GatewaySettings settings_;
+  std::string realtime_;  // how the threads are scheduled, or why SCHED_FIFO was refused
   std::optional<vessel_io::GatewayLoop> loop_;
   node::Diagnostics* diagnostics_ = nullptr;
   // Timeouts and the command's age on its steady clock (a clock step cannot fake or hide a

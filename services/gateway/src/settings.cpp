@@ -78,6 +78,8 @@ void read_gnss(std::optional<config::Reader> r, vessel_io::GatewayParams& p) {
 void read_heading(std::optional<config::Reader> r, vessel_io::GatewayParams& p) {
   if (!r) return;
   r->choice_or("source", "magnetometer", {"magnetometer"});
+  p.imu_axes = *vessel_io::parse_imu_axes(
+      r->choice_or("imu_axes", vessel_io::to_string(p.imu_axes), {"z_up", "z_down"}));
   p.heading_offset_rad =
       r->number_or("offset_rad", p.heading_offset_rad, {-std::numbers::pi, std::numbers::pi});
   p.heading_std_rad = r->number_or("std_rad", p.heading_std_rad, {0.0, 1.0});
@@ -102,6 +104,8 @@ GatewaySettings read_settings(config::Reader& c, double contract_command_deadlin
   s.backend = c.choice_or("backend", s.backend, {"serial"});
   s.vessel_id = c.text_or("vessel_id", s.vessel_id);
   if (s.vessel_id.empty()) c.fail("vessel_id", "must not be empty");
+  s.realtime_priority =
+      static_cast<int>(c.integer_or("realtime_priority", s.realtime_priority, 0, 99));
   s.loop.command_timeout_s = contract_command_deadline_s;
   read_serial(c.child_if("serial"), s.serial, s.loop);
   read_nmea(c.child_if("nmea"), s.nmea);

@@ -29,6 +29,10 @@ struct NmeaSettings {
 struct GatewaySettings {
   std::string backend = "serial";
   std::string vessel_id = "own";
+  // SCHED_FIFO priority of the gateway's threads (1..99), 0 = the normal scheduler. On a
+  // busy computer a normal thread waits for a core behind every other runnable one: the
+  // command-to-wire tail (docs/benchmarks.md).
+  int realtime_priority = 10;
   SerialSettings serial;
   NmeaSettings nmea;
   vessel_io::GatewayParams loop;

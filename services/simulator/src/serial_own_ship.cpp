@@ -17,6 +17,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "helmsman/vessel_io/nav_estimator.hpp"
+
 namespace helmsman::simulator_service {
 namespace {
 
@@ -57,19 +59,23 @@ int listen_tcp(const std::string& host, int port) {
 }
 
 // The IMU as the firmware reports it, from the truth (accelerations by differencing) and the
-// heading unit of the sensor model (heading and yaw rate, with its noise). Body x forward, y
-// starboard, z down; the accelerometer measures specific force (at rest: z = -g).
+// heading unit of the sensor model (heading and yaw rate, with its noise). Computed in the
+// body frame (x forward, y starboard, z down; the accelerometer measures specific force, at
+// rest z = -g), sent in the BNO055's own axes as the firmware does (board flat, x forward:
+// z up).
 vessel_io::FirmwareSensors imu(const vessel::VesselState& now, const vessel::VesselState& before,
                                double dt_s, const vessel::MeasuredState& m,
                                const SerialOwnShipSettings& s) {
+  constexpr auto kAxes = vessel_io::ImuAxes::kZUp;
   vessel_io::FirmwareSensors f;
   const double du = dt_s > 0.0 ? (now.u_mps - before.u_mps) / dt_s : 0.0;
   const double dv = dt_s > 0.0 ? (now.v_mps - before.v_mps) / dt_s : 0.0;
-  f.accelerometer_mps2 = {du - now.r_radps * now.v_mps, dv + now.r_radps * now.u_mps, -9.81};
-  f.gyro_radps = {0.0, 0.0, m.r_radps};
+  f.accelerometer_mps2 = vessel_io::imu_from_body(
+      {du - now.r_radps * now.v_mps, dv + now.r_radps * now.u_mps, -9.81}, kAxes);
+  f.gyro_radps = vessel_io::imu_from_body({0.0, 0.0, m.r_radps}, kAxes);
   const double b = s.magnetic_field_horizontal_ut;
-  f.magnetometer_ut = {b * std::cos(m.psi_rad), -b * std::sin(m.psi_rad),
-                       s.magnetic_field_vertical_ut};
+  f.magnetometer_ut = vessel_io::imu_from_body(
+      {b * std::cos(m.psi_rad), -b * std::sin(m.psi_rad), s.magnetic_field_vertical_ut}, kAxes);
   return f;
 }
 

@@ -14,6 +14,8 @@
 #include <string>
 
 #include "helmsman/vessel/params.hpp"
+#include "helmsman/vessel_io/firmware_protocol.hpp"
+#include "helmsman/vessel_io/nav_estimator.hpp"
 #include "helmsman/vessel_io/nmea.hpp"
 
 namespace helmsman::simulator_service {
@@ -83,6 +85,43 @@ TEST(SerialOwnShip, HostDrivesTheThrustersThroughTheFirmwareProtocol) {
   EXPECT_DOUBLE_EQ(c.azimuths[layout.starboard].angle_rad, 0.0);
   ::close(gnss);
   ::close(host);
+}
+
+// The IMU in the telemetry is the BNO055's as the firmware sends it (z up): the gateway's
+// conversion to the body frame gets the hull's heading back, and the accelerometer reads +g.
+TEST(SerialOwnShip, TelemetryImuIsInTheFirmwaresAxesAndGivesTheHeading) {
+  SerialOwnShipSettings s;
+  s.nmea_port = 30000 + static_cast<int>(getpid() % 20000) + 1;
+  const auto params =
+      vessel::load_vessel_params(HELMSMAN_SOURCE_DIR "/config/vessels/tito_neri.yaml");
+  for (const double psi : {2.0, -0.7}) {  // south-east, north-west: both signs of m_y
+    vessel::VesselSimulator v(params, {}, vessel::VesselState{0.0, 0.0, psi}, 1);
+    SerialOwnShip boat(s, *azimuth_layout(params), 1'797'000'000'000'000'000);
+    const int host = ::open(boat.device().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+    ASSERT_GE(host, 0);
+    std::string from_boat;
+    for (std::int64_t t = 0; t <= 500 * kMs; t += 10 * kMs) {
+      v.command(boat.exchange(t, v));
+      v.advance_to(t);
+    }
+    from_boat += read_some(host);
+    ::close(host);
+    vessel_io::LineAssembler lines;
+    int checked = 0;
+    for (const auto& l : lines.feed(from_boat)) {
+      const auto b = vessel_io::parse_boat_line(l);
+      if (b.kind != vessel_io::LineKind::kTelemetry) continue;
+      EXPECT_NEAR(b.telemetry.accelerometer_mps2[2], 9.81, 0.01) << l;
+      EXPECT_LT(b.telemetry.magnetometer_ut[2], 0.0) << "the field points down, z up: " << l;
+      const auto m =
+          vessel_io::body_from_imu(b.telemetry.magnetometer_ut, vessel_io::ImuAxes::kZUp);
+      const auto h = vessel_io::magnetometer_heading(m[0], m[1], 0.0);
+      ASSERT_TRUE(h) << l;
+      EXPECT_NEAR(std::remainder(*h - psi, 2.0 * std::numbers::pi), 0.0, 0.05) << l;
+      ++checked;
+    }
+    EXPECT_GE(checked, 10);
+  }
 }
 
 TEST(SerialOwnShip, SettingsAreStrict) {

@@ -43,6 +43,7 @@ struct GatewayParams {
   double max_speed_mps = 3.0;        // a fix implying more than this from the last one is a jump
   double jump_floor_m = 0.5;         // ... unless it is closer than this [m]
   double telemetry_timeout_s = 0.5;  // [s]
+  ImuAxes imu_axes = ImuAxes::kZUp;  // the firmware's BNO055 vectors, board flat
   double heading_offset_rad = 0.0;   // magnetometer -> true heading calibration [rad]
   double heading_std_rad = 0.02;     // reported 1-sigma heading error [rad]
   NavEstimatorParams estimator;

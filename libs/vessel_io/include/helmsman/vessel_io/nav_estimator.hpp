@@ -4,8 +4,10 @@
 // taken as it is when the IMU reports one. Heading from a yaw estimate, or from the
 // magnetometer's horizontal components plus a calibration offset. Time is passed in.
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 namespace helmsman::vessel_io {
 
@@ -17,6 +19,21 @@ struct NavEstimatorParams {
   // Gap between fixes (or heading samples) after which the filter starts over [s].
   double restart_after_s = 1.0;
 };
+
+// The axes of the IMU's vectors (accelerometer, gyro, magnetometer) in the firmware's
+// telemetry. The firmware sends the BNO055's raw vectors, in the chip's own right-handed
+// frame with z out of its top: with the board flat, x forward, that is kZUp (x forward, y
+// to port, z up; at rest the accelerometer reads +g, the gyro's z is anticlockwise). kZDown
+// is the body frame itself (x forward, y starboard, z down). A board mounted with x aft is
+// kZUp with a heading offset of pi (what the lab's ROS bridge adds).
+enum class ImuAxes { kZUp, kZDown };
+const char* to_string(ImuAxes a);
+std::optional<ImuAxes> parse_imu_axes(std::string_view name);
+
+// A vector in the IMU's axes in the body frame (x forward, y starboard, z down), and back
+// (each mapping is its own inverse).
+std::array<double, 3> body_from_imu(const std::array<double, 3>& v, ImuAxes axes);
+std::array<double, 3> imu_from_body(const std::array<double, 3>& v, ImuAxes axes);
 
 // Body frame x forward, y starboard, z down; the field points to magnetic north and down, so
 // at heading psi m_x = B cos(psi), m_y = -B sin(psi). offset: magnetic -> true heading plus

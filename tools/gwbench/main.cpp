@@ -1,0 +1,453 @@
+// helmsman-gwbench: the vessel gateway's latency on the boat's wire protocols
+// (./helmsman bench gateway). helmsman-gateway runs as its own process against a boat this
+// tool plays: the firmware's pseudo-terminal and the receiver's NMEA server, both served by
+// one poll()-driven thread, so a line is timed when it can first be read, not at the next
+// turn of a polling loop.
+//  - command_to_wire: a thruster_command sample written (control's QoS) -> its reference
+//    line readable on the pty's firmware end;
+//  - fix_to_state: a GGA sentence sent on the NMEA link -> the vessel_state it causes
+//    received (vessel_state's QoS); fix_to_state_dds is the DDS part of it (the sample's
+//    source -> reception timestamps, one system clock);
+//  - pty_hop: a line written on the pty's host end -> readable on the firmware end, the
+//    kernel's share of command_to_wire, measured in the same run.
+// Figures are per backend, keys "<backend>.<figure>"; a backend is one entry of kBackends.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <stdlib.h>
+#include <sys/socket.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "helmsman/bus/participant.hpp"
+#include "helmsman/cli/cli.hpp"
+#include "helmsman/machine/machine.hpp"
+#include "helmsman/support/child_process.hpp"
+#include "helmsman/support/statistics.hpp"
+#include "helmsman/vessel_io/firmware_protocol.hpp"
+#include "helmsman/vessel_io/local_frame.hpp"
+#include "helmsman/vessel_io/nmea.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using Figures = std::vector<std::pair<std::string, double>>;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::int64_t utc_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The Tito Neri as the gateway hears it: a pty whose master end is the firmware and an NMEA
+// server with one client. Every line the gateway writes is kept with the time it became
+// readable.
+class BenchBoat {
+ public:
+  BenchBoat() {
+    master_ = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) {
+      throw std::runtime_error("cannot open a pseudo-terminal");
+    }
+    device_ = ptsname(master_);
+    host_ = ::open(device_.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);  // keeps the pty up
+    termios t{};
+    tcgetattr(host_, &t);
+    cfmakeraw(&t);
+    tcsetattr(host_, TCSANOW, &t);
+    fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
+    listen_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (::bind(listen_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        ::listen(listen_, 2) != 0 ||
+        getsockname(listen_, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+      throw std::runtime_error("cannot listen for the NMEA client");
+    }
+    port_ = ntohs(a.sin_port);
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~BenchBoat() {
+    stop_ = true;
+    thread_.join();
+    for (int fd : {client_.load(), listen_, host_, master_}) {
+      if (fd >= 0) ::close(fd);
+    }
+  }
+  const std::string& device() const { return device_; }
+  int port() const { return port_; }
+  bool nmea_connected() const { return client_ >= 0; }
+
+  // Waits for a line starting with `prefix` readable at or after `since`: its time.
+  std::optional<Clock::time_point> wait_line(const std::string& prefix, Clock::time_point since,
+                                             std::chrono::milliseconds timeout) {
+    std::unique_lock lock(m_);
+    std::optional<Clock::time_point> found;
+    cv_.wait_for(lock, timeout, [&] {
+      for (auto it = lines_.rbegin(); it != lines_.rend() && it->first >= since; ++it) {
+        if (it->second.rfind(prefix, 0) == 0) found = it->first;
+      }
+      return found.has_value();
+    });
+    return found;
+  }
+  void clear_lines() {
+    std::lock_guard lock(m_);
+    lines_.clear();
+  }
+  // To the host (the gateway), as the firmware would send it.
+  void to_host(const std::string& bytes) {
+    std::lock_guard lock(write_m_);
+    [[maybe_unused]] const auto n = ::write(master_, bytes.data(), bytes.size());
+  }
+  // On the host's end of the pty, as the gateway writes its references.
+  void as_host(const std::string& bytes) {
+    [[maybe_unused]] const auto n = ::write(host_, bytes.data(), bytes.size());
+  }
+  bool to_nmea_client(const std::string& bytes) {
+    const int c = client_;
+    return c >= 0 && ::send(c, bytes.data(), bytes.size(), MSG_NOSIGNAL) ==
+                         static_cast<ssize_t>(bytes.size());
+  }
+
+ private:
+  void serve() {
+    while (!stop_) {
+      pollfd fds[3] = {{master_, POLLIN, 0}, {listen_, POLLIN, 0}, {client_, POLLIN, 0}};
+      if (::poll(fds, client_ >= 0 ? 3 : 2, 50) <= 0) continue;
+      const auto at = Clock::now();
+      if (fds[0].revents & POLLIN) read_firmware_end(at);
+      if (fds[1].revents & POLLIN) accept_client();
+      if (client_ >= 0 && (fds[2].revents & (POLLIN | POLLHUP))) drain_client();
+    }
+  }
+  void read_firmware_end(Clock::time_point at) {
+    char buf[4096];
+    const ssize_t n = ::read(master_, buf, sizeof buf);
+    if (n <= 0) return;
+    std::lock_guard lock(m_);
+    for (auto& l : assembler_.feed(std::string_view(buf, static_cast<std::size_t>(n)))) {
+      lines_.emplace_back(at, std::move(l));
+    }
+    cv_.notify_all();
+  }
+  void accept_client() {
+    const int c = ::accept4(listen_, nullptr, nullptr, SOCK_CLOEXEC);
+    if (c < 0) return;
+    const int old = client_.exchange(c);
+    if (old >= 0) ::close(old);
+  }
+  void drain_client() {  // the gateway sends nothing; a read of 0 is a hang-up
+    char buf[256];
+    if (::recv(client_, buf, sizeof buf, MSG_DONTWAIT) == 0) ::close(client_.exchange(-1));
+  }
+
+  int master_ = -1, host_ = -1, listen_ = -1, port_ = 0;
+  std::atomic<int> client_{-1};
+  std::string device_;
+  std::atomic<bool> stop_{false};
+  std::mutex m_, write_m_;
+  std::condition_variable cv_;
+  helmsman::vessel_io::LineAssembler assembler_;
+  std::vector<std::pair<Clock::time_point, std::string>> lines_;
+  std::thread thread_;
+};
+
+// Control's side of the bus: writes thruster_command, counts vessel_state samples.
+class Control {
+ public:
+  explicit Control(int domain)
+      : participant_(config(domain), helmsman::contract::embedded(), "control", nullptr),
+        commands_(participant_.writer<helmsman::msg::ThrusterCommand>("helmsman/thruster_command")),
+        states_(participant_.reader<helmsman::msg::VesselState>(
+            "helmsman/vessel_state", [this](const auto&, const helmsman::bus::SampleMeta& m) {
+              std::lock_guard lock(m_);
+              ++count_;
+              received_ = Clock::now();
+              dds_ms_ =
+                  static_cast<double>(m.reception_timestamp_ns - m.source_timestamp_ns) * 1e-6;
+              cv_.notify_all();
+            })) {}
+  void send(double rps, std::uint64_t seq) {
+    helmsman::msg::ThrusterCommand c;
+    c.vessel_id("own");
+    c.header().seq(seq);
+    c.header().stamp_ns(utc_ns());
+    for (auto* a : {&c.port(), &c.starboard()}) a->propeller_speed(rps);
+    commands_.write(c);
+  }
+  std::uint64_t count() {
+    std::lock_guard lock(m_);
+    return count_;
+  }
+  // Waits for a state after the `after`-th: when it came and its DDS part [ms].
+  std::optional<std::pair<Clock::time_point, double>> wait_state(std::uint64_t after,
+                                                                 std::chrono::milliseconds t) {
+    std::unique_lock lock(m_);
+    if (!cv_.wait_for(lock, t, [&] { return count_ > after; })) return std::nullopt;
+    return std::make_pair(received_, dds_ms_);
+  }
+  bool matched() const { return commands_.matched() > 0 && states_.matched() > 0; }
+
+ private:
+  static helmsman::bus::ParticipantConfig config(int domain) {
+    helmsman::bus::ParticipantConfig c;
+    c.domain = domain;
+    return c;
+  }
+  helmsman::bus::Participant participant_;
+  helmsman::bus::Writer<helmsman::msg::ThrusterCommand> commands_;
+  helmsman::bus::Reader<helmsman::msg::VesselState> states_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::uint64_t count_ = 0;
+  Clock::time_point received_;
+  double dds_ms_ = 0.0;
+};
+
+struct Options {
+  int domain = 43;
+  int samples = 300;
+  double spacing_s = 0.05;  // between samples: control's 20 Hz
+  std::string gateway = HELMSMAN_BINARY_DIR "/services/gateway/helmsman-gateway";
+};
+
+void add_quantiles(Figures& f, const std::string& name, const std::vector<double>& ms) {
+  using helmsman::support::quantile;
+  f.emplace_back(name + "_p50_ms", quantile(ms, 0.5));
+  f.emplace_back(name + "_p99_ms", quantile(ms, 0.99));
+  f.emplace_back(name + "_max_ms", quantile(ms, 1.0));
+}
+
+// A fix at (2, 3) m from the datum, now.
+std::string gga_now() {
+  const helmsman::vessel_io::LocalFrame frame{helmsman::vessel_io::Datum{}};
+  const auto g = frame.to_geodetic({2.0, 3.0, 0.0});
+  helmsman::vessel_io::FixReport f;
+  f.utc_s_of_day = std::fmod(static_cast<double>(utc_ns()) * 1e-9, 86400.0);
+  f.latitude_deg = g.latitude_deg;
+  f.longitude_deg = g.longitude_deg;
+  return helmsman::vessel_io::format_gga(f);
+}
+
+std::string telemetry_line(double clock_ms) {
+  helmsman::vessel_io::Telemetry t;
+  t.arduino_clock_ms = clock_ms;
+  t.accelerometer_mps2 = {0.0, 0.0, 9.81};  // the BNO055's axes (z up), at rest
+  t.gyro_radps = {0.0, 0.0, 0.0};
+  t.magnetometer_ut = {18.5, 0.0, -45.5};  // heading north
+  return helmsman::vessel_io::format_telemetry(t);
+}
+
+// thruster_command -> reference line, one distinct rpm per sample (never the one before).
+std::vector<double> command_to_wire(BenchBoat& boat, Control& control, const Options& o,
+                                    int& lost) {
+  std::vector<double> ms;
+  for (int i = 0; i < o.samples + 20; ++i) {   // the first 20 warm up
+    const double rps = 10.0 + 0.5 * (i % 50);  // 600 .. 2070 rpm, outside the dead band
+    const std::string prefix = "r" + std::to_string(static_cast<int>(rps * 60.0)) + ".0;";
+    const auto sent = Clock::now();
+    control.send(rps, static_cast<std::uint64_t>(i));
+    const auto at = boat.wait_line(prefix, sent, 500ms);
+    if (!at) ++lost;
+    if (at && i >= 20) ms.push_back(ms_between(sent, *at));
+    std::this_thread::sleep_until(sent + std::chrono::duration<double>(o.spacing_s));
+  }
+  return ms;
+}
+
+// GGA -> vessel_state, with the heading's telemetry stopped so that only fixes publish
+// (the serial link is kept up with [Info] lines).
+std::vector<double> fix_to_state(BenchBoat& boat, Control& control, const Options& o,
+                                 std::vector<double>& dds_ms, int& lost) {
+  std::vector<double> ms;
+  for (int i = 0; i < o.samples + 20; ++i) {
+    const std::string sentence = gga_now();
+    boat.to_host("[Info] bench keeps the link up\n");
+    std::this_thread::sleep_for(5ms);  // the [Info] line's step is over
+    const auto before = control.count();
+    const auto sent = Clock::now();
+    if (!boat.to_nmea_client(sentence)) throw std::runtime_error("the NMEA client is gone");
+    const auto state = control.wait_state(before, 500ms);
+    if (!state) ++lost;
+    if (state && i >= 20) {
+      ms.push_back(ms_between(sent, state->first));
+      dds_ms.push_back(state->second);
+    }
+    std::this_thread::sleep_until(sent + std::chrono::duration<double>(o.spacing_s));
+  }
+  return ms;
+}
+
+// The kernel's pty alone: host end -> firmware end.
+std::vector<double> pty_hop(BenchBoat& boat, const Options& o) {
+  std::vector<double> ms;
+  for (int i = 0; i < o.samples; ++i) {
+    const std::string prefix = "probe " + std::to_string(i) + ";";
+    const auto sent = Clock::now();
+    boat.as_host(prefix + "\n");
+    if (const auto at = boat.wait_line(prefix, sent, 500ms)) ms.push_back(ms_between(sent, *at));
+    std::this_thread::sleep_until(sent + 10ms);
+  }
+  return ms;
+}
+
+std::string gateway_config(const BenchBoat& boat) {
+  const fs::path path =
+      fs::temp_directory_path() / ("helmsman-gwbench-" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(path) << "backend: serial\nserial: {device: " << boat.device()
+                      << ", reconnect_initial_s: 0.1, reconnect_max_s: 0.5}\n"
+                      << "nmea: {host: 127.0.0.1, port: " << boat.port()
+                      << ", reconnect_initial_s: 0.1, reconnect_max_s: 0.5}\n";
+  return path.string();
+}
+
+bool wait_for(const std::function<bool()>& ready, std::chrono::seconds timeout) {
+  const auto end = Clock::now() + timeout;
+  while (!ready()) {
+    if (Clock::now() > end) return false;
+    std::this_thread::sleep_for(20ms);
+  }
+  return true;
+}
+
+Figures bench_serial(const Options& o) {
+  BenchBoat boat;
+  const std::string config = gateway_config(boat);
+  helmsman::support::ChildProcess gateway(
+      {o.gateway, "--config", config, "--domain", std::to_string(o.domain), "--log-level", "warn"});
+  if (!gateway.started()) throw std::runtime_error("cannot start " + o.gateway);
+  Control control(o.domain);
+  std::atomic<bool> telemetry_on{true}, stop{false};
+  std::thread telemetry([&] {  // 25 Hz, as the firmware, and the receiver's 5 Hz fixes
+    double clock_ms = 0.0;
+    int tick = 0;
+    for (auto next = Clock::now(); !stop; next += 40ms) {
+      if (telemetry_on) {
+        boat.to_host(telemetry_line(clock_ms += 40.0));
+        if (tick++ % 5 == 0) boat.to_nmea_client(gga_now());
+      }
+      std::this_thread::sleep_until(next);
+    }
+  });
+  auto stop_telemetry = [&] {
+    stop = true;
+    telemetry.join();
+    fs::remove(config);
+  };
+  const bool up = wait_for([&] { return control.matched() && boat.nmea_connected(); }, 20s) &&
+                  boat.wait_line("r", Clock::now(), 5s).has_value();
+  if (!up) {
+    stop_telemetry();
+    throw std::runtime_error("the gateway did not come up (DDS match, serial and NMEA links)");
+  }
+  int lost_commands = 0, lost_fixes = 0;
+  const auto wire = command_to_wire(boat, control, o, lost_commands);
+  telemetry_on = false;
+  std::this_thread::sleep_for(1s);  // heading invalid: telemetry no longer publishes
+  boat.clear_lines();
+  std::vector<double> dds;
+  const auto state = fix_to_state(boat, control, o, dds, lost_fixes);
+  const auto pty = pty_hop(boat, o);
+  stop_telemetry();
+  const int rc = gateway.stop();
+  if (wire.empty() || state.empty()) throw std::runtime_error("no sample measured");
+  Figures f;
+  add_quantiles(f, "command_to_wire", wire);
+  add_quantiles(f, "fix_to_state", state);
+  add_quantiles(f, "fix_to_state_dds", dds);
+  add_quantiles(f, "pty_hop", pty);
+  f.emplace_back("samples", static_cast<double>(o.samples));
+  f.emplace_back("lost", lost_commands + lost_fixes);
+  f.emplace_back("gateway_exit_code", rc);
+  return f;
+}
+
+// One entry per gateway backend (config `backend`): its name, the key prefix.
+struct Backend {
+  const char* name;
+  Figures (*run)(const Options&);
+};
+constexpr Backend kBackends[] = {{"serial", bench_serial}};
+
+double load_average_1min() {
+  double load = -1.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
+
+int run(const Options& o, const std::string& only, bool json) {
+  nlohmann::json out;
+  const double load_before = load_average_1min();
+  for (const auto& b : kBackends) {
+    if (only != "all" && only != b.name) continue;
+    std::cerr << "gateway bench: " << b.name << " backend, " << o.samples << " samples each\n";
+    for (const auto& [key, value] : b.run(o)) {
+      out[std::string(b.name) + "." + key] = value;
+      std::cerr << "  " << b.name << "." << key << " = " << value << "\n";
+    }
+  }
+  const auto machine = helmsman::machine::describe_machine();
+  out["cpu"] = machine.cpu_model;
+  out["cores"] = machine.logical_cores;
+  out["load_average_1min"] = {load_before, load_average_1min()};
+  std::cerr << "machine: " << machine.cpu_model << ", " << machine.logical_cores
+            << " cores, load average " << load_before << " before, " << load_average_1min()
+            << " after\n";
+  if (json) std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace cli = helmsman::cli;
+  cli::App app("helmsman-gwbench",
+               "The vessel gateway's latency on the boat's wire protocols: thruster_command -> "
+               "reference line on the serial device, NMEA fix -> vessel_state (p50, p99, max).",
+               "0 measured, 1 the gateway did not come up or nothing was measured, 2 bad usage");
+  Options o;
+  std::string backend = "all";
+  bool json = false;
+  auto* run_cmd = app.add_subcommand("run", "start helmsman-gateway against a bench boat, measure");
+  app.require_subcommand(1);
+  run_cmd->add_option("--samples", o.samples, "samples per figure (default 300)")
+      ->check(cli::integer(10, 100000));
+  run_cmd->add_option("--domain", o.domain, "DDS domain (default 43)")->check(cli::integer(0, 232));
+  run_cmd->add_option("--gateway", o.gateway, "the helmsman-gateway executable");
+  std::vector<std::string> choices{"all"};
+  for (const auto& b : kBackends) choices.emplace_back(b.name);
+  run_cmd->add_option("--backend", backend, "which backend (default all)")
+      ->check(CLI::IsMember(choices));
+  cli::add_json(*run_cmd, json);
+  if (const auto code = app.parse_args(argc, argv)) return *code;
+  return cli::run(app, [&] { return run(o, backend, json); });
+}
