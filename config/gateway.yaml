@@ -4,7 +4,7 @@
 
 backend: serial             # serial (Arduino firmware + NMEA over TCP); ros2: not yet
 vessel_id: own              # vessel_state's vessel_id; thruster_command for other ids is ignored
-realtime_priority: 10       # SCHED_FIFO priority of the gateway's threads, 1..99 (root or an
+realtime_priority: 0        # SCHED_FIFO priority of the gateway's threads, 1..99 (root or an
                             # rtprio limit); 0 = normal scheduler. Refused: a warning and the
                             # diagnostic `scheduling`, the gateway runs on
 

@@ -10,21 +10,26 @@
 //    source -> reception timestamps, one system clock);
 //  - pty_hop: a line written on the pty's host end -> readable on the firmware end, the
 //    kernel's share of command_to_wire, measured in the same run.
-// Figures are per backend, keys "<backend>.<figure>"; a backend is one entry of kBackends.
+// Figures are per backend, keys "<backend>.<figure>"; a backend is one entry of kBackends
+// (a new gateway backend adds its bench function there: the same figure names where they
+// apply, e.g. ros2.command_to_wire_p99_ms to the JointState it publishes).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <sched.h>
 #include <stdlib.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -232,6 +237,9 @@ class Control {
 
 struct Options {
   int domain = 43;
+  // SCHED_FIFO for this process's threads: the bench stands in for hardware (the firmware's
+  // UART, the receiver), which does not wait for a core; 0 = the normal scheduler.
+  int realtime_priority = 0;
   int samples = 300;
   double spacing_s = 0.05;  // between samples: control's 20 Hz
   std::string gateway = HELMSMAN_BINARY_DIR "/services/gateway/helmsman-gateway";
@@ -404,8 +412,21 @@ double load_average_1min() {
   return load;
 }
 
+// Empty when granted, else why not (the bench runs on, its own wake-ups then in the figures).
+std::string request_realtime(int priority) {
+  if (priority == 0) return "off";
+  sched_param p{};
+  p.sched_priority = priority;
+  if (::sched_setscheduler(0, SCHED_FIFO, &p) != 0) return std::strerror(errno);
+  return {};
+}
+
 int run(const Options& o, const std::string& only, bool json) {
   nlohmann::json out;
+  // Before any thread starts: they all inherit it.
+  const std::string refused = request_realtime(o.realtime_priority);
+  out["bench_realtime_priority"] = refused.empty() ? o.realtime_priority : 0;
+  if (!refused.empty()) std::cerr << "gateway bench: normal scheduler (" << refused << ")\n";
   const double load_before = load_average_1min();
   for (const auto& b : kBackends) {
     if (only != "all" && only != b.name) continue;
@@ -443,6 +464,10 @@ int main(int argc, char** argv) {
       ->check(cli::integer(10, 100000));
   run_cmd->add_option("--domain", o.domain, "DDS domain (default 43)")->check(cli::integer(0, 232));
   run_cmd->add_option("--gateway", o.gateway, "the helmsman-gateway executable");
+  run_cmd
+      ->add_option("--realtime-priority", o.realtime_priority,
+                   "SCHED_FIFO priority of the bench's own threads (default 0: normal, as control)")
+      ->check(cli::integer(0, 99));
   std::vector<std::string> choices{"all"};
   for (const auto& b : kBackends) choices.emplace_back(b.name);
   run_cmd->add_option("--backend", backend, "which backend (default all)")

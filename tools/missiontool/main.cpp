@@ -120,7 +120,12 @@ int publish(const helmsman::msg::Mission& m, const Options& o, int& matched) {
 int send(const Options& o) {
   if (o.file.empty() == o.goal.empty()) throw cli::UsageError("give a mission FILE or --goal X,Y");
   std::vector<helmsman::scenario::StaticObstacle> obstacles;
-  const auto m = build(o, obstacles);
+  mission::Mission m;
+  try {
+    m = build(o, obstacles);
+  } catch (const helmsman::config::ConfigError& e) {  // a malformed mission or scenario file
+    throw cli::UsageError(e.what());
+  }
   const auto refused = mission::problems(m, obstacles);
   for (const auto& why : refused) std::cerr << "helmsman-missiontool: refused: " << why << "\n";
   if (!refused.empty()) return cli::kExitUsage;

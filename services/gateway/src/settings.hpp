@@ -29,10 +29,10 @@ struct NmeaSettings {
 struct GatewaySettings {
   std::string backend = "serial";
   std::string vessel_id = "own";
-  // SCHED_FIFO priority of the gateway's threads (1..99), 0 = the normal scheduler. On a
-  // busy computer a normal thread waits for a core behind every other runnable one: the
-  // command-to-wire tail (docs/benchmarks.md).
-  int realtime_priority = 10;
+  // SCHED_FIFO priority of the gateway's threads (1..99), 0 = the normal scheduler. For a
+  // boat computer shared with heavy loads; on the bench machine it made no measurable
+  // difference to the command-to-wire tail (docs/benchmarks.md), hence off by default.
+  int realtime_priority = 0;
   SerialSettings serial;
   NmeaSettings nmea;
   vessel_io::GatewayParams loop;

@@ -110,7 +110,10 @@ TEST(SerialOwnShip, TelemetryImuIsInTheFirmwaresAxesAndGivesTheHeading) {
     int checked = 0;
     for (const auto& l : lines.feed(from_boat)) {
       const auto b = vessel_io::parse_boat_line(l);
-      if (b.kind != vessel_io::LineKind::kTelemetry) continue;
+      // From 0.1 s on: the sensor model's heading unit has sampled by then.
+      if (b.kind != vessel_io::LineKind::kTelemetry || b.telemetry.arduino_clock_ms < 100.0) {
+        continue;
+      }
       EXPECT_NEAR(b.telemetry.accelerometer_mps2[2], 9.81, 0.01) << l;
       EXPECT_LT(b.telemetry.magnetometer_ut[2], 0.0) << "the field points down, z up: " << l;
       const auto m =
