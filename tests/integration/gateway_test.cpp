@@ -381,6 +381,18 @@ TEST_F(GatewayOnAFakeBoat, CommandsReachTheWireAndAStaleOneGivesZeroWithinOnePer
   EXPECT_NEAR(s.pose().y(), 3.0, 0.01);
   EXPECT_NEAR(s.pose().psi(), 0.5, 0.01);
 
+  // The gateway's reader can match this writer later than the writer matched it (a loaded
+  // machine): a first command, repeated until its line is on the wire, before timing any.
+  ASSERT_TRUE(eventually(
+      [&] {
+        bus.send(9.0, 0.1);  // 540 rpm
+        const auto refs = boat.references();
+        return std::any_of(refs.begin(), refs.end(),
+                           [](const auto& r) { return r.second.rfind("r540.0;", 0) == 0; });
+      },
+      10s))
+      << log();
+
   // Each command with its own value: the line carrying it, and how long it took.
   std::vector<double> latency_ms;
   for (int i = 0; i < 40; ++i) {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "helmsman/bus/header.hpp"
+#include "helmsman/bus/mission.hpp"
 #include "helmsman/bus/participant.hpp"
 #include "helmsman/cli/cli.hpp"
 #include "helmsman/mission/mission.hpp"
@@ -70,27 +71,14 @@ mission::Mission build(const Options& o,
 }
 
 helmsman::msg::Mission to_message(const mission::Mission& m, const std::string& vessel_id) {
-  helmsman::msg::Mission out;
-  out.vessel_id(vessel_id);
-  out.header(helmsman::bus::header(utc_ns(), "ned", 0));
-  out.mission_id(m.id);
+  auto out = helmsman::bus::mission(vessel_id, helmsman::bus::header(utc_ns(), "ned", 0), m.id,
+                                    m.goal, m.waypoints, m.nominal_speed_mps, m.safety_margin_m,
+                                    m.goal_tolerance_m);
   // An operator's mission starts where the vessel is: no reference start pose.
   const double nan = std::nan("");
   out.start().x(nan);
   out.start().y(nan);
   out.start().psi(nan);
-  out.goal().x(m.goal.x);
-  out.goal().y(m.goal.y);
-  for (const auto& p : m.waypoints) {
-    helmsman::msg::Waypoint w;
-    w.position().x(p.x);
-    w.position().y(p.y);
-    w.speed(m.nominal_speed_mps);
-    out.waypoints().push_back(w);
-  }
-  out.nominal_speed(m.nominal_speed_mps);
-  out.safety_margin(m.safety_margin_m);
-  out.goal_tolerance(m.goal_tolerance_m);
   return out;
 }
 

@@ -22,9 +22,10 @@ constexpr const char* kCommandTopic = "helmsman/thruster_command";
 std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 // SCHED_FIFO for the calling thread; every thread it starts later inherits it: DDS's (the
-// participant comes after configure) and the I/O thread. Empty when granted, else why not.
+// participant comes after configure) and the I/O thread. Empty when granted or not asked
+// for (priority 0), else why not.
 std::string request_realtime(int priority) {
-  if (priority == 0) return "normal scheduler (realtime_priority 0)";
+  if (priority == 0) return {};
   sched_param p{};
   p.sched_priority = priority;
   if (::sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
@@ -64,16 +65,22 @@ void GatewayService::activate(node::Context& ctx) {
       [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) { on_command(c); }));
   io_ = std::thread([this] { run(); });
   const bool granted = realtime_.empty();
-  if (granted) realtime_ = "SCHED_FIFO " + std::to_string(settings_.realtime_priority);
+  if (granted) {
+    realtime_ = settings_.realtime_priority == 0
+                    ? std::string("normal scheduler")
+                    : "SCHED_FIFO " + std::to_string(settings_.realtime_priority);
+  } else {
+    spdlog::warn("gateway: {}", realtime_);
+  }
   diagnostics_->report("scheduling", granted ? node::Level::kOk : node::Level::kWarn, realtime_);
-  if (!granted && settings_.realtime_priority > 0) spdlog::warn("gateway: {}", realtime_);
   spdlog::info(
       "gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}", settings_.serial.device,
       settings_.serial.baud, vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,
       settings_.nmea.port, settings_.loop.datum.latitude_deg, settings_.loop.datum.longitude_deg);
 }
 
-// DDS thread: hand over and wake the I/O thread, which writes the line at once.
+// DDS thread: the command's step runs here, so its line is written without waiting for the
+// I/O thread to wake (one thread hand-over less between the sample and the wire).
 void GatewayService::on_command(const msg::ThrusterCommand& c) {
   if (c.vessel_id() != settings_.vessel_id) return;
   {
@@ -82,29 +89,43 @@ void GatewayService::on_command(const msg::ThrusterCommand& c) {
     command_received_ns_ = clock_->steady_ns();
     command_new_ = true;
   }
-  const std::uint64_t one = 1;
-  [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
+  std::lock_guard step(step_mutex_);
+  guarded_step(clock_->steady_ns());
 }
 
 void GatewayService::run() {
   while (!stop_) {
-    const std::int64_t now = clock_->steady_ns();
-    keep_connected(*serial_, now);
-    keep_connected(*nmea_, now);
-    pollfd fds[3] = {{wake_fd_, POLLIN, 0}, {serial_->fd, POLLIN, 0}, {nmea_->fd, POLLIN, 0}};
-    ::poll(fds, 3, poll_timeout_ms(now));
+    pollfd fds[3];
+    int timeout_ms = 0;
+    {
+      std::lock_guard step(step_mutex_);
+      const std::int64_t now = clock_->steady_ns();
+      keep_connected(*serial_, now);
+      keep_connected(*nmea_, now);
+      fds[0] = {wake_fd_, POLLIN, 0};
+      fds[1] = {serial_->fd, POLLIN, 0};
+      fds[2] = {nmea_->fd, POLLIN, 0};
+      timeout_ms = poll_timeout_ms(now);
+    }
+    ::poll(fds, 3, timeout_ms);
     if (fds[0].revents & POLLIN) {
       std::uint64_t count = 0;
       [[maybe_unused]] const auto n = ::read(wake_fd_, &count, sizeof count);
     }
-    try {
-      step_once(clock_->steady_ns());
-    } catch (const std::exception& e) {
-      // Never leave the boat on the last reference because of a bug here.
-      diagnostics_->report("step_error", node::Level::kError, e.what());
-      spdlog::error("gateway step failed: {}", e.what());
-      write_lines({loop_->zero_reference_line()});
-    }
+    std::lock_guard step(step_mutex_);
+    guarded_step(clock_->steady_ns());
+  }
+}
+
+// Caller holds step_mutex_.
+void GatewayService::guarded_step(std::int64_t now_ns) {
+  try {
+    step_once(now_ns);
+  } catch (const std::exception& e) {
+    // Never leave the boat on the last reference because of a bug here.
+    diagnostics_->report("step_error", node::Level::kError, e.what());
+    spdlog::error("gateway step failed: {}", e.what());
+    write_lines({loop_->zero_reference_line()});
   }
 }
 

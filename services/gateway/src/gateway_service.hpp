@@ -40,6 +40,7 @@ class GatewayService final : public node::Service {
   void on_command(const msg::ThrusterCommand& c);
   void run();
   void step_once(std::int64_t now_ns);
+  void guarded_step(std::int64_t now_ns);
   void keep_connected(Link& link, std::int64_t now_ns);
   void drop(Link& link, const std::string& why);
   void read_link(Link& link, std::int64_t now_ns, std::vector<vessel_io::TimedText>& out);
@@ -58,7 +59,10 @@ class GatewayService final : public node::Service {
   std::set<vessel_io::GatewayEvent> logged_;
   std::uint64_t seq_ = 0;
   std::int64_t next_step_ns_ = 0;
-  int wake_fd_ = -1;  // eventfd: a command arrived
+  int wake_fd_ = -1;  // eventfd: stop
+  // One step at a time: the I/O thread's (links, timeouts) or DDS's (a command arrived);
+  // it guards the loop, the links and the writers' use.
+  std::mutex step_mutex_;
 
   std::mutex command_mutex_;
   std::optional<vessel_io::ActuatorSetpoint> command_;

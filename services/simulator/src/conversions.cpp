@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "helmsman/bus/header.hpp"
+#include "helmsman/bus/mission.hpp"
 #include "helmsman/bus/vessel_state.hpp"
 
 namespace helmsman::simulator_service {
@@ -146,25 +147,12 @@ msg::ObstacleList truth_obstacles(const scenario::Scenario& s, double scenario_t
 }
 
 msg::Mission mission(const scenario::Scenario& s, double goal_tolerance_m, std::int64_t stamp_ns) {
-  msg::Mission m;
-  m.vessel_id(kOwnShipId);
-  m.header(bus::header(stamp_ns, "ned", 0));
-  m.mission_id(s.name);
+  msg::Mission m =
+      bus::mission(kOwnShipId, bus::header(stamp_ns, "ned", 0), s.name, s.goal, s.waypoints,
+                   s.nominal_speed_mps, s.safety_margin_m, goal_tolerance_m);
   m.start().x(s.start.x);
   m.start().y(s.start.y);
   m.start().psi(s.start.psi);
-  m.goal().x(s.goal.x);
-  m.goal().y(s.goal.y);
-  for (const auto& p : s.waypoints) {
-    msg::Waypoint w;
-    w.position().x(p.x);
-    w.position().y(p.y);
-    w.speed(s.nominal_speed_mps);
-    m.waypoints().push_back(w);
-  }
-  m.nominal_speed(s.nominal_speed_mps);
-  m.safety_margin(s.safety_margin_m);
-  m.goal_tolerance(goal_tolerance_m);
   return m;
 }
 
