@@ -278,9 +278,10 @@ class FakeBoat {
       if (now >= next_telemetry) {
         vessel_io::Telemetry t;
         t.arduino_clock_ms = clock_ms += 40.0;
-        t.accelerometer_mps2 = {0.0, 0.0, -9.81};
+        // The firmware's BNO055 axes (z up): heading 0.5 rad, at rest.
+        t.accelerometer_mps2 = {0.0, 0.0, 9.81};
         t.gyro_radps = {0.0, 0.0, 0.0};
-        t.magnetometer_ut = {18.0 * std::cos(0.5), -18.0 * std::sin(0.5), 45.0};
+        t.magnetometer_ut = {18.0 * std::cos(0.5), 18.0 * std::sin(0.5), -45.0};
         std::string bytes = vessel_io::format_telemetry(t);
         {
           std::lock_guard lock(m_);
@@ -379,6 +380,18 @@ TEST_F(GatewayOnAFakeBoat, CommandsReachTheWireAndAStaleOneGivesZeroWithinOnePer
   EXPECT_NEAR(s.pose().x(), 2.0, 0.01);
   EXPECT_NEAR(s.pose().y(), 3.0, 0.01);
   EXPECT_NEAR(s.pose().psi(), 0.5, 0.01);
+
+  // The gateway's reader can match this writer later than the writer matched it (a loaded
+  // machine): a first command, repeated until its line is on the wire, before timing any.
+  ASSERT_TRUE(eventually(
+      [&] {
+        bus.send(9.0, 0.1);  // 540 rpm
+        const auto refs = boat.references();
+        return std::any_of(refs.begin(), refs.end(),
+                           [](const auto& r) { return r.second.rfind("r540.0;", 0) == 0; });
+      },
+      10s))
+      << log();
 
   // Each command with its own value: the line carrying it, and how long it took.
   std::vector<double> latency_ms;
