@@ -1,4 +1,5 @@
-# Message types generated at build time from the IDL (never committed):
+# Message types generated at build time from the IDL (never committed), idl/helmsman/ and
+# idl/ros2/:
 #   helmsman::msgs_fastdds  C++ types + PubSubTypes from fastddsgen, for the services
 #   helmsman::msgs_cyclone  C types + topic descriptors from Cyclone's idlc, for the
 #                           independent conformance checker and contract tests
@@ -8,39 +9,53 @@ find_package(CycloneDDS REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_program(IDLC idlc REQUIRED)
 
-set(HELMSMAN_IDL_NAMES common vessel guidance perception system)
-set(_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/helmsman)
-set(_fast_out ${CMAKE_CURRENT_BINARY_DIR}/fastdds/helmsman/msg)
-set(_cyc_out ${CMAKE_CURRENT_BINARY_DIR}/cyclone/helmsman/msg_c)
-set(_idl_files "")
+# generate_idl(DIR dir NAMES n... FAST_OUT d CYCLONE_OUT d): fastddsgen and idlc over
+# dir/<n>.idl; appends the generated sources to _fast_srcs / _cyc_srcs and the IDL to
+# _idl_files.
+function(generate_idl)
+  cmake_parse_arguments(G "" "DIR;FAST_OUT;CYCLONE_OUT;LABEL" "NAMES" ${ARGN})
+  set(idl "")
+  set(fast "")
+  set(cyc "")
+  set(idlc_cmds "")
+  foreach(n IN LISTS G_NAMES)
+    list(APPEND idl ${G_DIR}/${n}.idl)
+    list(APPEND fast ${G_FAST_OUT}/${n}.cxx ${G_FAST_OUT}/${n}PubSubTypes.cxx)
+    list(APPEND cyc ${G_CYCLONE_OUT}/${n}.c)
+    list(APPEND idlc_cmds COMMAND ${IDLC} -x final -I ${G_DIR} -o ${G_CYCLONE_OUT} ${G_DIR}/${n}.idl)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${fast}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${G_FAST_OUT}
+    COMMAND ${FASTDDSGEN} -replace -d ${G_FAST_OUT} -I ${G_DIR} ${idl} > fastddsgen_${G_LABEL}.log
+    DEPENDS ${idl}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "fastddsgen: C++ types for Fast DDS (${G_LABEL})"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${cyc}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${G_CYCLONE_OUT}
+    ${idlc_cmds}
+    DEPENDS ${idl}
+    COMMENT "idlc: C types for Cyclone DDS (${G_LABEL})"
+    VERBATIM)
+  set(_fast_srcs ${_fast_srcs} ${fast} PARENT_SCOPE)
+  set(_cyc_srcs ${_cyc_srcs} ${cyc} PARENT_SCOPE)
+endfunction()
+
 set(_fast_srcs "")
 set(_cyc_srcs "")
-foreach(_n IN LISTS HELMSMAN_IDL_NAMES)
-  list(APPEND _idl_files ${_idl_dir}/${_n}.idl)
-  list(APPEND _fast_srcs ${_fast_out}/${_n}.cxx ${_fast_out}/${_n}PubSubTypes.cxx)
-  list(APPEND _cyc_srcs ${_cyc_out}/${_n}.c)
-endforeach()
-
-add_custom_command(
-  OUTPUT ${_fast_srcs}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${_fast_out}
-  COMMAND ${FASTDDSGEN} -replace -d ${_fast_out} -I ${_idl_dir} ${_idl_files} > fastddsgen.log
-  DEPENDS ${_idl_files}
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  COMMENT "fastddsgen: C++ types for Fast DDS"
-  VERBATIM)
-
-set(_idlc_cmds "")
-foreach(_n IN LISTS HELMSMAN_IDL_NAMES)
-  list(APPEND _idlc_cmds COMMAND ${IDLC} -x final -I ${_idl_dir} -o ${_cyc_out} ${_idl_dir}/${_n}.idl)
-endforeach()
-add_custom_command(
-  OUTPUT ${_cyc_srcs}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${_cyc_out}
-  ${_idlc_cmds}
-  DEPENDS ${_idl_files}
-  COMMENT "idlc: C types for Cyclone DDS"
-  VERBATIM)
+# Helmsman's own messages: <helmsman/msg/NAME.h> (Fast DDS), <helmsman/msg_c/NAME.h> (Cyclone).
+generate_idl(LABEL helmsman DIR ${CMAKE_CURRENT_SOURCE_DIR}/helmsman
+  NAMES common vessel guidance perception system
+  FAST_OUT ${CMAKE_CURRENT_BINARY_DIR}/fastdds/helmsman/msg
+  CYCLONE_OUT ${CMAKE_CURRENT_BINARY_DIR}/cyclone/helmsman/msg_c)
+# The ROS 2 messages of the Tito Neri's ROS 2 interface, in ROS 2's DDS naming (the vessel
+# gateway's ros2 backend): <helmsman/ros2/NAME.h>, <helmsman/ros2_c/NAME.h>.
+generate_idl(LABEL ros2 DIR ${CMAKE_CURRENT_SOURCE_DIR}/ros2
+  NAMES builtin_interfaces std_msgs geometry_msgs sensor_msgs
+  FAST_OUT ${CMAKE_CURRENT_BINARY_DIR}/fastdds/helmsman/ros2
+  CYCLONE_OUT ${CMAKE_CURRENT_BINARY_DIR}/cyclone/helmsman/ros2_c)
 
 add_library(helmsman_msgs_fastdds ${_fast_srcs})
 add_library(helmsman::msgs_fastdds ALIAS helmsman_msgs_fastdds)

@@ -9,7 +9,8 @@
 # A subscriber entry may be a service name or {service: NAME, qos: {...}} to request a
 # weaker QoS than the topic's default (for example a monitor that accepts best effort).
 version: 1
-services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, supervisor]
+services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, supervisor,
+           tito_neri, ros2_operator]
 
 topics:
   - name: helmsman/vessel_state
@@ -104,3 +105,53 @@ topics:
     qos: {reliability: best_effort, durability: volatile, history_depth: 1}
     publishers: [simulator]
     subscribers: [evaluation]
+
+  # The Tito Neri's own ROS 2 interface (the lab's ROS 2 <-> Arduino bridge on the boat; the
+  # vessel gateway's ros2 backend, docs/gateway.md "ROS 2 backend"). ROS 2's naming: topic
+  # /A/B is DDS topic rt/A/B, type pkg/msg/Name is pkg::msg::dds_::Name_ (idl/ros2/);
+  # {vessel_id} is the lab's VESSEL_ID (gateway key ros2.vessel_id, default RAS_TN_DB).
+  # tito_neri is the boat's bridge (the simulator's own_ship_io: ros2 stands in for it with a
+  # participant of that name); ros2_operator a lab node taking over on the priority channel.
+  # QoS: ROS 2's default profile (reliable, volatile, keep last 10) as the bridge creates its
+  # endpoints; the GNSS fix is sensor data (best effort, keep last 1, the lab's driver).
+  - name: rt/{vessel_id}/reference/actuation
+    type: sensor_msgs::msg::dds_::JointState_
+    description: Actuator references by joint name (propellers rpm, bow -1..1, azimuth angles rad); a missing name or NaN keeps that actuator's last reference.
+    qos: {reliability: reliable, durability: volatile, history_depth: 10}
+    publishers: [vessel_gateway]
+    subscribers: [tito_neri]
+
+  - name: rt/{vessel_id}/reference/actuation_prio
+    type: sensor_msgs::msg::dds_::JointState_
+    description: The same on the priority channel; while it was heard in the last 3 s the bridge ignores the normal one.
+    qos: {reliability: reliable, durability: volatile, history_depth: 10}
+    publishers: [ros2_operator]
+    subscribers: [tito_neri]
+
+  - name: rt/{vessel_id}/telemetry
+    type: std_msgs::msg::dds_::Float32MultiArray_
+    description: The Arduino firmware's 21 telemetry numbers as they come (references, measured rpm, clock, IMU, magnetometer), 25 Hz.
+    qos: {reliability: reliable, durability: volatile, history_depth: 10}
+    publishers: [tito_neri]
+    subscribers: [vessel_gateway]
+
+  - name: rt/{vessel_id}/state/yaw
+    type: std_msgs::msg::dds_::Float32_
+    description: Heading from the magnetometer [rad].
+    qos: {reliability: reliable, durability: volatile, history_depth: 10}
+    publishers: [tito_neri]
+    subscribers: [vessel_gateway]
+
+  - name: rt/{vessel_id}/telemetry/imu
+    type: sensor_msgs::msg::dds_::Imu_
+    description: Orientation from the yaw (roll = pitch = 0), gyro [rad/s], acceleration [m/s^2], frame world.
+    qos: {reliability: reliable, durability: volatile, history_depth: 10}
+    publishers: [tito_neri]
+    subscribers: [vessel_gateway]
+
+  - name: rt/{vessel_id}/telemetry/gnss/fix
+    type: sensor_msgs::msg::dds_::NavSatFix_
+    description: RTK GNSS fix (Emlid Reach via the lab's NMEA driver); status and covariance tell RTK fixed from float.
+    qos: {reliability: best_effort, durability: volatile, history_depth: 1}
+    publishers: [tito_neri]
+    subscribers: [vessel_gateway]

@@ -1,5 +1,5 @@
 # helmsman-gateway: the thin DDS node over libs/vessel_io (the contract's vessel_gateway).
-helmsman_service(gateway CORE_SOURCES src/convert.cpp src/settings.cpp src/links.cpp
+helmsman_service(gateway CORE_SOURCES src/convert.cpp src/settings.cpp src/links.cpp src/ros2_link.cpp
   CORE_LIBS helmsman::bus helmsman::vessel_io helmsman::config
   SOURCES src/main.cpp src/gateway_service.cpp)
 

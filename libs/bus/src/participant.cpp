@@ -209,7 +209,8 @@ struct Participant::Entities {
 
 Participant::Participant(const ParticipantConfig& config, const contract::Contract& contract,
                          std::string service_name, EventHandler on_event)
-    : contract_(contract),
+    : config_(config),
+      contract_(contract),
       service_(std::move(service_name)),
       on_event_(std::move(on_event)),
       entities_(std::make_unique<Entities>()) {
@@ -235,11 +236,12 @@ Participant::~Participant() {
 
 namespace {
 
-// Registers the type once and creates the topic once per participant.
+// Registers the type once and creates the topic (named dds_name) once per participant.
 dds::Topic* topic_for(dds::DomainParticipant* p,
                       std::map<std::string, dds::Topic*, std::less<>>& topics,
                       std::map<std::string, dds::TypeSupport, std::less<>>& types,
-                      const contract::Topic& t, dds::TypeSupport type) {
+                      const contract::Topic& t, const std::string& dds_name,
+                      dds::TypeSupport type) {
   if (type.get_type_name() != t.type) {
     throw std::invalid_argument("topic '" + t.name + "' carries " + t.type + ", not " +
                                 type.get_type_name());
@@ -248,11 +250,25 @@ dds::Topic* topic_for(dds::DomainParticipant* p,
     type.register_type(p);
     types.emplace(t.type, type);
   }
-  if (auto it = topics.find(t.name); it != topics.end()) return it->second;
-  dds::Topic* topic = p->create_topic(t.name, t.type, dds::TOPIC_QOS_DEFAULT);
-  if (topic == nullptr) throw std::runtime_error("cannot create DDS topic '" + t.name + "'");
-  topics.emplace(t.name, topic);
+  if (auto it = topics.find(dds_name); it != topics.end()) return it->second;
+  dds::Topic* topic = p->create_topic(dds_name, t.type, dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("cannot create DDS topic '" + dds_name + "'");
+  topics.emplace(dds_name, topic);
   return topic;
+}
+
+// The DDS name of a contract topic: its own, or dds_name when that resolves it.
+std::string dds_topic_name(const contract::Topic& t, std::string_view dds_name) {
+  const bool pattern = t.name.find(contract::kVesselIdPlaceholder) != std::string::npos;
+  if (dds_name.empty() && !pattern) return t.name;
+  if (dds_name.empty()) {
+    throw std::invalid_argument("topic '" + t.name + "' needs its {vessel_id} resolved");
+  }
+  if (!contract::name_matches(t.name, dds_name)) {
+    throw std::invalid_argument("'" + std::string(dds_name) + "' is not a name of topic '" +
+                                t.name + "'");
+  }
+  return std::string(dds_name);
 }
 
 const contract::Topic& contract_topic(const contract::Contract& c, std::string_view name) {
@@ -274,21 +290,24 @@ const contract::Qos& role_qos(const contract::Contract& c, std::string_view topi
 }  // namespace
 
 std::unique_ptr<WriterCore> Participant::make_writer(std::string_view topic,
+                                                     std::string_view dds_name,
                                                      dds::TopicDataType* type) {
   dds::TypeSupport owned(type);  // owns the type from here, also when we throw
   const auto& t = contract_topic(contract_, topic);
   const contract::Qos& qos = role_qos(contract_, topic, service_, true);
-  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
+  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t,
+                       dds_topic_name(t, dds_name), owned);
   return std::make_unique<WriterImpl>(entities_->publisher, dt, to_writer_qos(qos), on_event_);
 }
 
 std::unique_ptr<ReaderCore> Participant::make_reader(
-    std::string_view topic, dds::TopicDataType* type,
+    std::string_view topic, std::string_view dds_name, dds::TopicDataType* type,
     std::function<void(const void*, const SampleMeta&)> handler) {
   dds::TypeSupport owned(type);  // owns the type from here, also when we throw
   const auto& t = contract_topic(contract_, topic);
   const contract::Qos& qos = role_qos(contract_, topic, service_, false);
-  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t, owned);
+  auto* dt = topic_for(participant_, entities_->topics, entities_->types, t,
+                       dds_topic_name(t, dds_name), owned);
   return std::make_unique<ReaderImpl>(entities_->subscriber, dt, to_reader_qos(qos),
                                       entities_->types.at(t.type), std::move(handler), on_event_);
 }

@@ -119,6 +119,37 @@ std::vector<const Topic*> topics_with(const std::vector<Topic>& topics,
 
 }  // namespace
 
+bool valid_vessel_id(std::string_view id) {
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (id.empty() || !letter(id.front())) return false;
+  return std::all_of(id.begin(), id.end(), [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
+}
+
+std::string resolve_name(std::string_view topic, std::string_view vessel_id) {
+  std::string out(topic);
+  const auto at = out.find(kVesselIdPlaceholder);
+  if (at != std::string::npos) out.replace(at, kVesselIdPlaceholder.size(), vessel_id);
+  return out;
+}
+
+bool name_matches(std::string_view topic, std::string_view dds_name) {
+  const auto at = topic.find(kVesselIdPlaceholder);
+  if (at == std::string_view::npos) return topic == dds_name;
+  const auto head = topic.substr(0, at), tail = topic.substr(at + kVesselIdPlaceholder.size());
+  if (dds_name.size() <= head.size() + tail.size() || !dds_name.starts_with(head) ||
+      !dds_name.ends_with(tail)) {
+    return false;
+  }
+  return valid_vessel_id(dds_name.substr(head.size(), dds_name.size() - head.size() - tail.size()));
+}
+
+const Topic* Contract::match(std::string_view dds_name) const {
+  for (const auto& t : topics) {
+    if (name_matches(t.name, dds_name)) return &t;
+  }
+  return nullptr;
+}
+
 const Topic* Contract::find(std::string_view name) const {
   for (const auto& t : topics) {
     if (t.name == name) return &t;

@@ -53,7 +53,7 @@ WireReference FirmwareEmulator::output(std::int64_t now_ns) const {
   return o;
 }
 
-std::string FirmwareEmulator::telemetry_line(std::int64_t now_ns, const FirmwareSensors& s) const {
+Telemetry FirmwareEmulator::telemetry(std::int64_t now_ns, const FirmwareSensors& s) const {
   const WireReference o = output(now_ns);
   Telemetry t;
   t.reference_rpm_port = o.port_rpm;
@@ -76,7 +76,7 @@ std::string FirmwareEmulator::telemetry_line(std::int64_t now_ns, const Firmware
   }
   t.esc_signal_port = 1500.0 + 500.0 * o.port_rpm / p_.limits.max_rpm;
   t.esc_signal_starboard = 1500.0 + 500.0 * o.starboard_rpm / p_.limits.max_rpm;
-  return format_telemetry(t);
+  return t;
 }
 
 void FirmwareEmulator::reset(std::int64_t now_ns) {

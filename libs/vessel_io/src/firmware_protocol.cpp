@@ -80,9 +80,7 @@ bool Telemetry::imu_present() const {
            all_minus_one(magnetometer_ut));
 }
 
-namespace {
-
-std::array<double, kTelemetryFields> to_fields(const Telemetry& t) {
+std::array<double, kTelemetryFields> telemetry_fields(const Telemetry& t) {
   return {t.reference_rpm_port,
           t.reference_rpm_starboard,
           t.bow_output,
@@ -106,7 +104,7 @@ std::array<double, kTelemetryFields> to_fields(const Telemetry& t) {
           t.esc_signal_starboard};
 }
 
-Telemetry from_fields(const std::array<double, kTelemetryFields>& f) {
+Telemetry telemetry_from_fields(const std::array<double, kTelemetryFields>& f) {
   Telemetry t;
   t.reference_rpm_port = f[0];
   t.reference_rpm_starboard = f[1];
@@ -125,6 +123,8 @@ Telemetry from_fields(const std::array<double, kTelemetryFields>& f) {
   t.esc_signal_starboard = f[20];
   return t;
 }
+
+namespace {
 
 BoatLine bad(LineFault f) {
   BoatLine b;
@@ -160,7 +160,7 @@ BoatLine telemetry(std::string_view line) {
   }
   BoatLine b;
   b.kind = LineKind::kTelemetry;
-  b.telemetry = from_fields(v);
+  b.telemetry = telemetry_from_fields(v);
   return b;
 }
 
@@ -169,7 +169,7 @@ BoatLine telemetry(std::string_view line) {
 std::string format_telemetry(const Telemetry& t) {
   std::string out = "t";
   char buf[32];
-  for (double v : to_fields(t)) {
+  for (double v : telemetry_fields(t)) {
     std::snprintf(buf, sizeof buf, ";%.3f", v);
     out += buf;
   }

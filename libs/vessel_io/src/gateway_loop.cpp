@@ -9,13 +9,6 @@ namespace {
 
 std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-// 1-sigma horizontal error per unit of HDOP for a fix quality [m].
-double sigma_per_hdop_m(int quality) {
-  if (quality == static_cast<int>(GgaQuality::kRtkFixed)) return 0.02;
-  if (quality == static_cast<int>(GgaQuality::kRtkFloat)) return 0.3;
-  return 2.5;
-}
-
 // Indexed by LineFault and NmeaFault; a fault without its own event is "unexpected" or
 // "malformed".
 constexpr std::array kLineEvents{GatewayEvent::kLineUnexpected,      GatewayEvent::kLineUnexpected,
@@ -62,9 +55,20 @@ constexpr std::array<const char*, kGatewayEventCount> kEventNames = {
     "gnss_stale_time",
     "gnss_position_jump",
     "gnss_fix_lost",
+    "navsatfix_non_finite",
+    "telemetry_wrong_length",
+    "telemetry_non_finite",
+    "yaw_non_finite",
+    "imu_non_finite",
 };
 
 }  // namespace
+
+std::optional<HeadingSource> parse_heading_source(std::string_view t) {
+  if (t == "magnetometer") return HeadingSource::kMagnetometer;
+  if (t == "yaw") return HeadingSource::kYaw;
+  return std::nullopt;
+}
 
 const char* to_string(GatewayEvent e) {
   const auto i = static_cast<std::size_t>(e);
@@ -83,17 +87,25 @@ void GatewayLoop::note(GatewayStep& out, GatewayEvent e) {
 
 GatewayStep GatewayLoop::step(std::int64_t now_ns, const GatewayInputs& in) {
   GatewayStep out;
-  bool changed = false;
-  for (const auto& line : in.serial_lines) {
-    const auto before = heading_seen_ ? heading_ns_ : -1;
-    on_serial_line(out, line);
-    changed |= heading_seen_ && heading_ns_ != before;
+  const auto heading_before = heading_seen_ ? heading_ns_ : -1;
+  const auto fix_before = fix_seen_ ? fix_ns_ : -1;
+  const std::int64_t utc_ns = in.utc_ns.value_or(now_ns);
+  for (const auto e : in.refused) note(out, e);
+  for (const auto& line : in.serial_lines) on_serial_line(out, line);
+  for (const auto& s : in.nmea_sentences) on_sentence(out, utc_ns, s);
+  for (const auto& r : in.yaw_rate_radps) yaw_rate_ = r;
+  for (const auto& t : in.telemetry) on_telemetry(out, t.received_ns, t.telemetry);
+  if (p_.heading_source == HeadingSource::kYaw) {
+    for (const auto& y : in.yaw_rad) {
+      const bool gyro = yaw_rate_ && y.received_ns - yaw_rate_->received_ns <=
+                                         to_ns(p_.telemetry_timeout_s);
+      on_heading(y.received_ns, wrap_pi(y.value + p_.heading_offset_rad),
+                 gyro ? std::optional(yaw_rate_->value) : std::nullopt);
+    }
   }
-  for (const auto& s : in.nmea_sentences) {
-    const auto before = fix_seen_ ? fix_ns_ : -1;
-    on_sentence(out, in.utc_ns.value_or(now_ns), s);
-    changed |= fix_seen_ && fix_ns_ != before;
-  }
+  for (const auto& f : in.fixes) on_gga(out, utc_ns, f.received_ns, f.fix);
+  bool changed = (heading_seen_ ? heading_ns_ : -1) != heading_before ||
+                 (fix_seen_ ? fix_ns_ : -1) != fix_before;
   const bool telemetry_fresh =
       telemetry_ns_ > 0 && now_ns - telemetry_ns_ <= to_ns(p_.telemetry_timeout_s);
   if (telemetry_fresh_ && !telemetry_fresh) note(out, GatewayEvent::kTelemetryLost);
@@ -139,10 +151,14 @@ void GatewayLoop::on_telemetry(GatewayStep& out, std::int64_t t_ns, const Teleme
     note(out, GatewayEvent::kTelemetryWithoutImu);
     return;
   }
+  if (p_.heading_source != HeadingSource::kMagnetometer) return;
   const auto psi =
       magnetometer_heading(t.magnetometer_ut[0], t.magnetometer_ut[1], p_.heading_offset_rad);
-  if (!psi) return;
-  estimator_.on_heading(t_ns, *psi, t.gyro_radps[2]);
+  if (psi) on_heading(t_ns, *psi, t.gyro_radps[2]);
+}
+
+void GatewayLoop::on_heading(std::int64_t t_ns, double psi_rad, std::optional<double> gyro_r) {
+  estimator_.on_heading(t_ns, psi_rad, gyro_r);
   heading_ns_ = t_ns;
   heading_seen_ = true;
 }
@@ -226,8 +242,7 @@ void GatewayLoop::write_reference(GatewayStep& out, std::int64_t now_ns, const G
   if (in.command && finite && !fresh && !command_stale_) note(out, GatewayEvent::kCommandStale);
   command_stale_ = in.command && finite && !fresh;
 
-  WireReference want = held_;
-  want.port_rpm = want.starboard_rpm = want.bow = 0.0;
+  WireReference want = zero_reference();
   if (usable) {
     const EncodedReference e = encode(*in.command, p_.limits, p_.dead_bands);
     if (in.command_is_new && e.in_dead_band > 0) note(out, GatewayEvent::kCommandInDeadBand);
@@ -239,6 +254,7 @@ void GatewayLoop::write_reference(GatewayStep& out, std::int64_t now_ns, const G
                    (in.command_is_new && usable) || want != *written_ || resend_;
   if (!due) return;
   out.lines.push_back(format_reference(want, p_.field_order));
+  out.reference = want;
   out.zero_reference = !usable;
   written_ = want;
   written_ns_ = now_ns;
@@ -250,8 +266,8 @@ bool GatewayLoop::refresh_state(std::int64_t now_ns) {
   StateEstimate s;
   s.stamp_ns = now_ns;
   const bool position = fix_fresh_ && estimator_.has_position();
-  const bool heading =
-      heading_seen_ && telemetry_fresh_ && now_ns - heading_ns_ <= to_ns(p_.telemetry_timeout_s);
+  // A heading sample is fresh only while its source (telemetry with IMU, or yaw) is.
+  const bool heading = heading_seen_ && now_ns - heading_ns_ <= to_ns(p_.telemetry_timeout_s);
   s.position_valid = position;
   s.heading_valid = heading;
   s.yaw_rate_valid = heading;
@@ -277,10 +293,10 @@ bool GatewayLoop::refresh_state(std::int64_t now_ns) {
   return validity_changed;
 }
 
-std::string GatewayLoop::zero_reference_line() const {
+WireReference GatewayLoop::zero_reference() const {
   WireReference z = held_;
   z.port_rpm = z.starboard_rpm = z.bow = 0.0;
-  return format_reference(z, p_.field_order);
+  return z;
 }
 
 }  // namespace helmsman::vessel_io

@@ -121,6 +121,12 @@ constexpr std::array kFaultNames{"none",         "too_long",  "no_start",   "mis
 static_assert(support::covers<NmeaFault::kUnsupported>(kFaultNames));
 }  // namespace
 
+double sigma_per_hdop_m(int quality) {
+  if (quality == static_cast<int>(GgaQuality::kRtkFixed)) return 0.02;
+  if (quality == static_cast<int>(GgaQuality::kRtkFloat)) return 0.3;
+  return 2.5;
+}
+
 FixRank fix_rank(int q) { return support::lookup(kRankOfQuality, q, FixRank::kUnusable); }
 
 std::optional<FixRank> parse_fix_rank(std::string_view t) {

@@ -1,7 +1,10 @@
 #include "convert.hpp"
 
 #include "helmsman/bus/header.hpp"
+#include "helmsman/bus/ros2_header.hpp"
 #include "helmsman/bus/vessel_state.hpp"
+
+#include <cmath>
 
 namespace helmsman::gateway_service {
 
@@ -25,6 +28,38 @@ msg::VesselState to_message(const vessel_io::StateEstimate& e, const std::string
   s.heading_std(e.heading_std_rad);
   s.quality(e.quality);
   return s;
+}
+
+}  // namespace helmsman::gateway_service
+
+namespace helmsman::gateway_service {
+
+sensor_msgs::msg::dds_::JointState_ to_joint_state(const vessel_io::ros2::JointReference& j,
+                                                   std::int64_t stamp_ns) {
+  sensor_msgs::msg::dds_::JointState_ m;
+  m.header_(bus::ros2_header(stamp_ns, ""));
+  m.name_(j.name);
+  m.position_(j.position);
+  m.velocity_(j.velocity);
+  m.effort_(j.effort);
+  return m;
+}
+
+vessel_io::ros2::NavSatFix to_navsatfix(const sensor_msgs::msg::dds_::NavSatFix_& m) {
+  vessel_io::ros2::NavSatFix f;
+  f.stamp_ns = bus::ros2_stamp_ns(m.header_());
+  f.status = static_cast<std::int8_t>(m.status_().status_());  // ROS int8 on an IDL octet
+  f.latitude_deg = m.latitude_();
+  f.longitude_deg = m.longitude_();
+  f.altitude_m = m.altitude_();
+  f.position_covariance = m.position_covariance_();
+  f.position_covariance_type = m.position_covariance_type_();
+  return f;
+}
+
+std::optional<double> yaw_rate_radps(const sensor_msgs::msg::dds_::Imu_& m) {
+  const double r = m.angular_velocity_().z_();
+  return std::isfinite(r) ? std::optional(r) : std::nullopt;
 }
 
 }  // namespace helmsman::gateway_service

@@ -37,19 +37,35 @@ void GatewayService::activate(node::Context& ctx) {
                 {},   -1, 0,
                 false};
   };
-  serial_.emplace(link("serial", settings_.serial.link));
-  nmea_.emplace(link("nmea", settings_.nmea.link));
   wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (wake_fd_ < 0) throw std::runtime_error("eventfd failed");
+  if (settings_.backend == "ros2") {
+    ros2_.emplace(ctx.bus, settings_.ros2, ctx.clock, [this] { wake(); });
+  } else {
+    serial_.emplace(link("serial", settings_.serial.link));
+    nmea_.emplace(link("nmea", settings_.nmea.link));
+  }
   state_writer_.emplace(ctx.bus.writer<msg::VesselState>("helmsman/vessel_state"));
   command_reader_.emplace(ctx.bus.reader<msg::ThrusterCommand>(
       kCommandTopic,
       [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) { on_command(c); }));
   io_ = std::thread([this] { run(); });
-  spdlog::info(
-      "gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}", settings_.serial.device,
-      settings_.serial.baud, vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,
-      settings_.nmea.port, settings_.loop.datum.latitude_deg, settings_.loop.datum.longitude_deg);
+  const auto& d = settings_.loop.datum;
+  if (ros2_) {
+    spdlog::info("gateway: ROS 2 interface of vessel {} (rt/{}/...), datum {:.6f} {:.6f}",
+                 settings_.ros2.vessel_id, settings_.ros2.vessel_id, d.latitude_deg,
+                 d.longitude_deg);
+    return;
+  }
+  spdlog::info("gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}",
+               settings_.serial.device, settings_.serial.baud,
+               vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,
+               settings_.nmea.port, d.latitude_deg, d.longitude_deg);
+}
+
+void GatewayService::wake() {
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
 }
 
 // DDS thread: hand over and wake the I/O thread, which writes the line at once.
@@ -61,16 +77,18 @@ void GatewayService::on_command(const msg::ThrusterCommand& c) {
     command_received_ns_ = clock_->steady_ns();
     command_new_ = true;
   }
-  const std::uint64_t one = 1;
-  [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
+  wake();
 }
 
 void GatewayService::run() {
   while (!stop_) {
     const std::int64_t now = clock_->steady_ns();
-    keep_connected(*serial_, now);
-    keep_connected(*nmea_, now);
-    pollfd fds[3] = {{wake_fd_, POLLIN, 0}, {serial_->fd, POLLIN, 0}, {nmea_->fd, POLLIN, 0}};
+    if (serial_) keep_connected(*serial_, now);
+    if (nmea_) keep_connected(*nmea_, now);
+    // A negative fd (a link that is down, or none with ros2) is skipped by poll.
+    pollfd fds[3] = {{wake_fd_, POLLIN, 0},
+                     {serial_ ? serial_->fd : -1, POLLIN, 0},
+                     {nmea_ ? nmea_->fd : -1, POLLIN, 0}};
     ::poll(fds, 3, poll_timeout_ms(now));
     if (fds[0].revents & POLLIN) {
       std::uint64_t count = 0;
@@ -82,7 +100,7 @@ void GatewayService::run() {
       // Never leave the boat on the last reference because of a bug here.
       diagnostics_->report("step_error", node::Level::kError, e.what());
       spdlog::error("gateway step failed: {}", e.what());
-      write_lines({loop_->zero_reference_line()});
+      send_zero();
     }
   }
 }
@@ -94,8 +112,9 @@ int GatewayService::poll_timeout_ms(std::int64_t now_ns) const {
 
 void GatewayService::step_once(std::int64_t now_ns) {
   vessel_io::GatewayInputs in;
-  read_link(*serial_, now_ns, in.serial_lines);
-  read_link(*nmea_, now_ns, in.nmea_sentences);
+  if (serial_) read_link(*serial_, now_ns, in.serial_lines);
+  if (nmea_) read_link(*nmea_, now_ns, in.nmea_sentences);
+  if (ros2_) ros2_->take(in);
   {
     std::lock_guard lock(command_mutex_);
     in.command = command_;
@@ -106,7 +125,7 @@ void GatewayService::step_once(std::int64_t now_ns) {
   in.utc_ns = clock_->system_ns();
   const auto step = loop_->step(now_ns, in);
   next_step_ns_ = now_ns + to_ns(settings_.loop.reference_period_s);
-  write_lines(step.lines);
+  send(step);
   if (step.state) {
     state_writer_->write(to_message(*step.state, settings_.vessel_id, *in.utc_ns, seq_++));
   }
@@ -165,6 +184,16 @@ void GatewayService::read_link(Link& link, std::int64_t now_ns,
   for (auto& l : link.lines.feed(bytes)) out.push_back({now_ns, std::move(l)});
 }
 
+void GatewayService::send(const vessel_io::GatewayStep& step) {
+  if (ros2_ && step.reference) ros2_->publish(*step.reference, clock_->system_ns());
+  if (serial_) write_lines(step.lines);
+}
+
+void GatewayService::send_zero() {
+  if (ros2_) ros2_->publish(loop_->zero_reference(), clock_->system_ns());
+  if (serial_) write_lines({loop_->zero_reference_line()});
+}
+
 void GatewayService::write_lines(const std::vector<std::string>& lines) {
   if (serial_->fd < 0) return;
   for (const auto& l : lines) {
@@ -191,11 +220,15 @@ void GatewayService::deactivate() {
   command_reader_.reset();
   if (io_.joinable()) {
     stop_ = true;
-    const std::uint64_t one = 1;
-    [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
+    wake();
     io_.join();
   }
   // Leave the boat stopped, not on the last reference (the firmware would keep it 4 s).
+  if (ros2_) {
+    send_zero();
+    ros2_->flush(0.5);
+    ros2_.reset();
+  }
   if (serial_ && serial_->fd >= 0) {
     write_lines({loop_->zero_reference_line()});
     ::close(serial_->fd);

@@ -1,9 +1,11 @@
 #pragma once
 // helmsman-gateway, the contract's vessel_gateway: drives the real Tito Neri. Subscribes
-// helmsman/thruster_command, writes the firmware's reference lines on the serial device,
-// reads its telemetry and the GNSS receiver's NMEA over TCP, and publishes
-// helmsman/vessel_state. All rules are vessel_io::GatewayLoop; this node owns the links
-// (reconnect with backoff), the I/O thread, the clock and the DDS endpoints.
+// helmsman/thruster_command and publishes helmsman/vessel_state. Backend serial: writes the
+// firmware's reference lines on the serial device, reads its telemetry and the GNSS
+// receiver's NMEA over TCP. Backend ros2: the lab's ROS 2 interface over DDS (JointState
+// reference out; telemetry, yaw, Imu, NavSatFix in; Ros2Link). All rules are
+// vessel_io::GatewayLoop; this node owns the links (reconnect with backoff), the I/O
+// thread, the clock and the DDS endpoints.
 #include <atomic>
 #include <mutex>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "helmsman/node/service.hpp"
 #include "helmsman/vessel_io/gateway_loop.hpp"
 #include "helmsman/vessel_io/reconnect_backoff.hpp"
+#include "ros2_link.hpp"
 #include "settings.hpp"
 
 namespace helmsman::gateway_service {
@@ -44,6 +47,9 @@ class GatewayService final : public node::Service {
   void drop(Link& link, const std::string& why);
   void read_link(Link& link, std::int64_t now_ns, std::vector<vessel_io::TimedText>& out);
   void write_lines(const std::vector<std::string>& lines);
+  void send(const vessel_io::GatewayStep& step);
+  void send_zero();
+  void wake();
   void report(const vessel_io::GatewayStep& step);
   int poll_timeout_ms(std::int64_t now_ns) const;
 
@@ -53,7 +59,8 @@ class GatewayService final : public node::Service {
   // Timeouts and the command's age on its steady clock (a clock step cannot fake or hide a
   // timeout); its system clock only stamps messages and checks the fixes' UTC age.
   const support::Clock* clock_ = nullptr;
-  std::optional<Link> serial_, nmea_;
+  std::optional<Link> serial_, nmea_;  // serial backend
+  std::optional<Ros2Link> ros2_;        // ros2 backend
   std::set<vessel_io::GatewayEvent> logged_;
   std::uint64_t seq_ = 0;
   std::int64_t next_step_ns_ = 0;

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "helmsman/contract/contract.hpp"
+
 namespace helmsman::gateway_service {
 namespace {
 
@@ -75,9 +77,21 @@ void read_gnss(std::optional<config::Reader> r, vessel_io::GatewayParams& p) {
   r->finish();
 }
 
-void read_heading(std::optional<config::Reader> r, vessel_io::GatewayParams& p) {
+void read_ros2(std::optional<config::Reader> r, Ros2Settings& s) {
   if (!r) return;
-  r->choice_or("source", "magnetometer", {"magnetometer"});
+  s.vessel_id = r->text_or("vessel_id", s.vessel_id);
+  if (!contract::valid_vessel_id(s.vessel_id)) {
+    r->fail("vessel_id", "must be a ROS 2 name segment (letters, digits, '_'; not a digit first)");
+  }
+  s.rtk_fixed_max_std_m = r->number_or("rtk_fixed_max_std_m", s.rtk_fixed_max_std_m, {0.001, 10.0});
+  r->finish();
+}
+
+void read_heading(std::optional<config::Reader> r, vessel_io::GatewayParams& p, bool ros2) {
+  if (!r) return;
+  const auto source = r->choice_or("source", "magnetometer", {"magnetometer", "yaw"});
+  if (source == "yaw" && !ros2) r->fail("source", "yaw is the ros2 backend's state/yaw topic");
+  p.heading_source = *vessel_io::parse_heading_source(source);
   p.heading_offset_rad =
       r->number_or("offset_rad", p.heading_offset_rad, {-std::numbers::pi, std::numbers::pi});
   p.heading_std_rad = r->number_or("std_rad", p.heading_std_rad, {0.0, 1.0});
@@ -99,7 +113,7 @@ void read_estimator(std::optional<config::Reader> r, vessel_io::NavEstimatorPara
 
 GatewaySettings read_settings(config::Reader& c, double contract_command_deadline_s) {
   GatewaySettings s;
-  s.backend = c.choice_or("backend", s.backend, {"serial"});
+  s.backend = c.choice_or("backend", s.backend, {"serial", "ros2"});
   s.vessel_id = c.text_or("vessel_id", s.vessel_id);
   if (s.vessel_id.empty()) c.fail("vessel_id", "must not be empty");
   s.loop.command_timeout_s = contract_command_deadline_s;
@@ -108,7 +122,8 @@ GatewaySettings read_settings(config::Reader& c, double contract_command_deadlin
   read_reference(c.child_if("reference"), s.loop);
   read_datum(c.child_if("datum"), s.loop.datum);
   read_gnss(c.child_if("gnss"), s.loop);
-  read_heading(c.child_if("heading"), s.loop);
+  read_ros2(c.child_if("ros2"), s.ros2);
+  read_heading(c.child_if("heading"), s.loop, s.backend == "ros2");
   read_estimator(c.child_if("estimator"), s.loop.estimator);
   if (s.loop.command_timeout_s + s.loop.reference_period_s >= 4.0) {
     c.fail("reference", "command_timeout_s + period_s must stay below the firmware's 4 s watchdog");

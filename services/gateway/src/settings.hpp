@@ -26,11 +26,19 @@ struct NmeaSettings {
   LinkSettings link;
 };
 
+// The lab's ROS 2 interface (backend ros2): topics rt/<vessel_id>/... (idl/topics.yaml).
+struct Ros2Settings {
+  std::string vessel_id = "RAS_TN_DB";  // the lab's VESSEL_ID
+  // A GBAS (RTK) NavSatFix with a horizontal 1-sigma up to this is RTK fixed, else float [m].
+  double rtk_fixed_max_std_m = 0.05;
+};
+
 struct GatewaySettings {
-  std::string backend = "serial";
+  std::string backend = "serial";  // serial | ros2
   std::string vessel_id = "own";
   SerialSettings serial;
   NmeaSettings nmea;
+  Ros2Settings ros2;
   vessel_io::GatewayParams loop;
 };
 

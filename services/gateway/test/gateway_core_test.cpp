@@ -50,6 +50,46 @@ TEST(GatewaySettings, DefaultsAreTheBoatsAndTheContracts) {
   EXPECT_DOUBLE_EQ(b.loop.command_timeout_s, 0.5);
 }
 
+TEST(GatewaySettings, Ros2BackendVesselIdAndHeadingSource) {
+  const auto s = read("backend: ros2\nheading: {source: yaw}\n");
+  EXPECT_EQ(s.backend, "ros2");
+  EXPECT_EQ(s.ros2.vessel_id, "RAS_TN_DB");  // the lab's VESSEL_ID (tito_neri_io.md)
+  EXPECT_EQ(s.loop.heading_source, vessel_io::HeadingSource::kYaw);
+  EXPECT_EQ(read("backend: ros2\nros2: {vessel_id: RAS_TN_OR}\n").ros2.vessel_id, "RAS_TN_OR");
+  EXPECT_EQ(error_key("backend: ros2\nros2: {vessel_id: 'a/b'}\n"), "ros2.vessel_id");
+  EXPECT_EQ(error_key("backend: ros2\nros2: {vessel_id: 9TN}\n"), "ros2.vessel_id");
+  EXPECT_EQ(error_key("heading: {source: yaw}\n"), "heading.source");  // serial has no yaw
+  EXPECT_EQ(error_key("backend: can\n"), "backend");
+}
+
+TEST(GatewayRos2Messages, JointStateCarriesTheReferenceAndTheStamp) {
+  const vessel_io::WireReference w{900.0, 1800.0, -0.5, -10, 20};
+  const auto m = to_joint_state(vessel_io::ros2::to_joint_reference(w), 1'797'000'000'123'456'789);
+  EXPECT_EQ(m.header_().stamp_().sec_(), 1'797'000'000);
+  EXPECT_EQ(m.header_().stamp_().nanosec_(), 123'456'789u);
+  ASSERT_EQ(m.name_().size(), 5u);
+  EXPECT_EQ(m.name_()[0], "SB_aft_thruster_propeller");
+  EXPECT_DOUBLE_EQ(m.velocity_()[0], 1800.0);
+  EXPECT_DOUBLE_EQ(m.velocity_()[1], 900.0);
+  EXPECT_NEAR(m.position_()[3], 20.0 * M_PI / 180.0, 1e-12);
+}
+
+TEST(GatewayRos2Messages, NavSatFixStatusIsSignedAndImuNanIsRefused) {
+  sensor_msgs::msg::dds_::NavSatFix_ m;
+  m.status_().status_(static_cast<std::uint8_t>(-1));  // STATUS_NO_FIX on the wire: 0xff
+  m.header_().stamp_().sec_(100);
+  m.latitude_(52.0);
+  const auto f = to_navsatfix(m);
+  EXPECT_EQ(f.status, -1);
+  EXPECT_EQ(f.stamp_ns, 100'000'000'000);
+  EXPECT_FALSE(vessel_io::ros2::to_gga(f, 0.05).gga->has_position);
+  sensor_msgs::msg::dds_::Imu_ imu;
+  imu.angular_velocity_().z_(0.25);
+  EXPECT_EQ(yaw_rate_radps(imu), 0.25);
+  imu.angular_velocity_().z_(std::nan(""));
+  EXPECT_FALSE(yaw_rate_radps(imu));
+}
+
 TEST(GatewaySettings, BadValuesNameTheirKey) {
   EXPECT_EQ(error_key("serial: {baud: 12345}\n"), "serial.baud");
   EXPECT_EQ(error_key("serial: {field_order: bow_first}\n"), "serial.field_order");

@@ -82,27 +82,41 @@ class Participant {
   // topic is unknown, T is not the topic's type, or the service is not on that side.
   template <class T>
   Writer<T> writer(std::string_view topic) {
-    return Writer<T>(make_writer(topic, MessageTraits<T>::make_type()));
+    return writer<T>(topic, "");
   }
   template <class T>
   Reader<T> reader(std::string_view topic, SampleHandler<T> handler) {
+    return reader<T>(topic, "", std::move(handler));
+  }
+  // A contract topic whose name holds {vessel_id}: dds_name is its resolved name
+  // (contract::resolve_name), which must match it.
+  template <class T>
+  Writer<T> writer(std::string_view topic, std::string_view dds_name) {
+    return Writer<T>(make_writer(topic, dds_name, MessageTraits<T>::make_type()));
+  }
+  template <class T>
+  Reader<T> reader(std::string_view topic, std::string_view dds_name, SampleHandler<T> handler) {
     auto raw = [h = std::move(handler)](const void* s, const SampleMeta& m) {
       h(*static_cast<const T*>(s), m);
     };
-    return Reader<T>(make_reader(topic, MessageTraits<T>::make_type(), std::move(raw)));
+    return Reader<T>(make_reader(topic, dds_name, MessageTraits<T>::make_type(), std::move(raw)));
   }
 
   const std::string& service() const { return service_; }
+  // How this participant was made: a sibling participant in another role uses it too.
+  const ParticipantConfig& config() const { return config_; }
   const contract::Contract& contract() const { return contract_; }
   eprosima::fastdds::dds::DomainParticipant* native() const { return participant_; }
 
  private:
-  std::unique_ptr<WriterCore> make_writer(std::string_view topic,
+  std::unique_ptr<WriterCore> make_writer(std::string_view topic, std::string_view dds_name,
                                           eprosima::fastdds::dds::TopicDataType* type);
   std::unique_ptr<ReaderCore> make_reader(
-      std::string_view topic, eprosima::fastdds::dds::TopicDataType* type,
+      std::string_view topic, std::string_view dds_name,
+      eprosima::fastdds::dds::TopicDataType* type,
       std::function<void(const void*, const SampleMeta&)> handler);
 
+  ParticipantConfig config_;
   const contract::Contract& contract_;
   std::string service_;
   EventHandler on_event_;

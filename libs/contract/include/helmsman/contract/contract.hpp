@@ -39,6 +39,17 @@ struct Topic {
   std::vector<Endpoint> subscribers;
 };
 
+// A topic name may hold the placeholder {vessel_id}: the Tito Neri's own ROS 2 topics are
+// named after the lab's VESSEL_ID (ROS 2 /<VESSEL_ID>/telemetry is DDS rt/<VESSEL_ID>/telemetry).
+inline constexpr std::string_view kVesselIdPlaceholder = "{vessel_id}";
+inline constexpr std::string_view kLabVesselId = "RAS_TN_DB";  // the lab's example VESSEL_ID
+// The DDS topic name of `topic` with the placeholder replaced by vessel_id.
+std::string resolve_name(std::string_view topic, std::string_view vessel_id);
+// Whether dds_name is `topic` with the placeholder replaced by some valid vessel id.
+bool name_matches(std::string_view topic, std::string_view dds_name);
+// A ROS 2 name segment: a letter or '_', then letters, digits and '_'.
+bool valid_vessel_id(std::string_view id);
+
 class Contract {
  public:
   int version = 0;
@@ -48,6 +59,8 @@ class Contract {
   // Throws std::out_of_range with the name when the topic is not in the contract.
   const Topic& topic(std::string_view name) const;
   const Topic* find(std::string_view name) const;
+  // The topic whose name is dds_name, or resolves to it (name_matches).
+  const Topic* match(std::string_view dds_name) const;
   // QoS a given service uses on a topic (its override, else the topic's QoS). Throws
   // std::out_of_range when the service is not on that side of the topic.
   const Qos& writer_qos(std::string_view topic, std::string_view service) const;

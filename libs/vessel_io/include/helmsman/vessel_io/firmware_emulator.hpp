@@ -39,7 +39,10 @@ class FirmwareEmulator {
   // applied, clamped to the limits.
   WireReference output(std::int64_t now_ns) const;
   bool watchdog_tripped(std::int64_t now_ns) const;
-  std::string telemetry_line(std::int64_t now_ns, const FirmwareSensors& s) const;
+  Telemetry telemetry(std::int64_t now_ns, const FirmwareSensors& s) const;
+  std::string telemetry_line(std::int64_t now_ns, const FirmwareSensors& s) const {
+    return format_telemetry(telemetry(now_ns, s));
+  }
   // The board restarts: reference forgotten, clock from 0.
   void reset(std::int64_t now_ns);
   std::uint64_t references_taken() const { return taken_; }

@@ -62,6 +62,10 @@ struct Telemetry {
 };
 
 std::string format_telemetry(const Telemetry& t);  // "t;...\n"
+// The 21 telemetry numbers in the firmware's order, and back (the lab's ROS 2 bridge
+// publishes them as they come, as a Float32MultiArray).
+std::array<double, kTelemetryFields> telemetry_fields(const Telemetry& t);
+Telemetry telemetry_from_fields(const std::array<double, kTelemetryFields>& f);
 
 // What a line from the boat was.
 enum class LineKind { kTelemetry, kInfo, kWarning, kFirmwareError, kBad };

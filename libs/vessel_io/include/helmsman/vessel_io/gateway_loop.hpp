@@ -1,7 +1,10 @@
 #pragma once
 // One step of the vessel gateway, pure: the latest thruster command (and when it came),
-// the serial lines and NMEA sentences received since the last step, and the time in; the
-// reference line(s) to write, the vessel state to publish and counted faults out.
+// what the boat sent since the last step and the time in; the reference to send, the vessel
+// state to publish and counted faults out. Either backend feeds it: `serial` passes the
+// firmware's lines and the receiver's NMEA sentences, `ros2` the lab's topics decoded
+// (telemetry numbers, fixes from NavSatFix, yaw, Imu yaw rate) and the bad samples it
+// refused; the rules below are the same for both.
 //
 // Safety rules (each counted):
 // - a command older than command_timeout_s, or with a non-finite field, puts an explicit
@@ -12,12 +15,14 @@
 // - a fix that is stale, without position, ranked below min_fix, above max_hdop or a jump
 //   is not used; with no usable fix for fix_timeout_s the state's position (and velocity)
 //   is marked invalid, so control's failsafe holds;
-// - no telemetry for telemetry_timeout_s (or no IMU in it): heading marked invalid.
+// - no heading sample for telemetry_timeout_s (telemetry without IMU, or no yaw with the yaw
+//   source): heading marked invalid.
 
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "helmsman/vessel_io/firmware_protocol.hpp"
@@ -26,6 +31,11 @@
 #include "helmsman/vessel_io/nmea.hpp"
 
 namespace helmsman::vessel_io {
+
+// Where the heading comes from: the magnetometer in the firmware's telemetry, or the yaw
+// estimate the lab's ROS 2 bridge publishes (ros2 backend only).
+enum class HeadingSource { kMagnetometer, kYaw };
+std::optional<HeadingSource> parse_heading_source(std::string_view text);  // magnetometer | yaw
 
 struct GatewayParams {
   FieldOrder field_order = FieldOrder::kPortFirst;
@@ -43,7 +53,8 @@ struct GatewayParams {
   double max_speed_mps = 3.0;        // a fix implying more than this from the last one is a jump
   double jump_floor_m = 0.5;         // ... unless it is closer than this [m]
   double telemetry_timeout_s = 0.5;  // [s]
-  double heading_offset_rad = 0.0;   // magnetometer -> true heading calibration [rad]
+  HeadingSource heading_source = HeadingSource::kMagnetometer;
+  double heading_offset_rad = 0.0;   // magnetometer (or yaw) -> true heading calibration [rad]
   double heading_std_rad = 0.02;     // reported 1-sigma heading error [rad]
   NavEstimatorParams estimator;
 };
@@ -74,6 +85,12 @@ enum class GatewayEvent : int {
   kFixStaleTime,
   kFixJump,
   kFixLost,
+  // Bad samples on the lab's ROS 2 topics (ros2 backend), refused before the loop.
+  kNavSatFixNonFinite,
+  kTelemetryWrongLength,
+  kTelemetryNonFinite,
+  kYawNonFinite,
+  kImuNonFinite,
   kCount
 };
 inline constexpr std::size_t kGatewayEventCount = static_cast<std::size_t>(GatewayEvent::kCount);
@@ -86,12 +103,32 @@ struct TimedText {
   std::string text;  // one line / sentence without its line end
 };
 
+struct TimedTelemetry {
+  std::int64_t received_ns = 0;
+  Telemetry telemetry;
+};
+
+struct TimedFix {
+  std::int64_t received_ns = 0;
+  Gga fix;  // a GGA, or the equivalent of a NavSatFix (ros2::to_gga)
+};
+
+struct TimedValue {
+  std::int64_t received_ns = 0;
+  double value = 0.0;
+};
+
 struct GatewayInputs {
   std::optional<ActuatorSetpoint> command;  // the latest, however old
   std::int64_t command_received_ns = 0;
   bool command_is_new = false;  // arrived since the last step: write at once
-  std::vector<TimedText> serial_lines;
-  std::vector<TimedText> nmea_sentences;
+  std::vector<TimedText> serial_lines;    // serial backend: the firmware's lines
+  std::vector<TimedText> nmea_sentences;  // serial backend: the receiver's sentences
+  std::vector<TimedTelemetry> telemetry;  // ros2 backend: the telemetry numbers
+  std::vector<TimedFix> fixes;            // ros2 backend: NavSatFix as fixes
+  std::vector<TimedValue> yaw_rad;        // ros2 backend: state/yaw [rad]
+  std::vector<TimedValue> yaw_rate_radps; // ros2 backend: Imu yaw rate, clockwise + [rad/s]
+  std::vector<GatewayEvent> refused;      // ros2 backend: bad samples, counted here
   // UTC now [ns since the Unix epoch], for the fixes' UTC age; nullopt: now_ns is UTC. (The
   // node steps on a steady clock, which a clock adjustment cannot turn into a timeout.)
   std::optional<std::int64_t> utc_ns;
@@ -108,7 +145,8 @@ struct StateEstimate {
 };
 
 struct GatewayStep {
-  std::vector<std::string> lines;      // to write to the serial device, in order
+  std::vector<std::string> lines;          // serial: to write to the device, in order
+  std::optional<WireReference> reference;  // the same as values (ros2: the JointState)
   std::optional<StateEstimate> state;  // to publish (new fix, telemetry or validity)
   std::vector<GatewayEvent> events;    // counted in this step, in order
   bool zero_reference = false;         // what was written is the safe zero
@@ -119,7 +157,8 @@ class GatewayLoop {
   explicit GatewayLoop(const GatewayParams& p);
   GatewayStep step(std::int64_t now_ns, const GatewayInputs& in);
   // The zero reference, for the caller's shutdown and exception paths.
-  std::string zero_reference_line() const;
+  WireReference zero_reference() const;
+  std::string zero_reference_line() const { return format_reference(zero_reference(), p_.field_order); }
   std::uint64_t count(GatewayEvent e) const { return counts_[static_cast<std::size_t>(e)]; }
   const StateEstimate& last_state() const { return state_; }
 
@@ -127,6 +166,7 @@ class GatewayLoop {
   void note(GatewayStep& out, GatewayEvent e);
   void on_serial_line(GatewayStep& out, const TimedText& line);
   void on_telemetry(GatewayStep& out, std::int64_t t_ns, const Telemetry& t);
+  void on_heading(std::int64_t t_ns, double psi_rad, std::optional<double> gyro_r);
   void on_sentence(GatewayStep& out, std::int64_t utc_ns, const TimedText& s);
   void on_gga(GatewayStep& out, std::int64_t utc_ns, std::int64_t t_ns, const Gga& g);
   bool is_jump(std::int64_t t_ns, const Ned& p);
@@ -149,6 +189,7 @@ class GatewayLoop {
   bool telemetry_fresh_ = false;
   std::int64_t heading_ns_ = 0;
   bool heading_seen_ = false;
+  std::optional<TimedValue> yaw_rate_;  // the latest Imu yaw rate (yaw source)
   // GNSS side.
   std::optional<double> last_fix_utc_s_;
   std::int64_t fix_ns_ = 0;

@@ -31,6 +31,10 @@ FixRank fix_rank(int gga_quality);
 std::optional<FixRank> parse_fix_rank(std::string_view text);  // gps|dgps|rtk_float|rtk_fixed
 const char* to_string(FixRank r);
 
+// 1-sigma horizontal position error per unit of HDOP of a GGA fix quality [m] (RTK fixed
+// 0.02, float 0.3, otherwise 2.5).
+double sigma_per_hdop_m(int gga_quality);
+
 struct Gga {
   double utc_s_of_day = 0.0;   // [s] since 00:00 UTC
   bool has_position = false;   // false with quality 0 (empty fields)
