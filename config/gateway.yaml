@@ -2,7 +2,8 @@
 # Every key is optional (the values below are the defaults); an unknown key, wrong type or
 # out-of-range value exits with code 2 naming file, key and reason.
 
-backend: serial             # serial (Arduino firmware + NMEA over TCP); ros2: not yet
+backend: serial             # serial (Arduino firmware + NMEA over TCP) | ros2 (the lab's
+                            # ROS 2 interface over DDS, section ros2)
 vessel_id: own              # vessel_state's vessel_id; thruster_command for other ids is ignored
 
 serial:                     # the Arduino over USB
@@ -21,6 +22,11 @@ nmea:                       # the RTK receiver's NMEA 0183 stream over TCP (Emli
   reconnect_initial_s: 0.5  # [s]
   reconnect_max_s: 8.0      # [s]
   silence_timeout_s: 2.0    # no sentence (5 Hz) for this long: reconnect [s]
+
+ros2:                       # the lab's ROS 2 interface (backend ros2; docs/gateway.md)
+  vessel_id: RAS_TN_DB      # the lab's VESSEL_ID: topics rt/<vessel_id>/... (idl/topics.yaml)
+  rtk_fixed_max_std_m: 0.05 # a GBAS NavSatFix with horizontal 1-sigma up to this is RTK
+                            # fixed, above it RTK float (NavSatFix has no RTK flag) [m]
 
 reference:
   period_s: 0.05            # reference re-sent at least this often [s], 0.01..1
@@ -49,10 +55,12 @@ gnss:
   jump_floor_m: 0.5         # ... unless it is closer than this [m]
 
 heading:
-  source: magnetometer      # heading from the IMU's magnetometer (the firmware's telemetry)
+  source: magnetometer      # magnetometer: from the firmware's telemetry (either backend) |
+                            # yaw: the bridge's state/yaw, yaw rate from its Imu (ros2 only)
   offset_rad: 0.0           # calibration: magnetic -> true heading incl. mounting error [rad]
   std_rad: 0.02             # 1-sigma heading error reported in vessel_state [rad]
-  telemetry_timeout_s: 0.5  # no telemetry (or no IMU in it) this long -> heading invalid [s]
+  telemetry_timeout_s: 0.5  # no heading sample (telemetry with IMU, or yaw) this long ->
+                            # heading invalid [s]
 
 estimator:                  # alpha-beta filters on fixes and heading
   position_gain: 0.5        # alpha on each fix [-]

@@ -34,8 +34,11 @@ camera:
 
 # Own-ship I/O: dds (thruster_command in, vessel_state out, as above) | serial (the boat
 # behind its own wire protocols, for helmsman-gateway: a pseudo-terminal with the Arduino
-# firmware's behaviour and an NMEA 0183 TCP server; then the simulator neither publishes
-# vessel_state nor takes thruster_command). Traffic, camera, truth and mission are the same.
+# firmware's behaviour and an NMEA 0183 TCP server) | ros2 (the boat behind the lab's ROS 2
+# bridge, for helmsman-gateway's ros2 backend: JointState references in; telemetry, yaw,
+# Imu and NavSatFix out, on a participant of its own). With serial or ros2 the simulator
+# neither publishes vessel_state nor takes thruster_command. Traffic, camera, truth and
+# mission are the same.
 own_ship_io: dds
 serial_own_ship:           # used with own_ship_io: serial
   device_link: ""          # symlink made to the pseudo-terminal, for the gateway's
@@ -49,6 +52,18 @@ serial_own_ship:           # used with own_ship_io: serial
   watchdog_s: 4.0          # firmware watchdog: no valid reference this long -> all 0 [s]
   datum:                   # WGS84 of the scenario's origin
     latitude_deg: 52.0     # [deg] (the lab's default datum, Delft)
+    longitude_deg: 4.37    # [deg]
+    height_m: 0.0          # [m] above the WGS84 ellipsoid
+ros2_own_ship:             # used with own_ship_io: ros2 (the lab's ROS 2 bridge)
+  vessel_id: RAS_TN_DB     # the lab's VESSEL_ID: topics rt/<vessel_id>/... (idl/topics.yaml)
+  priority_hold_s: 3.0     # a reference on actuation_prio holds the normal channel off [s]
+  telemetry_rate_hz: 25    # telemetry, state/yaw and telemetry/imu [Hz], 1..100
+  fix_quality: 4           # GNSS quality as GGA [-]: NavSatFix status (4, 5: GBAS) and
+  hdop: 0.6                # ... covariance ((0.02 m RTK fixed, 0.3 float, 2.5 else) x HDOP)^2
+  field_order: port_first  # how the firmware under the bridge reads references
+  watchdog_s: 4.0          # firmware watchdog: no reference this long -> all 0 [s]
+  datum:                   # WGS84 of the scenario's origin
+    latitude_deg: 52.0     # [deg]
     longitude_deg: 4.37    # [deg]
     height_m: 0.0          # [m] above the WGS84 ellipsoid
 

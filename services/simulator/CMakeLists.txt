@@ -8,9 +8,11 @@ helmsman_service(simulator CORE_SOURCES
     src/settings.cpp
     src/own_ship_io.cpp
     src/serial_own_ship.cpp
+    src/boat_sensors.cpp
+    src/ros2_own_ship.cpp
   CORE_LIBS
-    helmsman::bus helmsman::scenario helmsman::vessel helmsman::camera helmsman::vessel_io
-    spdlog::spdlog
+    helmsman::bus helmsman::node helmsman::scenario helmsman::vessel helmsman::camera
+    helmsman::vessel_io spdlog::spdlog
   SOURCES src/main.cpp src/simulator_service.cpp src/camera_worker.cpp)
 
 if(HELMSMAN_TESTS)

@@ -26,3 +26,11 @@ target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator
   helmsman-guidance helmsman-perception helmsman-control helmsman-evaluation)
+
+# The vessel gateway's ROS 2 output decoded by Cyclone DDS's own generated types.
+helmsman_test(contract_gateway_ros2_test SOURCES gateway_ros2_test.cpp
+  LIBS helmsman::bus helmsman_cyclone_support LABEL contract TIMEOUT 60)
+target_include_directories(contract_gateway_ros2_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(contract_gateway_ros2_test PRIVATE
+  HELMSMAN_GATEWAY="$<TARGET_FILE:helmsman-gateway>")
+add_dependencies(contract_gateway_ros2_test helmsman-gateway)

@@ -45,8 +45,10 @@ class Interop : public ::testing::TestWithParam<std::string> {
     bus::Participant b(b_cfg, contract::embedded(), topic.subscribers.front().service, nullptr);
     std::mutex m;
     std::optional<T> got;
-    auto writer = a.writer<T>(topic.name);
-    auto reader = b.reader<T>(topic.name, [&](const T& s, const bus::SampleMeta&) {
+    // The ROS 2 topics under the lab's VESSEL_ID, as ddscheck echo names them.
+    const std::string name = contract::resolve_name(topic.name, contract::kLabVesselId);
+    auto writer = a.writer<T>(topic.name, name);
+    auto reader = b.reader<T>(topic.name, name, [&](const T& s, const bus::SampleMeta&) {
       std::lock_guard lock(m);
       got = s;
     });
@@ -85,6 +87,11 @@ TEST_P(Interop, FastDdsToCycloneAndBackKeepsEveryField) {
   if (type == "helmsman::msg::CameraFrame") return round_trip(full_camera_frame(64, 48));
   if (type == "helmsman::msg::ServiceStatus") return round_trip(full_service_status());
   if (type == "helmsman::msg::ControlStatus") return round_trip(full_control_status());
+  if (type == "sensor_msgs::msg::dds_::JointState_") return round_trip(full_joint_state());
+  if (type == "sensor_msgs::msg::dds_::NavSatFix_") return round_trip(full_navsatfix());
+  if (type == "sensor_msgs::msg::dds_::Imu_") return round_trip(full_imu());
+  if (type == "std_msgs::msg::dds_::Float32_") return round_trip(full_float32());
+  if (type == "std_msgs::msg::dds_::Float32MultiArray_") return round_trip(full_float32_multiarray());
   FAIL() << "no sample for type " << type << ": add one to tests/contract/samples.cpp";
 }
 

@@ -1,5 +1,6 @@
 #include "samples.hpp"
 
+#include <array>
 #include <cfloat>
 #include <cstdint>
 #include <limits>
@@ -212,6 +213,93 @@ msg::ControlStatus full_control_status() {
   s.solve_time(0.0021);
   s.plan_id(9);
   return s;
+}
+
+}  // namespace helmsman::test
+
+namespace helmsman::test {
+namespace {
+
+std_msgs::msg::dds_::Header_ ros2_header(const char* frame) {
+  std_msgs::msg::dds_::Header_ h;
+  h.stamp_().sec_(std::numeric_limits<std::int32_t>::min() + 5);
+  h.stamp_().nanosec_(999'999'999u);
+  h.frame_id_(frame);
+  return h;
+}
+
+std::array<double, 9> covariance(double first) {
+  std::array<double, 9> c{};
+  for (std::size_t i = 0; i < c.size(); ++i) c[i] = first * static_cast<double>(i + 1);
+  c[8] = -DBL_MAX;
+  return c;
+}
+
+}  // namespace
+
+sensor_msgs::msg::dds_::JointState_ full_joint_state() {
+  sensor_msgs::msg::dds_::JointState_ j;
+  j.header_(ros2_header(""));
+  j.name_({"SB_aft_thruster_propeller", "PS_aft_thruster_propeller", "BOW_thruster_propeller",
+           "SB_aft_thruster_joint", kLongText});
+  j.position_({1.0, -DBL_MAX, DBL_MIN, 0.7854,
+               -2.356194490192345});
+  j.velocity_({3600.0, -3600.0, -1.0, 1e-300, 0.0});
+  j.effort_({42.0});
+  return j;
+}
+
+sensor_msgs::msg::dds_::NavSatFix_ full_navsatfix() {
+  sensor_msgs::msg::dds_::NavSatFix_ f;
+  f.header_(ros2_header("gnss"));
+  f.status_().status_(static_cast<std::uint8_t>(-1));  // STATUS_NO_FIX, a negative int8
+  f.status_().service_(0xffff);
+  f.latitude_(52.00123456789);
+  f.longitude_(-179.999999999);
+  f.altitude_(-DBL_MAX);
+  f.position_covariance_(covariance(0.0004));
+  f.position_covariance_type_(3);
+  return f;
+}
+
+sensor_msgs::msg::dds_::Imu_ full_imu() {
+  sensor_msgs::msg::dds_::Imu_ m;
+  m.header_(ros2_header("world"));
+  m.orientation_().x_(0.1);
+  m.orientation_().y_(-0.2);
+  m.orientation_().z_(0.3);
+  m.orientation_().w_(0.927);
+  m.orientation_covariance_(covariance(-1.0));
+  m.angular_velocity_().x_(DBL_MIN);
+  m.angular_velocity_().y_(-1e-300);
+  m.angular_velocity_().z_(0.5);
+  m.angular_velocity_covariance_(covariance(2.0));
+  m.linear_acceleration_().x_(0.01);
+  m.linear_acceleration_().y_(-0.02);
+  m.linear_acceleration_().z_(-9.81);
+  m.linear_acceleration_covariance_(covariance(3.0));
+  return m;
+}
+
+std_msgs::msg::dds_::Float32_ full_float32() {
+  std_msgs::msg::dds_::Float32_ f;
+  f.data_(-FLT_MAX);
+  return f;
+}
+
+std_msgs::msg::dds_::Float32MultiArray_ full_float32_multiarray() {
+  std_msgs::msg::dds_::Float32MultiArray_ a;
+  std_msgs::msg::dds_::MultiArrayDimension_ d;
+  d.label_(kLongText);
+  d.size_(21);
+  d.stride_(0xffffffffu);
+  a.layout_().dim_({d, d});
+  a.layout_().data_offset_(7);
+  std::vector<float> data(21);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = 1.5f * static_cast<float>(i) - 9.81f;
+  data[20] = FLT_MIN;
+  a.data_(data);
+  return a;
 }
 
 }  // namespace helmsman::test

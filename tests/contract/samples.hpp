@@ -15,5 +15,11 @@ msg::ObstacleList full_obstacle_list();
 msg::CameraFrame full_camera_frame(std::uint32_t width, std::uint32_t height);
 msg::ServiceStatus full_service_status();
 msg::ControlStatus full_control_status();
+// The Tito Neri's ROS 2 messages (idl/ros2/).
+sensor_msgs::msg::dds_::JointState_ full_joint_state();
+sensor_msgs::msg::dds_::NavSatFix_ full_navsatfix();
+sensor_msgs::msg::dds_::Imu_ full_imu();
+std_msgs::msg::dds_::Float32_ full_float32();
+std_msgs::msg::dds_::Float32MultiArray_ full_float32_multiarray();
 
 }  // namespace helmsman::test

@@ -83,7 +83,8 @@ foreach(_file IN LISTS _shipped_configs)
 endforeach()
 
 # The vessel gateway on the boat's wire protocols: with the simulator's serial own-ship I/O
-# (pty + NMEA over loopback TCP) and against a fake boat the test plays itself.
-service_test(gateway_integration_test SOURCE gateway_test.cpp TIMEOUT 120
+# (pty + NMEA over loopback TCP) and against a fake boat the test plays itself; the same
+# for the ros2 backend with the simulator as the lab's ROS 2 bridge and a fake bridge.
+service_test(gateway_integration_test SOURCE gateway_test.cpp TIMEOUT 240
   SERVICES simulator gateway)
 target_link_libraries(gateway_integration_test PRIVATE helmsman::vessel_io)

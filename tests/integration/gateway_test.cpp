@@ -6,6 +6,10 @@
 //   reference line is on the wire at once, a stale command gives a zero reference within
 //   one period (not the firmware's 4 s), a fix without position makes vessel_state invalid,
 //   a dropped NMEA link is reconnected, bad lines are counted; bad config exits 2.
+// - Backend ros2: with the simulator as the lab's ROS 2 bridge (own_ship_io: ros2) the same
+//   drive and track; against a fake bridge the test plays, bad samples (NaN fixes, wrong
+//   telemetry length, NaN yaw/Imu) are counted and never move the state; the simulated
+//   bridge refuses malformed JointStates (counted) and the hull stays.
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -17,6 +21,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <map>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -28,6 +33,7 @@
 #include "helmsman/vessel_io/firmware_protocol.hpp"
 #include "helmsman/vessel_io/local_frame.hpp"
 #include "helmsman/vessel_io/nmea.hpp"
+#include "helmsman/vessel_io/ros2_interface.hpp"
 #include "process.hpp"
 #include "support.hpp"
 
@@ -68,9 +74,8 @@ class Bus {
                                                     })),
         status_(supervisor_.reader<msg::ServiceStatus>(
             "helmsman/service_status", [this](const msg::ServiceStatus& s, const auto&) {
-              if (s.service_name() != "vessel_gateway") return;
               std::lock_guard lock(m_);
-              gateway_status_ = s;
+              status_of_[s.service_name()] = s;
             })) {}
 
   void send(double rps, double angle = 0.0) {
@@ -104,10 +109,11 @@ class Bus {
     }
     return best;
   }
-  std::uint64_t diagnostic(const std::string& name) {
+  std::uint64_t diagnostic(const std::string& name, const std::string& service = "vessel_gateway") {
     std::lock_guard lock(m_);
-    if (!gateway_status_) return 0;
-    for (const auto& d : gateway_status_->diagnostics()) {
+    const auto it = status_of_.find(service);
+    if (it == status_of_.end()) return 0;
+    for (const auto& d : it->second.diagnostics()) {
       if (d.name() == name) return d.count();
     }
     return 0;
@@ -120,7 +126,7 @@ class Bus {
   std::optional<msg::VesselState> state_;
   std::uint64_t state_count_ = 0;
   std::vector<msg::VesselState> truth_samples_;
-  std::optional<msg::ServiceStatus> gateway_status_;
+  std::map<std::string, msg::ServiceStatus> status_of_;
   std::uint64_t seq_ = 0;
   bus::Writer<msg::ThrusterCommand> commands_;
   bus::Reader<msg::VesselState> states_;
@@ -150,27 +156,9 @@ std::string gateway_config(const std::string& device, int nmea_port) {
          ", reconnect_initial_s: 0.1, reconnect_max_s: 0.5}\nheartbeat_period_s: 0.1\n";
 }
 
-TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
-  const int domain = test_domain(0);
-  const int port = test_port(0);
-  const std::string device = temp_path("tito_neri.pty");
-  Bus bus(domain);
-  ChildProcess sim(
-      {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
-       write_file("sim.yaml",
-                  "camera: {enabled: false}\nown_ship_io: serial\n"
-                  "serial_own_ship: {device_link: " +
-                      device + ", nmea_port: " + std::to_string(port) + "}\n")},
-      temp_path("sim_stderr.txt"));
-  ASSERT_TRUE(eventually([&] { return access(device.c_str(), F_OK) == 0; }, 10s))
-      << read_file(temp_path("sim_stderr.txt"));
-  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
-                        write_file("gw.yaml", gateway_config(device, port))},
-                       temp_path("gw_stderr.txt"));
-  auto log = [&] {
-    return "gateway:\n" + read_file(temp_path("gw_stderr.txt")) + "simulator:\n" +
-           read_file(temp_path("sim_stderr.txt"));
-  };
+// The gateway drives the simulated boat: at rest its state is the truth; 30 rev/s for 4 s
+// moves the hull and the state tracks the truth within the GNSS noise.
+void drive_and_track(Bus& bus, const std::function<std::string()>& log) {
   ASSERT_TRUE(valid_state_within(bus, 15s)) << log();
   ASSERT_TRUE(eventually([&] { return bus.command_matched() > 0; }, 5s)) << log();
   std::this_thread::sleep_for(1s);
@@ -214,6 +202,52 @@ TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
   EXPECT_LT(worst_rad, 0.06);
   EXPECT_NEAR(under_way.u(), truth_now->u(), 0.1);
   EXPECT_EQ(bus.diagnostic("firmware_error"), 0u) << log();
+}
+
+TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
+  const int domain = test_domain(0);
+  const int port = test_port(0);
+  const std::string device = temp_path("tito_neri.pty");
+  Bus bus(domain);
+  ChildProcess sim(
+      {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
+       write_file("sim.yaml",
+                  "camera: {enabled: false}\nown_ship_io: serial\n"
+                  "serial_own_ship: {device_link: " +
+                      device + ", nmea_port: " + std::to_string(port) + "}\n")},
+      temp_path("sim_stderr.txt"));
+  ASSERT_TRUE(eventually([&] { return access(device.c_str(), F_OK) == 0; }, 10s))
+      << read_file(temp_path("sim_stderr.txt"));
+  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
+                        write_file("gw.yaml", gateway_config(device, port))},
+                       temp_path("gw_stderr.txt"));
+  auto log = [&] {
+    return "gateway:\n" + read_file(temp_path("gw_stderr.txt")) + "simulator:\n" +
+           read_file(temp_path("sim_stderr.txt"));
+  };
+  drive_and_track(bus, log);
+  EXPECT_EQ(gateway.stop(), 0) << log();
+  EXPECT_EQ(sim.stop(), 0) << log();
+}
+
+// The same through the lab's ROS 2 interface: the simulator as the bridge (own_ship_io
+// ros2), the gateway's ros2 backend, JointState / NavSatFix / telemetry over DDS.
+TEST(GatewayWithSimulator, Ros2BridgeCommandMovesTheHullAndStateTracksTheTruth) {
+  const int domain = test_domain(2);
+  Bus bus(domain);
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn",
+                    "--config",
+                    write_file("sim_ros2.yaml", "camera: {enabled: false}\nown_ship_io: ros2\n")},
+                   temp_path("sim_ros2_stderr.txt"));
+  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
+                        write_file("gw_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
+                       temp_path("gw_ros2_stderr.txt"));
+  auto log = [&] {
+    return "gateway:\n" + read_file(temp_path("gw_ros2_stderr.txt")) + "simulator:\n" +
+           read_file(temp_path("sim_ros2_stderr.txt"));
+  };
+  drive_and_track(bus, log);
+  EXPECT_EQ(bus.diagnostic("actuation_rejected", "simulator"), 0u) << log();
   EXPECT_EQ(gateway.stop(), 0) << log();
   EXPECT_EQ(sim.stop(), 0) << log();
 }
@@ -468,7 +502,215 @@ TEST_F(GatewayOnAFakeBoat, BadInputIsCountedNoFixInvalidatesAndLinksReconnect) {
   EXPECT_EQ(gateway.stop(), 0) << log();
 }
 
+// The test plays the lab's ROS 2 bridge (the contract's tito_neri role): good samples give
+// a valid state; NaN fixes, telemetry of the wrong length or with NaN, NaN yaw and Imu are
+// counted and never move or validate the state; without a command the reference is zero.
+class FakeRos2Bridge {
+ public:
+  explicit FakeRos2Bridge(int domain)
+      : p_(on_domain(domain), contract::embedded(), "tito_neri", nullptr),
+        telemetry_(p_.writer<Float32MultiArray>(name("rt/{vessel_id}/telemetry"),
+                                                resolved("rt/{vessel_id}/telemetry"))),
+        yaw_(p_.writer<Float32>(name("rt/{vessel_id}/state/yaw"),
+                                resolved("rt/{vessel_id}/state/yaw"))),
+        imu_(p_.writer<Imu>(name("rt/{vessel_id}/telemetry/imu"),
+                            resolved("rt/{vessel_id}/telemetry/imu"))),
+        fix_(p_.writer<NavSatFix>(name("rt/{vessel_id}/telemetry/gnss/fix"),
+                                  resolved("rt/{vessel_id}/telemetry/gnss/fix"))),
+        actuation_(p_.reader<JointState>(
+            name("rt/{vessel_id}/reference/actuation"),
+            resolved("rt/{vessel_id}/reference/actuation"),
+            [this](const JointState& j, const auto&) {
+              std::lock_guard lock(m_);
+              references_.push_back(j);
+            })) {}
+
+  void telemetry(double psi, std::size_t numbers = 21, bool nan = false) {
+    vessel_io::Telemetry t;
+    t.arduino_clock_ms = clock_ms_ += 40.0;
+    t.accelerometer_mps2 = {0.0, 0.0, -9.81};
+    t.gyro_radps = {0.0, 0.0, 0.0};
+    t.magnetometer_ut = {18.0 * std::cos(psi), -18.0 * std::sin(psi), 45.0};
+    Float32MultiArray m;
+    auto data = vessel_io::ros2::encode_telemetry(t);
+    data.resize(numbers, 1.0f);
+    if (nan) data[16] = std::numeric_limits<float>::quiet_NaN();
+    m.data_(data);
+    telemetry_.write(m);
+  }
+  void fix(double north, double east, double latitude_override = 0.0) {
+    const auto g = frame_.to_geodetic({north, east, 0.0});
+    vessel_io::FixReport r;
+    r.latitude_deg = latitude_override != 0.0 ? latitude_override : g.latitude_deg;
+    r.longitude_deg = g.longitude_deg;
+    const auto f = vessel_io::ros2::to_navsatfix(r, utc_ns());
+    NavSatFix m;
+    m.header_().stamp_().sec_(static_cast<std::int32_t>(f.stamp_ns / 1'000'000'000));
+    m.header_().stamp_().nanosec_(static_cast<std::uint32_t>(f.stamp_ns % 1'000'000'000));
+    m.status_().status_(static_cast<std::uint8_t>(f.status));
+    m.latitude_(f.latitude_deg);
+    m.longitude_(f.longitude_deg);
+    m.position_covariance_(f.position_covariance);
+    m.position_covariance_type_(static_cast<std::uint8_t>(f.position_covariance_type));
+    fix_.write(m);
+  }
+  void bad_yaw_and_imu() {
+    Float32 y;
+    y.data_(std::numeric_limits<float>::quiet_NaN());
+    yaw_.write(y);
+    Imu i;
+    i.angular_velocity_().z_(std::numeric_limits<double>::infinity());
+    imu_.write(i);
+  }
+  std::vector<JointState> references() {
+    std::lock_guard lock(m_);
+    return references_;
+  }
+  int actuation_matched() const { return actuation_.matched(); }
+
+ private:
+  using Float32 = std_msgs::msg::dds_::Float32_;
+  using Float32MultiArray = std_msgs::msg::dds_::Float32MultiArray_;
+  using Imu = sensor_msgs::msg::dds_::Imu_;
+  using JointState = sensor_msgs::msg::dds_::JointState_;
+  using NavSatFix = sensor_msgs::msg::dds_::NavSatFix_;
+  static std::string name(const char* topic) { return topic; }
+  static std::string resolved(const char* topic) {
+    return contract::resolve_name(topic, contract::kLabVesselId);
+  }
+
+  bus::Participant p_;
+  vessel_io::LocalFrame frame_{vessel_io::Datum{}};
+  double clock_ms_ = 0.0;
+  bus::Writer<Float32MultiArray> telemetry_;
+  bus::Writer<Float32> yaw_;
+  bus::Writer<Imu> imu_;
+  bus::Writer<NavSatFix> fix_;
+  std::mutex m_;
+  std::vector<JointState> references_;
+  bus::Reader<JointState> actuation_;
+};
+
+TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheState) {
+  const int domain = test_domain(3);
+  Bus bus(domain);
+  FakeRos2Bridge bridge(domain);
+  const std::string err = temp_path("gw_fake_ros2_stderr.txt");
+  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
+                        write_file("gw_fake_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
+                       err);
+  ASSERT_TRUE(eventually(
+      [&] {
+        bridge.telemetry(0.5);
+        bridge.fix(2.0, 3.0);
+        std::this_thread::sleep_for(40ms);
+        const auto s = bus.state();
+        return s && valid(*s);
+      },
+      15s))
+      << read_file(err);
+  EXPECT_NEAR(bus.state()->pose().x(), 2.0, 0.01);
+  EXPECT_NEAR(bus.state()->pose().y(), 3.0, 0.01);
+  EXPECT_NEAR(bus.state()->pose().psi(), 0.5, 0.01);
+
+  // Bad samples between good ones: 5 s at 25 Hz.
+  double worst_m = 0.0;
+  for (int i = 0; i < 125; ++i) {
+    bridge.telemetry(0.5);
+    if (i % 5 == 0) {
+      bridge.fix(40.0, -30.0, std::nan(""));  // NaN latitude: a fix with no position
+      bridge.telemetry(0.5, 20);              // one number short
+      bridge.telemetry(0.5, 21, true);        // NaN magnetometer
+      bridge.bad_yaw_and_imu();
+      bridge.fix(2.0, 3.0);
+    }
+    std::this_thread::sleep_for(40ms);
+    if (const auto s = bus.state(); s && valid(*s)) {
+      worst_m = std::max(worst_m, std::hypot(s->pose().x() - 2.0, s->pose().y() - 3.0));
+    }
+  }
+  EXPECT_LT(worst_m, 0.02) << "a bad sample moved the state";
+  EXPECT_TRUE(eventually(
+      [&] {
+        return bus.diagnostic("navsatfix_non_finite") >= 20 &&
+               bus.diagnostic("telemetry_wrong_length") >= 20 &&
+               bus.diagnostic("telemetry_non_finite") >= 20 &&
+               bus.diagnostic("yaw_non_finite") >= 20 && bus.diagnostic("imu_non_finite") >= 20;
+      },
+      3s))
+      << read_file(err);
+
+  // No command ever: every reference the bridge got is zero; the fixes stop: invalid.
+  const auto refs = bridge.references();
+  ASSERT_FALSE(refs.empty()) << "the gateway sent no reference";
+  for (const auto& j : refs) {
+    for (std::size_t i = 0; i < 3; ++i) ASSERT_EQ(j.velocity_()[i], 0.0) << j.name_()[i];
+  }
+  const auto stopped = Clock::now();
+  ASSERT_TRUE(eventually(
+      [&] {
+        bridge.telemetry(0.5);
+        std::this_thread::sleep_for(40ms);
+        const auto s = bus.state();
+        return s && (s->valid_mask() & msg::STATE_POSITION_VALID) == 0;
+      },
+      3s));
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - stopped).count(), 1.6);
+  EXPECT_GE(bus.diagnostic("gnss_fix_lost"), 1u);
+  EXPECT_EQ(gateway.stop(), 0) << read_file(err);
+}
+
+// References the lab's bridge must refuse (the simulator playing it): a JointState whose
+// arrays do not match its names, NaN values, unknown joints. Counted in the simulator's
+// heartbeat; the hull does not move.
+TEST(GatewayWithSimulator, Ros2BridgeRefusesBadJointStatesAndTheHullStays) {
+  const int domain = test_domain(4);
+  Bus bus(domain);
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn",
+                    "--config",
+                    write_file("sim_ros2_bad.yaml",
+                               "camera: {enabled: false}\nown_ship_io: ros2\n"
+                               "heartbeat_period_s: 0.1\n")},
+                   temp_path("sim_ros2_bad_stderr.txt"));
+  using JointState = sensor_msgs::msg::dds_::JointState_;
+  bus::Participant gateway_role(on_domain(domain), contract::embedded(), "vessel_gateway", nullptr);
+  const char* topic = "rt/{vessel_id}/reference/actuation";
+  auto actuation =
+      gateway_role.writer<JointState>(topic, contract::resolve_name(topic, contract::kLabVesselId));
+  ASSERT_TRUE(eventually([&] { return actuation.matched() > 0; }, 15s))
+      << read_file(temp_path("sim_ros2_bad_stderr.txt"));
+  ASSERT_TRUE(eventually([&] { return bus.truth_at(0).has_value(); }, 5s));
+  const auto start = *bus.truth_at(utc_ns());
+  const auto until = Clock::now() + 3s;
+  while (Clock::now() < until) {
+    JointState wrong_count;  // five names, two velocities: ignored whole
+    wrong_count.name_({"SB_aft_thruster_propeller", "PS_aft_thruster_propeller",
+                       "BOW_thruster_propeller", "SB_aft_thruster_joint", "PS_aft_thruster_joint"});
+    wrong_count.velocity_({3000.0, 3000.0});
+    actuation.write(wrong_count);
+    JointState nan_and_unknown;  // NaN speeds kept at 0, an unknown joint ignored
+    nan_and_unknown.name_({"SB_aft_thruster_propeller", "PS_aft_thruster_propeller", "rudder"});
+    nan_and_unknown.velocity_({std::nan(""), std::nan(""), 3000.0});
+    actuation.write(nan_and_unknown);
+    std::this_thread::sleep_for(50ms);
+  }
+  const auto end = *bus.truth_at(utc_ns());
+  EXPECT_LT(std::hypot(end.pose().x() - start.pose().x(), end.pose().y() - start.pose().y()), 0.05)
+      << "a refused reference moved the hull";
+  EXPECT_TRUE(eventually(
+      [&] {
+        return bus.diagnostic("actuation_rejected", "simulator") >= 20 &&
+               bus.diagnostic("actuation_non_finite", "simulator") >= 40 &&
+               bus.diagnostic("actuation_unknown_joint", "simulator") >= 20;
+      },
+      3s))
+      << read_file(temp_path("sim_ros2_bad_stderr.txt"));
+  EXPECT_EQ(sim.stop(), 0);
+}
+
 TEST(Gateway, BadConfigurationExitsTwoNamingTheKey) {
+  expect_config_rejected(HELMSMAN_GATEWAY, {"--set", "backend=ros2", "--set", "ros2.vessel_id=a/b"},
+                         "ros2.vessel_id");
   expect_config_rejected(
       HELMSMAN_GATEWAY,
       {"--config", write_file("gw_typo.yaml", "serial: {baud: 115200, buad: 9600}\n")},

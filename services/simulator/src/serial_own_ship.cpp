@@ -12,9 +12,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
-#include <numbers>
 #include <stdexcept>
 
 namespace helmsman::simulator_service {
@@ -56,23 +54,6 @@ int listen_tcp(const std::string& host, int port) {
   return fd;
 }
 
-// The IMU as the firmware reports it, from the truth (accelerations by differencing) and the
-// heading unit of the sensor model (heading and yaw rate, with its noise). Body x forward, y
-// starboard, z down; the accelerometer measures specific force (at rest: z = -g).
-vessel_io::FirmwareSensors imu(const vessel::VesselState& now, const vessel::VesselState& before,
-                               double dt_s, const vessel::MeasuredState& m,
-                               const SerialOwnShipSettings& s) {
-  vessel_io::FirmwareSensors f;
-  const double du = dt_s > 0.0 ? (now.u_mps - before.u_mps) / dt_s : 0.0;
-  const double dv = dt_s > 0.0 ? (now.v_mps - before.v_mps) / dt_s : 0.0;
-  f.accelerometer_mps2 = {du - now.r_radps * now.v_mps, dv + now.r_radps * now.u_mps, -9.81};
-  f.gyro_radps = {0.0, 0.0, m.r_radps};
-  const double b = s.magnetic_field_horizontal_ut;
-  f.magnetometer_ut = {b * std::cos(m.psi_rad), -b * std::sin(m.psi_rad),
-                       s.magnetic_field_vertical_ut};
-  return f;
-}
-
 }  // namespace
 
 SerialOwnShip::SerialOwnShip(const SerialOwnShipSettings& s, const AzimuthLayout& layout,
@@ -80,9 +61,10 @@ SerialOwnShip::SerialOwnShip(const SerialOwnShipSettings& s, const AzimuthLayout
     : s_(s),
       layout_(layout),
       epoch_ns_(epoch_ns),
-      firmware_(s.firmware),
-      frame_(s.datum),
-      telemetry_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / s.telemetry_rate_hz))) {
+      firmware_(s.boat.firmware),
+      frame_(s.boat.datum),
+      telemetry_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / s.boat.telemetry_rate_hz))),
+      sensors_(s.boat, layout) {
   master_ = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
   if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) {
     throw system_error("pseudo-terminal");
@@ -124,15 +106,7 @@ vessel::ThrusterCommand SerialOwnShip::exchange(std::int64_t t_ns,
     next_telemetry_ns_ = t_ns + telemetry_period_ns_;
   }
   serve_nmea(v);
-  const vessel_io::WireReference o = firmware_.output(t_ns);
-  vessel::ThrusterCommand c;
-  c.azimuths.resize(layout_.count);
-  c.azimuths[layout_.port] = {vessel_io::rpm_to_rps(o.port_rpm),
-                              vessel_io::degrees_to_rad(o.port_angle_deg)};
-  c.azimuths[layout_.starboard] = {vessel_io::rpm_to_rps(o.starboard_rpm),
-                                   vessel_io::degrees_to_rad(o.starboard_angle_deg)};
-  c.bow_pwm = o.bow;
-  return c;
+  return thruster_command(firmware_.output(t_ns), layout_);
 }
 
 void SerialOwnShip::read_host(std::int64_t t_ns) {
@@ -147,16 +121,7 @@ void SerialOwnShip::read_host(std::int64_t t_ns) {
 }
 
 void SerialOwnShip::send_telemetry(std::int64_t t_ns, const vessel::VesselSimulator& v) {
-  const auto& truth = v.truth();
-  const double dt =
-      previous_truth_ns_ < 0 ? 0.0 : static_cast<double>(t_ns - previous_truth_ns_) * 1e-9;
-  auto sensors = imu(truth, previous_truth_ns_ < 0 ? truth : previous_truth_, dt, v.measured(), s_);
-  previous_truth_ = truth;
-  previous_truth_ns_ = t_ns;
-  const auto& az = v.thrusters().azimuths();
-  sensors.measured_rpm_port = vessel_io::rps_to_rpm(az[layout_.port].speed_rps());
-  sensors.measured_rpm_starboard = vessel_io::rps_to_rpm(az[layout_.starboard].speed_rps());
-  write_host(firmware_.telemetry_line(t_ns, sensors));
+  write_host(firmware_.telemetry_line(t_ns, sensors_.sample(t_ns, v)));
 }
 
 void SerialOwnShip::write_host(const std::string& bytes) {
@@ -175,24 +140,7 @@ void SerialOwnShip::serve_nmea(const vessel::VesselSimulator& v) {
   const auto& m = v.measured();
   if (m.position_seq == last_fix_seq_) return;
   last_fix_seq_ = m.position_seq;
-  const std::int64_t utc_ns = epoch_ns_ + m.position_stamp_ns;
-  const auto g = frame_.to_geodetic({m.x_m, m.y_m, 0.0});
-  vessel_io::FixReport f;
-  f.utc_s_of_day = std::fmod(static_cast<double>(utc_ns) * 1e-9, 86400.0);
-  f.latitude_deg = g.latitude_deg;
-  f.longitude_deg = g.longitude_deg;
-  f.altitude_m = g.height_m;
-  f.quality = s_.fix_quality;
-  f.hdop = s_.hdop;
-  f.speed_mps = std::hypot(m.velocity_north_mps, m.velocity_east_mps);
-  const double course = std::atan2(m.velocity_east_mps, m.velocity_north_mps);
-  f.course_rad = course < 0.0 ? course + 2.0 * std::numbers::pi : course;
-  const std::time_t seconds = static_cast<std::time_t>(utc_ns / 1'000'000'000);
-  std::tm tm{};
-  gmtime_r(&seconds, &tm);
-  f.day = tm.tm_mday;
-  f.month = tm.tm_mon + 1;
-  f.year = tm.tm_year + 1900;
+  const auto f = fix_report(m, frame_, epoch_ns_ + m.position_stamp_ns, s_.boat);
   send_to_clients(vessel_io::format_gga(f) + vessel_io::format_rmc(f) + vessel_io::format_vtg(f));
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "boat_sensors.hpp"
 #include "conversions.hpp"
 #include "helmsman/vessel/simulator.hpp"
 #include "helmsman/vessel_io/firmware_emulator.hpp"
@@ -55,8 +56,7 @@ class SerialOwnShip {
   std::int64_t next_telemetry_ns_ = 0;
   std::int64_t telemetry_period_ns_;
   std::uint64_t last_fix_seq_ = 0;
-  vessel::VesselState previous_truth_;
-  std::int64_t previous_truth_ns_ = -1;
+  BoatSensors sensors_;
 };
 
 }  // namespace helmsman::simulator_service

@@ -57,11 +57,15 @@ void SimulatorService::activate(node::Context& ctx) {
   watchdog_.emplace(static_cast<std::int64_t>(std::llround(settings_.command_timeout_s * 1e9)));
   last_command_.azimuths.resize(layout_.count);
 
-  const bool serial = settings_.own_ship_io.mode == "serial";
-  // With own_ship_io serial the vessel gateway publishes the state and takes the commands.
-  if (serial) {
-    serial_own_ship_ =
-        std::make_unique<SerialOwnShip>(settings_.own_ship_io.serial, layout_, epoch_ns_);
+  const auto& io = settings_.own_ship_io;
+  // With own_ship_io serial or ros2 the vessel gateway publishes the state and takes the
+  // commands.
+  const bool dds = io.mode == "dds";
+  if (io.mode == "serial") {
+    serial_own_ship_ = std::make_unique<SerialOwnShip>(io.serial, layout_, epoch_ns_);
+  } else if (io.mode == "ros2") {
+    ros2_own_ship_ =
+        std::make_unique<Ros2OwnShip>(io.ros2, layout_, epoch_ns_, ctx.bus, ctx.diagnostics);
   } else {
     state_writer_.emplace(ctx.bus.writer<msg::VesselState>("helmsman/vessel_state"));
   }
@@ -75,7 +79,7 @@ void SimulatorService::activate(node::Context& ctx) {
         camera_params_, scenario_.seed, settings_.camera.camera_id,
         ctx.bus.writer<msg::CameraFrame>("helmsman/camera_frame"), ctx.diagnostics);
   }
-  if (!serial) {
+  if (dds) {
     command_reader_.emplace(ctx.bus.reader<msg::ThrusterCommand>(
         kCommandTopic,
         [this](const msg::ThrusterCommand& c, const bus::SampleMeta&) { on_command(c); }));
@@ -110,6 +114,9 @@ void SimulatorService::step(std::int64_t /*now_ns*/) {
   const std::int64_t steady_ns = clock_->steady_ns();
   if (serial_own_ship_) {
     vessel_->command(serial_own_ship_->exchange(sim_time_ns(), *vessel_));
+  } else if (ros2_own_ship_) {
+    vessel_->command(ros2_own_ship_->exchange(sim_time_ns(), *vessel_));
+    report_bridge_diagnostics();
   } else {
     apply_commands(steady_ns);
   }
@@ -174,6 +181,19 @@ void SimulatorService::report_command_diagnostics() {
          "non-finite model step discarded (last good state kept)");
 }
 
+// The bridge's refusals (own_ship_io ros2): what a ROS 2 node sending bad references sees.
+void SimulatorService::report_bridge_diagnostics() {
+  const auto& b = ros2_own_ship_->bridge();
+  mirror(*diagnostics_, "actuation_rejected", b.rejected(), reported_rejected_, node::Level::kWarn,
+         "JointState with position/velocity not as long as name: ignored");
+  mirror(*diagnostics_, "actuation_overridden", b.overridden(), reported_overridden_,
+         node::Level::kOk, "normal reference ignored while the priority channel holds");
+  mirror(*diagnostics_, "actuation_unknown_joint", b.unknown_joints(), reported_unknown_,
+         node::Level::kWarn, "JointState names a joint the boat does not have: entry ignored");
+  mirror(*diagnostics_, "actuation_non_finite", b.non_finite_values(), reported_nan_,
+         node::Level::kWarn, "NaN/inf joint value: that actuator's last reference kept");
+}
+
 // One sample per released sensor measurement: the topic runs at the sensors' rates.
 void SimulatorService::publish_measurement() {
   const auto& m = vessel_->measured();
@@ -204,6 +224,7 @@ void SimulatorService::deactivate() {
   command_reader_.reset();  // no more callbacks into this object
   camera_.reset();          // joins the render thread
   serial_own_ship_.reset();
+  ros2_own_ship_.reset();
   mission_writer_.reset();
   truth_obstacles_writer_.reset();
   truth_vessels_writer_.reset();

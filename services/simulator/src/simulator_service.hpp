@@ -13,6 +13,7 @@
 #include "helmsman/node/service.hpp"
 #include "helmsman/scenario/scenario.hpp"
 #include "helmsman/vessel/simulator.hpp"
+#include "ros2_own_ship.hpp"
 #include "serial_own_ship.hpp"
 #include "settings.hpp"
 
@@ -32,6 +33,7 @@ class SimulatorService final : public node::Service {
   void apply_commands(std::int64_t now_ns);
   void apply_watchdog(std::int64_t now_ns, bool received);
   void report_command_diagnostics();
+  void report_bridge_diagnostics();
   void publish_measurement();
   void publish_truth(std::int64_t stamp_ns);
   void post_camera_frame(std::int64_t stamp_ns);
@@ -62,6 +64,10 @@ class SimulatorService final : public node::Service {
   std::optional<bus::Writer<msg::Mission>> mission_writer_;
   std::unique_ptr<CameraWorker> camera_;
   std::unique_ptr<SerialOwnShip> serial_own_ship_;  // own_ship_io: serial
+  std::unique_ptr<Ros2OwnShip> ros2_own_ship_;      // own_ship_io: ros2
+  // The bridge's counters already mirrored to diagnostics.
+  std::uint64_t reported_rejected_ = 0, reported_overridden_ = 0, reported_unknown_ = 0,
+                reported_nan_ = 0;
 
   // Written by the DDS thread, taken by step(): the latest valid command.
   std::mutex command_mutex_;

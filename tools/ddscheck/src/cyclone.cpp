@@ -4,6 +4,8 @@
 #include <helmsman/msg_c/perception.h>
 #include <helmsman/msg_c/system.h>
 #include <helmsman/msg_c/vessel.h>
+#include <helmsman/ros2_c/sensor_msgs.h>
+#include <helmsman/ros2_c/std_msgs.h>
 
 #include <cstdio>
 #include <map>
@@ -30,6 +32,12 @@ const dds_topic_descriptor_t* descriptor(std::string_view type_name) {
       {"helmsman::msg::CameraFrame", &helmsman_msg_CameraFrame_desc},
       {"helmsman::msg::ServiceStatus", &helmsman_msg_ServiceStatus_desc},
       {"helmsman::msg::ControlStatus", &helmsman_msg_ControlStatus_desc},
+      // The Tito Neri's ROS 2 interface (idl/ros2/).
+      {"sensor_msgs::msg::dds_::JointState_", &sensor_msgs_msg_dds__JointState__desc},
+      {"sensor_msgs::msg::dds_::NavSatFix_", &sensor_msgs_msg_dds__NavSatFix__desc},
+      {"sensor_msgs::msg::dds_::Imu_", &sensor_msgs_msg_dds__Imu__desc},
+      {"std_msgs::msg::dds_::Float32_", &std_msgs_msg_dds__Float32__desc},
+      {"std_msgs::msg::dds_::Float32MultiArray_", &std_msgs_msg_dds__Float32MultiArray__desc},
   };
   auto it = table.find(type_name);
   return it == table.end() ? nullptr : it->second;

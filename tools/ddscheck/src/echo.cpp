@@ -29,15 +29,17 @@ bool open_route(const contract::Topic& t, dds_entity_t from, dds_entity_t to, Ro
     error = "no Cyclone type for " + t.type;
     return false;
   }
-  dds_entity_t tf = dds_create_topic(from, desc, t.name.c_str(), nullptr, nullptr);
-  dds_entity_t tt = dds_create_topic(to, desc, t.name.c_str(), nullptr, nullptr);
+  // The Tito Neri's ROS 2 topics under the lab's example VESSEL_ID.
+  const std::string name = contract::resolve_name(t.name, contract::kLabVesselId);
+  dds_entity_t tf = dds_create_topic(from, desc, name.c_str(), nullptr, nullptr);
+  dds_entity_t tt = dds_create_topic(to, desc, name.c_str(), nullptr, nullptr);
   if (tf < 0 || tt < 0) {
-    error = "cannot create topic " + t.name + ": " + dds_strretcode(tf < 0 ? tf : tt);
+    error = "cannot create topic " + name + ": " + dds_strretcode(tf < 0 ? tf : tt);
     return false;
   }
   auto rq = cyclone::to_cyclone(t.subscribers.front().qos);
   auto wq = cyclone::to_cyclone(t.publishers.front().qos);
-  r.topic = t.name;
+  r.topic = name;
   r.reader = dds_create_reader(from, tf, rq.get(), nullptr);
   r.writer = dds_create_writer(to, tt, wq.get(), nullptr);
   if (r.reader < 0 || r.writer < 0) {

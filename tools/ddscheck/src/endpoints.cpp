@@ -46,7 +46,7 @@ void compare_qos(const contract::Qos& want, const contract::Qos& got, bool write
 }
 
 void check_against_contract(const contract::Contract& c, const std::string& service, Found& f) {
-  const auto* t = c.find(f.topic);
+  const auto* t = c.match(f.topic);  // rt/<VESSEL_ID>/... matches rt/{vessel_id}/...
   if (t == nullptr) {
     f.problems.push_back("topic not in the contract");
     return;
@@ -87,7 +87,7 @@ std::vector<std::string> missing_endpoints(const contract::Contract& c, const st
                                            const std::map<std::string, Found>& found) {
   auto discovered = [&](const std::string& topic, bool writer) {
     for (const auto& [guid, f] : found) {
-      if (f.topic == topic && f.writer == writer) return true;
+      if (contract::name_matches(topic, f.topic) && f.writer == writer) return true;
     }
     return false;
   };
