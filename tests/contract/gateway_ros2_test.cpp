@@ -5,6 +5,7 @@
 // degrees; NaN where a joint has no such field), and when the commands stop the gateway
 // sends explicit zeros (angles held) within command_timeout_s plus one period.
 #include <gtest/gtest.h>
+#include <helmsman/ros2_c/sensor_msgs.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,8 +18,6 @@
 #include "helmsman/bus/participant.hpp"
 #include "process.hpp"
 #include "support.hpp"
-
-#include <helmsman/ros2_c/sensor_msgs.h>
 
 namespace helmsman::test {
 namespace {

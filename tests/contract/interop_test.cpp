@@ -91,7 +91,8 @@ TEST_P(Interop, FastDdsToCycloneAndBackKeepsEveryField) {
   if (type == "sensor_msgs::msg::dds_::NavSatFix_") return round_trip(full_navsatfix());
   if (type == "sensor_msgs::msg::dds_::Imu_") return round_trip(full_imu());
   if (type == "std_msgs::msg::dds_::Float32_") return round_trip(full_float32());
-  if (type == "std_msgs::msg::dds_::Float32MultiArray_") return round_trip(full_float32_multiarray());
+  if (type == "std_msgs::msg::dds_::Float32MultiArray_")
+    return round_trip(full_float32_multiarray());
   FAIL() << "no sample for type " << type << ": add one to tests/contract/samples.cpp";
 }
 

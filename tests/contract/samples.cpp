@@ -242,8 +242,7 @@ sensor_msgs::msg::dds_::JointState_ full_joint_state() {
   j.header_(ros2_header(""));
   j.name_({"SB_aft_thruster_propeller", "PS_aft_thruster_propeller", "BOW_thruster_propeller",
            "SB_aft_thruster_joint", kLongText});
-  j.position_({1.0, -DBL_MAX, DBL_MIN, 0.7854,
-               -2.356194490192345});
+  j.position_({1.0, -DBL_MAX, DBL_MIN, 0.7854, -2.356194490192345});
   j.velocity_({3600.0, -3600.0, -1.0, 1e-300, 0.0});
   j.effort_({42.0});
   return j;

@@ -21,9 +21,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <map>
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -235,10 +235,10 @@ TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
 TEST(GatewayWithSimulator, Ros2BridgeCommandMovesTheHullAndStateTracksTheTruth) {
   const int domain = test_domain(2);
   Bus bus(domain);
-  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn",
-                    "--config",
-                    write_file("sim_ros2.yaml", "camera: {enabled: false}\nown_ship_io: ros2\n")},
-                   temp_path("sim_ros2_stderr.txt"));
+  ChildProcess sim(
+      {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
+       write_file("sim_ros2.yaml", "camera: {enabled: false}\nown_ship_io: ros2\n")},
+      temp_path("sim_ros2_stderr.txt"));
   ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
                         write_file("gw_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
                        temp_path("gw_ros2_stderr.txt"));
@@ -506,6 +506,12 @@ TEST_F(GatewayOnAFakeBoat, BadInputIsCountedNoFixInvalidatesAndLinksReconnect) {
 // a valid state; NaN fixes, telemetry of the wrong length or with NaN, NaN yaw and Imu are
 // counted and never move or validate the state; without a command the reference is zero.
 class FakeRos2Bridge {
+  using Float32 = std_msgs::msg::dds_::Float32_;
+  using Float32MultiArray = std_msgs::msg::dds_::Float32MultiArray_;
+  using Imu = sensor_msgs::msg::dds_::Imu_;
+  using JointState = sensor_msgs::msg::dds_::JointState_;
+  using NavSatFix = sensor_msgs::msg::dds_::NavSatFix_;
+
  public:
   explicit FakeRos2Bridge(int domain)
       : p_(on_domain(domain), contract::embedded(), "tito_neri", nullptr),
@@ -517,13 +523,12 @@ class FakeRos2Bridge {
                             resolved("rt/{vessel_id}/telemetry/imu"))),
         fix_(p_.writer<NavSatFix>(name("rt/{vessel_id}/telemetry/gnss/fix"),
                                   resolved("rt/{vessel_id}/telemetry/gnss/fix"))),
-        actuation_(p_.reader<JointState>(
-            name("rt/{vessel_id}/reference/actuation"),
-            resolved("rt/{vessel_id}/reference/actuation"),
-            [this](const JointState& j, const auto&) {
-              std::lock_guard lock(m_);
-              references_.push_back(j);
-            })) {}
+        actuation_(p_.reader<JointState>(name("rt/{vessel_id}/reference/actuation"),
+                                         resolved("rt/{vessel_id}/reference/actuation"),
+                                         [this](const JointState& j, const auto&) {
+                                           std::lock_guard lock(m_);
+                                           references_.push_back(j);
+                                         })) {}
 
   void telemetry(double psi, std::size_t numbers = 21, bool nan = false) {
     vessel_io::Telemetry t;
@@ -569,11 +574,6 @@ class FakeRos2Bridge {
   int actuation_matched() const { return actuation_.matched(); }
 
  private:
-  using Float32 = std_msgs::msg::dds_::Float32_;
-  using Float32MultiArray = std_msgs::msg::dds_::Float32MultiArray_;
-  using Imu = sensor_msgs::msg::dds_::Imu_;
-  using JointState = sensor_msgs::msg::dds_::JointState_;
-  using NavSatFix = sensor_msgs::msg::dds_::NavSatFix_;
   static std::string name(const char* topic) { return topic; }
   static std::string resolved(const char* topic) {
     return contract::resolve_name(topic, contract::kLabVesselId);
@@ -596,9 +596,10 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
   Bus bus(domain);
   FakeRos2Bridge bridge(domain);
   const std::string err = temp_path("gw_fake_ros2_stderr.txt");
-  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
-                        write_file("gw_fake_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
-                       err);
+  ChildProcess gateway(
+      {HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
+       write_file("gw_fake_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
+      err);
   ASSERT_TRUE(eventually(
       [&] {
         bridge.telemetry(0.5);
@@ -666,12 +667,12 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
 TEST(GatewayWithSimulator, Ros2BridgeRefusesBadJointStatesAndTheHullStays) {
   const int domain = test_domain(4);
   Bus bus(domain);
-  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn",
-                    "--config",
-                    write_file("sim_ros2_bad.yaml",
-                               "camera: {enabled: false}\nown_ship_io: ros2\n"
-                               "heartbeat_period_s: 0.1\n")},
-                   temp_path("sim_ros2_bad_stderr.txt"));
+  ChildProcess sim(
+      {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
+       write_file("sim_ros2_bad.yaml",
+                  "camera: {enabled: false}\nown_ship_io: ros2\n"
+                  "heartbeat_period_s: 0.1\n")},
+      temp_path("sim_ros2_bad_stderr.txt"));
   using JointState = sensor_msgs::msg::dds_::JointState_;
   bus::Participant gateway_role(on_domain(domain), contract::embedded(), "vessel_gateway", nullptr);
   const char* topic = "rt/{vessel_id}/reference/actuation";

@@ -122,7 +122,8 @@ std::vector<const Topic*> topics_with(const std::vector<Topic>& topics,
 bool valid_vessel_id(std::string_view id) {
   auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
   if (id.empty() || !letter(id.front())) return false;
-  return std::all_of(id.begin(), id.end(), [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
+  return std::all_of(id.begin(), id.end(),
+                     [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
 }
 
 std::string resolve_name(std::string_view topic, std::string_view vessel_id) {

@@ -105,6 +105,40 @@ TEST(EmbeddedContract, CameraFramesStayBestEffortKeepLastOne) {
   EXPECT_EQ(q.history_depth, 1);
 }
 
+TEST(TopicNames, VesselIdPlaceholderResolvesAndMatchesOneRosNameSegment) {
+  EXPECT_EQ(hc::resolve_name("rt/{vessel_id}/telemetry", "RAS_TN_DB"), "rt/RAS_TN_DB/telemetry");
+  EXPECT_EQ(hc::resolve_name("helmsman/mission", "RAS_TN_DB"), "helmsman/mission");
+  EXPECT_TRUE(hc::name_matches("rt/{vessel_id}/telemetry", "rt/RAS_TN_OR/telemetry"));
+  EXPECT_TRUE(hc::name_matches("helmsman/mission", "helmsman/mission"));
+  EXPECT_FALSE(hc::name_matches("rt/{vessel_id}/telemetry", "rt//telemetry"));
+  EXPECT_FALSE(hc::name_matches("rt/{vessel_id}/telemetry", "rt/a/b/telemetry"));
+  EXPECT_FALSE(hc::name_matches("rt/{vessel_id}/telemetry", "rt/RAS/telemetry/imu"));
+  EXPECT_FALSE(hc::valid_vessel_id("9TN"));
+  EXPECT_TRUE(hc::valid_vessel_id("_tn9"));
+  const auto* t = hc::embedded().match("rt/RAS_TN_DB/telemetry/gnss/fix");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->type, "sensor_msgs::msg::dds_::NavSatFix_");
+  EXPECT_EQ(hc::embedded().match("rt/RAS_TN_DB/telemetry/gnss/fix/extra"), nullptr);
+}
+
+TEST(EmbeddedContract, TheBoatsRos2TopicsUseRos2NamingAndItsQos) {
+  int ros2_topics = 0;
+  for (const auto& t : hc::embedded().topics) {
+    if (!t.name.starts_with("rt/")) continue;
+    ++ros2_topics;
+    EXPECT_NE(t.type.find("::msg::dds_::"), std::string::npos) << t.name;
+    EXPECT_EQ(t.type.back(), '_') << t.name;
+    EXPECT_EQ(t.qos.durability, hc::Durability::kVolatile) << t.name;
+    EXPECT_EQ(t.qos.deadline_s, 0.0) << t.name;  // ROS 2's default profile has none
+  }
+  EXPECT_EQ(ros2_topics, 6);
+  const auto& fix = hc::embedded().topic("rt/{vessel_id}/telemetry/gnss/fix").qos;
+  EXPECT_EQ(fix.reliability, hc::Reliability::kBestEffort);  // sensor data
+  const auto& act = hc::embedded().topic("rt/{vessel_id}/reference/actuation").qos;
+  EXPECT_EQ(act.reliability, hc::Reliability::kReliable);
+  EXPECT_EQ(act.history_depth, 10);
+}
+
 TEST(Readme, TopicTableIsGeneratedFromTheContract) {
   std::ifstream f(HELMSMAN_README);
   ASSERT_TRUE(f) << "cannot open " << HELMSMAN_README;

@@ -34,8 +34,8 @@ BridgeTelemetry BridgeEmulator::telemetry(std::int64_t now_ns, const FirmwareSen
   BridgeTelemetry out;
   out.telemetry = firmware_.telemetry(now_ns, s);
   if (out.telemetry.imu_present()) {
-    out.yaw_rad =
-        magnetometer_heading(out.telemetry.magnetometer_ut[0], out.telemetry.magnetometer_ut[1], 0.0);
+    out.yaw_rad = magnetometer_heading(out.telemetry.magnetometer_ut[0],
+                                       out.telemetry.magnetometer_ut[1], 0.0);
   }
   return out;
 }

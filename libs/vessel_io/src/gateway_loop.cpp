@@ -97,8 +97,8 @@ GatewayStep GatewayLoop::step(std::int64_t now_ns, const GatewayInputs& in) {
   for (const auto& t : in.telemetry) on_telemetry(out, t.received_ns, t.telemetry);
   if (p_.heading_source == HeadingSource::kYaw) {
     for (const auto& y : in.yaw_rad) {
-      const bool gyro = yaw_rate_ && y.received_ns - yaw_rate_->received_ns <=
-                                         to_ns(p_.telemetry_timeout_s);
+      const bool gyro =
+          yaw_rate_ && y.received_ns - yaw_rate_->received_ns <= to_ns(p_.telemetry_timeout_s);
       on_heading(y.received_ns, wrap_pi(y.value + p_.heading_offset_rad),
                  gyro ? std::optional(yaw_rate_->value) : std::nullopt);
     }

@@ -31,7 +31,7 @@ int gga_quality(const NavSatFix& f, std::optional<double> sigma_m, double rtk_fi
       return static_cast<int>(GgaQuality::kDgps);
     case NavSatStatus::kGbasFix:
       return static_cast<int>(sigma_m && *sigma_m <= rtk_fixed_max_std_m ? GgaQuality::kRtkFixed
-                                                                          : GgaQuality::kRtkFloat);
+                                                                         : GgaQuality::kRtkFloat);
     default:
       return static_cast<int>(GgaQuality::kNoFix);
   }
@@ -131,8 +131,8 @@ NavSatFix to_navsatfix(const FixReport& r, std::int64_t utc_ns) {
   f.longitude_deg = r.longitude_deg;
   f.altitude_m = r.altitude_m;
   const double sigma = sigma_per_hdop_m(r.quality) * r.hdop;
-  f.position_covariance = {sigma * sigma, 0.0, 0.0, 0.0, sigma * sigma, 0.0,
-                           0.0,           0.0, 4.0 * sigma * sigma};
+  f.position_covariance = {sigma * sigma,      0.0, 0.0, 0.0, sigma * sigma, 0.0, 0.0, 0.0,
+                           4.0 * sigma * sigma};
   f.position_covariance_type = kCovarianceApproximated;
   return f;
 }

@@ -109,7 +109,7 @@ TEST(Ros2NavSatFix, StatusAndCovarianceGiveTheFixRank) {
   const LocalFrame frame{Datum{}};
   const auto rtk = ros2::to_gga(fix_at(frame, kStart, 3.0, 4.0, 4, 0.6), 0.05);
   ASSERT_TRUE(rtk.gga);
-  EXPECT_EQ(rtk.gga->quality, 4);   // GBAS, sigma 0.012 m: RTK fixed
+  EXPECT_EQ(rtk.gga->quality, 4);  // GBAS, sigma 0.012 m: RTK fixed
   EXPECT_NEAR(rtk.gga->hdop, 0.6, 1e-9);
   const auto p = frame.to_ned({rtk.gga->latitude_deg, rtk.gga->longitude_deg, 0.0});
   EXPECT_NEAR(p.north_m, 3.0, 1e-6);
@@ -166,9 +166,8 @@ TEST(BridgeEmulator, ReferenceDrivesTheFirmwareWithItsWatchdogAndPriority) {
   EXPECT_DOUBLE_EQ(bridge.output(kStart + 3900 * kMs).port_rpm, 1200.0);
   EXPECT_EQ(bridge.output(kStart + 4100 * kMs), WireReference{});
   // Dead band: 300 rpm does not turn the propeller.
-  ASSERT_TRUE(bridge.on_reference(kStart + 5000 * kMs,
-                                  ros2::to_joint_reference(WireReference{300.0, 300.0, 0, 0, 0}),
-                                  false));
+  ASSERT_TRUE(bridge.on_reference(
+      kStart + 5000 * kMs, ros2::to_joint_reference(WireReference{300.0, 300.0, 0, 0, 0}), false));
   EXPECT_DOUBLE_EQ(bridge.output(kStart + 5000 * kMs).port_rpm, 0.0);
   // A priority reference holds the normal channel off for 3 s.
   ASSERT_TRUE(bridge.on_reference(

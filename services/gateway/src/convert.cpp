@@ -1,10 +1,10 @@
 #include "convert.hpp"
 
+#include <cmath>
+
 #include "helmsman/bus/header.hpp"
 #include "helmsman/bus/ros2_header.hpp"
 #include "helmsman/bus/vessel_state.hpp"
-
-#include <cmath>
 
 namespace helmsman::gateway_service {
 

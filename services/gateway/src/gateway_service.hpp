@@ -60,7 +60,7 @@ class GatewayService final : public node::Service {
   // timeout); its system clock only stamps messages and checks the fixes' UTC age.
   const support::Clock* clock_ = nullptr;
   std::optional<Link> serial_, nmea_;  // serial backend
-  std::optional<Ros2Link> ros2_;        // ros2 backend
+  std::optional<Ros2Link> ros2_;       // ros2 backend
   std::set<vessel_io::GatewayEvent> logged_;
   std::uint64_t seq_ = 0;
   std::int64_t next_step_ns_ = 0;

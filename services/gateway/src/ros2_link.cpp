@@ -35,7 +35,8 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
     : s_(s),
       clock_(clock),
       wake_(std::move(wake)),
-      actuation_(bus.writer<JointState>(kActuation, contract::resolve_name(kActuation, s.vessel_id))) {
+      actuation_(
+          bus.writer<JointState>(kActuation, contract::resolve_name(kActuation, s.vessel_id))) {
   auto name = [&](const char* topic) { return contract::resolve_name(topic, s_.vessel_id); };
   telemetry_.emplace(bus.reader<Float32MultiArray>(
       kTelemetry, name(kTelemetry), [this](const Float32MultiArray& m, const bus::SampleMeta&) {
@@ -48,15 +49,16 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
           }
         });
       }));
-  yaw_.emplace(bus.reader<Float32>(kYaw, name(kYaw), [this](const Float32& m, const bus::SampleMeta&) {
-    queue([&](vessel_io::GatewayInputs& in, std::int64_t now) {
-      if (std::isfinite(m.data_())) {
-        in.yaw_rad.push_back({now, m.data_()});
-      } else {
-        in.refused.push_back(GatewayEvent::kYawNonFinite);
-      }
-    });
-  }));
+  yaw_.emplace(
+      bus.reader<Float32>(kYaw, name(kYaw), [this](const Float32& m, const bus::SampleMeta&) {
+        queue([&](vessel_io::GatewayInputs& in, std::int64_t now) {
+          if (std::isfinite(m.data_())) {
+            in.yaw_rad.push_back({now, m.data_()});
+          } else {
+            in.refused.push_back(GatewayEvent::kYawNonFinite);
+          }
+        });
+      }));
   imu_.emplace(bus.reader<Imu>(kImu, name(kImu), [this](const Imu& m, const bus::SampleMeta&) {
     const auto r = yaw_rate_radps(m);
     queue([&](vessel_io::GatewayInputs& in, std::int64_t now) {
@@ -67,17 +69,17 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
       }
     });
   }));
-  fix_.emplace(bus.reader<NavSatFix>(kFix, name(kFix), [this](const NavSatFix& m,
-                                                              const bus::SampleMeta&) {
-    const auto d = ros2::to_gga(to_navsatfix(m), s_.rtk_fixed_max_std_m);
-    queue([&](vessel_io::GatewayInputs& in, std::int64_t now) {
-      if (d.gga) {
-        in.fixes.push_back({now, *d.gga});
-      } else {
-        in.refused.push_back(GatewayEvent::kNavSatFixNonFinite);
-      }
-    });
-  }));
+  fix_.emplace(
+      bus.reader<NavSatFix>(kFix, name(kFix), [this](const NavSatFix& m, const bus::SampleMeta&) {
+        const auto d = ros2::to_gga(to_navsatfix(m), s_.rtk_fixed_max_std_m);
+        queue([&](vessel_io::GatewayInputs& in, std::int64_t now) {
+          if (d.gga) {
+            in.fixes.push_back({now, *d.gga});
+          } else {
+            in.refused.push_back(GatewayEvent::kNavSatFixNonFinite);
+          }
+        });
+      }));
 }
 
 // DDS thread: stamp with the steady clock, hand over, wake the I/O thread.

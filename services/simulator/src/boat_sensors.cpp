@@ -6,7 +6,8 @@
 
 namespace helmsman::simulator_service {
 
-vessel_io::FirmwareSensors BoatSensors::sample(std::int64_t t_ns, const vessel::VesselSimulator& v) {
+vessel_io::FirmwareSensors BoatSensors::sample(std::int64_t t_ns,
+                                               const vessel::VesselSimulator& v) {
   const auto& now = v.truth();
   const auto& before = previous_truth_ns_ < 0 ? now : previous_truth_;
   const double dt_s =

@@ -92,10 +92,26 @@ TEST(SerialOwnShip, SettingsAreStrict) {
   const auto io = read_own_ship_io(ok);
   EXPECT_EQ(io.mode, "serial");
   EXPECT_EQ(io.serial.nmea_port, 9100);
-  EXPECT_EQ(io.serial.firmware.field_order, vessel_io::FieldOrder::kStarboardFirst);
+  EXPECT_EQ(io.serial.boat.firmware.field_order, vessel_io::FieldOrder::kStarboardFirst);
   auto bad = config::Reader::from_string("own_ship_io: ros3\n", "sim.yaml");
   EXPECT_THROW(read_own_ship_io(bad), config::ConfigError);
   auto typo = config::Reader::from_string("serial_own_ship: {nmea_prot: 1}\n", "sim.yaml");
+  EXPECT_THROW(read_own_ship_io(typo), config::ConfigError);
+}
+
+TEST(Ros2OwnShip, SettingsShareTheBoatKeysAndCheckTheVesselId) {
+  auto ok = config::Reader::from_string(
+      "own_ship_io: ros2\nros2_own_ship: {vessel_id: RAS_TN_OR, watchdog_s: 2, fix_quality: 5}\n",
+      "sim.yaml");
+  const auto io = read_own_ship_io(ok);
+  EXPECT_EQ(io.mode, "ros2");
+  EXPECT_EQ(io.ros2.vessel_id, "RAS_TN_OR");
+  EXPECT_DOUBLE_EQ(io.ros2.boat.firmware.watchdog_s, 2.0);
+  EXPECT_EQ(io.ros2.boat.fix_quality, 5);
+  EXPECT_DOUBLE_EQ(io.ros2.priority_hold_s, 3.0);
+  auto bad_id = config::Reader::from_string("ros2_own_ship: {vessel_id: 'RAS TN'}\n", "sim.yaml");
+  EXPECT_THROW(read_own_ship_io(bad_id), config::ConfigError);
+  auto typo = config::Reader::from_string("ros2_own_ship: {devcie_link: x}\n", "sim.yaml");
   EXPECT_THROW(read_own_ship_io(typo), config::ConfigError);
 }
 

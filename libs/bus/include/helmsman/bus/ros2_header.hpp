@@ -8,7 +8,8 @@
 
 namespace helmsman::bus {
 
-inline std_msgs::msg::dds_::Header_ ros2_header(std::int64_t stamp_ns, const std::string& frame_id) {
+inline std_msgs::msg::dds_::Header_ ros2_header(std::int64_t stamp_ns,
+                                                const std::string& frame_id) {
   constexpr std::int64_t kNsPerS = 1'000'000'000;
   const std::int64_t sec = stamp_ns >= 0 ? stamp_ns / kNsPerS : (stamp_ns + 1) / kNsPerS - 1;
   std_msgs::msg::dds_::Header_ h;

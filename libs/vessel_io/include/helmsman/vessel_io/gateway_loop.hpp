@@ -54,8 +54,8 @@ struct GatewayParams {
   double jump_floor_m = 0.5;         // ... unless it is closer than this [m]
   double telemetry_timeout_s = 0.5;  // [s]
   HeadingSource heading_source = HeadingSource::kMagnetometer;
-  double heading_offset_rad = 0.0;   // magnetometer (or yaw) -> true heading calibration [rad]
-  double heading_std_rad = 0.02;     // reported 1-sigma heading error [rad]
+  double heading_offset_rad = 0.0;  // magnetometer (or yaw) -> true heading calibration [rad]
+  double heading_std_rad = 0.02;    // reported 1-sigma heading error [rad]
   NavEstimatorParams estimator;
 };
 
@@ -121,14 +121,14 @@ struct TimedValue {
 struct GatewayInputs {
   std::optional<ActuatorSetpoint> command;  // the latest, however old
   std::int64_t command_received_ns = 0;
-  bool command_is_new = false;  // arrived since the last step: write at once
-  std::vector<TimedText> serial_lines;    // serial backend: the firmware's lines
-  std::vector<TimedText> nmea_sentences;  // serial backend: the receiver's sentences
-  std::vector<TimedTelemetry> telemetry;  // ros2 backend: the telemetry numbers
-  std::vector<TimedFix> fixes;            // ros2 backend: NavSatFix as fixes
-  std::vector<TimedValue> yaw_rad;        // ros2 backend: state/yaw [rad]
-  std::vector<TimedValue> yaw_rate_radps; // ros2 backend: Imu yaw rate, clockwise + [rad/s]
-  std::vector<GatewayEvent> refused;      // ros2 backend: bad samples, counted here
+  bool command_is_new = false;             // arrived since the last step: write at once
+  std::vector<TimedText> serial_lines;     // serial backend: the firmware's lines
+  std::vector<TimedText> nmea_sentences;   // serial backend: the receiver's sentences
+  std::vector<TimedTelemetry> telemetry;   // ros2 backend: the telemetry numbers
+  std::vector<TimedFix> fixes;             // ros2 backend: NavSatFix as fixes
+  std::vector<TimedValue> yaw_rad;         // ros2 backend: state/yaw [rad]
+  std::vector<TimedValue> yaw_rate_radps;  // ros2 backend: Imu yaw rate, clockwise + [rad/s]
+  std::vector<GatewayEvent> refused;       // ros2 backend: bad samples, counted here
   // UTC now [ns since the Unix epoch], for the fixes' UTC age; nullopt: now_ns is UTC. (The
   // node steps on a steady clock, which a clock adjustment cannot turn into a timeout.)
   std::optional<std::int64_t> utc_ns;
@@ -147,9 +147,9 @@ struct StateEstimate {
 struct GatewayStep {
   std::vector<std::string> lines;          // serial: to write to the device, in order
   std::optional<WireReference> reference;  // the same as values (ros2: the JointState)
-  std::optional<StateEstimate> state;  // to publish (new fix, telemetry or validity)
-  std::vector<GatewayEvent> events;    // counted in this step, in order
-  bool zero_reference = false;         // what was written is the safe zero
+  std::optional<StateEstimate> state;      // to publish (new fix, telemetry or validity)
+  std::vector<GatewayEvent> events;        // counted in this step, in order
+  bool zero_reference = false;             // what was written is the safe zero
 };
 
 class GatewayLoop {
@@ -158,7 +158,9 @@ class GatewayLoop {
   GatewayStep step(std::int64_t now_ns, const GatewayInputs& in);
   // The zero reference, for the caller's shutdown and exception paths.
   WireReference zero_reference() const;
-  std::string zero_reference_line() const { return format_reference(zero_reference(), p_.field_order); }
+  std::string zero_reference_line() const {
+    return format_reference(zero_reference(), p_.field_order);
+  }
   std::uint64_t count(GatewayEvent e) const { return counts_[static_cast<std::size_t>(e)]; }
   const StateEstimate& last_state() const { return state_; }
 

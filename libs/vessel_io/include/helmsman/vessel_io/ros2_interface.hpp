@@ -18,11 +18,12 @@
 namespace helmsman::vessel_io::ros2 {
 
 // Joint names of the actuation reference (sensor_msgs/JointState).
-inline constexpr std::string_view kStarboardPropeller = "SB_aft_thruster_propeller";  // velocity, rpm
-inline constexpr std::string_view kPortPropeller = "PS_aft_thruster_propeller";       // velocity, rpm
-inline constexpr std::string_view kBowPropeller = "BOW_thruster_propeller";  // velocity, -1..1
-inline constexpr std::string_view kStarboardAzimuth = "SB_aft_thruster_joint";  // position, rad
-inline constexpr std::string_view kPortAzimuth = "PS_aft_thruster_joint";       // position, rad
+inline constexpr std::string_view kStarboardPropeller =
+    "SB_aft_thruster_propeller";                                                 // velocity, rpm
+inline constexpr std::string_view kPortPropeller = "PS_aft_thruster_propeller";  // velocity, rpm
+inline constexpr std::string_view kBowPropeller = "BOW_thruster_propeller";      // velocity, -1..1
+inline constexpr std::string_view kStarboardAzimuth = "SB_aft_thruster_joint";   // position, rad
+inline constexpr std::string_view kPortAzimuth = "PS_aft_thruster_joint";        // position, rad
 
 // sensor_msgs/NavSatStatus.status and NavSatFix.position_covariance_type.
 enum class NavSatStatus : int { kNoFix = -1, kFix = 0, kSbasFix = 1, kGbasFix = 2 };
@@ -44,8 +45,8 @@ JointReference to_joint_reference(const WireReference& r);
 // one (a missing name or a NaN keeps it); angles rounded to whole degrees. A position or
 // velocity array neither empty nor as long as `name` makes the message ignored whole.
 struct JointApplied {
-  WireReference reference;  // the held reference with the message applied
-  bool accepted = false;    // false: wrong array length, the message changed nothing
+  WireReference reference;    // the held reference with the message applied
+  bool accepted = false;      // false: wrong array length, the message changed nothing
   int unknown_joints = 0;     // names that are not one of the five (entry ignored)
   int non_finite_values = 0;  // NaN/inf on a joint's own field (last value kept)
 };
