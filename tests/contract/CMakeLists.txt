@@ -22,10 +22,11 @@ target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_PERCEPTION="$<TARGET_FILE:helmsman-perception>"
   HELMSMAN_CONTROL="$<TARGET_FILE:helmsman-control>"
   HELMSMAN_EVALUATION="$<TARGET_FILE:helmsman-evaluation>"
+  HELMSMAN_GATEWAY="$<TARGET_FILE:helmsman-gateway>"
   HELMSMAN_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/endpoints_run"
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator
-  helmsman-guidance helmsman-perception helmsman-control helmsman-evaluation)
+  helmsman-guidance helmsman-perception helmsman-control helmsman-evaluation helmsman-gateway)
 
 # The vessel gateway's ROS 2 output decoded by Cyclone DDS's own generated types.
 helmsman_test(contract_gateway_ros2_test SOURCES gateway_ros2_test.cpp

@@ -121,16 +121,19 @@ TEST(EndpointsNegative, NothingDiscoveredHasItsOwnExitCode) {
   EXPECT_EQ(r.report["discovered"].get<int>(), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
-                         ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR, {}, true},
-                                           ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
-                                           ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
-                                           ServiceBinary{"perception", HELMSMAN_PERCEPTION},
-                                           ServiceBinary{"control", HELMSMAN_CONTROL},
-                                           ServiceBinary{"evaluation",
-                                                         HELMSMAN_EVALUATION,
-                                                         {"--set", "run_dir=" HELMSMAN_RUN_DIR}}),
-                         [](const auto& param_info) { return param_info.param.service; });
+INSTANTIATE_TEST_SUITE_P(
+    Services, Endpoints,
+    ::testing::Values(
+        ServiceBinary{"monitor", HELMSMAN_MONITOR, {}, true},
+        ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
+        ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
+        ServiceBinary{"perception", HELMSMAN_PERCEPTION},
+        ServiceBinary{"control", HELMSMAN_CONTROL},
+        ServiceBinary{"evaluation", HELMSMAN_EVALUATION, {"--set", "run_dir=" HELMSMAN_RUN_DIR}},
+        // With the ros2 backend every endpoint of the
+        // role exists (rt/RAS_TN_DB/... included).
+        ServiceBinary{"vessel_gateway", HELMSMAN_GATEWAY, {"--set", "backend=ros2"}}),
+    [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace
 }  // namespace helmsman::test

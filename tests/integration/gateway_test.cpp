@@ -202,6 +202,7 @@ void drive_and_track(Bus& bus, const std::function<std::string()>& log) {
   EXPECT_LT(worst_rad, 0.06);
   EXPECT_NEAR(under_way.u(), truth_now->u(), 0.1);
   EXPECT_EQ(bus.diagnostic("firmware_error"), 0u) << log();
+  EXPECT_EQ(bus.diagnostic("firmware_reset"), 0u) << log();  // the board never restarted
 }
 
 TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
@@ -657,7 +658,8 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
       },
       3s));
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - stopped).count(), 1.6);
-  EXPECT_GE(bus.diagnostic("gnss_fix_lost"), 1u);
+  // The heartbeat (every 0.1 s) may still carry the count from before.
+  EXPECT_TRUE(eventually([&] { return bus.diagnostic("gnss_fix_lost") >= 1; }, 2s));
   EXPECT_EQ(gateway.stop(), 0) << read_file(err);
 }
 

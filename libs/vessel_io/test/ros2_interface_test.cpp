@@ -157,7 +157,7 @@ TEST(Ros2Telemetry, TwentyOneNumbersRoundTripOthersAreRefused) {
 }
 
 TEST(BridgeEmulator, ReferenceDrivesTheFirmwareWithItsWatchdogAndPriority) {
-  BridgeEmulator bridge{BridgeParams{}};
+  BridgeEmulator bridge{BridgeParams{}, kStart};
   const auto j = ros2::to_joint_reference(WireReference{1200.0, 1500.0, 0.0, 10, -10});
   ASSERT_TRUE(bridge.on_reference(kStart, j, false));
   EXPECT_DOUBLE_EQ(bridge.output(kStart).starboard_rpm, 1500.0);
@@ -179,10 +179,15 @@ TEST(BridgeEmulator, ReferenceDrivesTheFirmwareWithItsWatchdogAndPriority) {
 }
 
 TEST(BridgeEmulator, TelemetryCarriesTheMagnetometerYaw) {
-  BridgeEmulator bridge{BridgeParams{}};
+  BridgeEmulator bridge{BridgeParams{}, kStart};
   FirmwareSensors s;
   s.magnetometer_ut = {18.5 * std::cos(1.0), -18.5 * std::sin(1.0), 45.5};
-  const auto t = bridge.telemetry(kStart, s);
+  const auto t = bridge.telemetry(kStart + 100 * kMs, s);
+  EXPECT_DOUBLE_EQ(t.telemetry.arduino_clock_ms, 100.0);
+  // The first reference does not restart the board (the gateway would count a reset).
+  ASSERT_TRUE(bridge.on_reference(
+      kStart + 200 * kMs, ros2::to_joint_reference(WireReference{900, 900, 0, 0, 0}), false));
+  EXPECT_DOUBLE_EQ(bridge.telemetry(kStart + 300 * kMs, s).telemetry.arduino_clock_ms, 300.0);
   ASSERT_TRUE(t.yaw_rad);
   EXPECT_NEAR(*t.yaw_rad, 1.0, 1e-9);
   s.imu_enabled = false;

@@ -81,7 +81,7 @@ Ros2OwnShip::Ros2OwnShip(const Ros2OwnShipSettings& s, const AzimuthLayout& layo
     : s_(s),
       layout_(layout),
       epoch_ns_(epoch_ns),
-      bridge_(bridge_params(s)),
+      bridge_(bridge_params(s), 0),  // the Arduino boots with the simulation
       sensors_(s.boat, layout),
       frame_(s.boat.datum),
       telemetry_period_ns_(static_cast<std::int64_t>(std::llround(1e9 / s.boat.telemetry_rate_hz))),

@@ -53,7 +53,7 @@ void check_against_contract(const contract::Contract& c, const std::string& serv
   }
   if (f.type != t->type) f.problems.push_back("type " + f.type + ", contract " + t->type);
   try {
-    const auto& want = f.writer ? c.writer_qos(f.topic, service) : c.reader_qos(f.topic, service);
+    const auto& want = f.writer ? c.writer_qos(t->name, service) : c.reader_qos(t->name, service);
     compare_qos(want, f.qos, f.writer, f.problems);
   } catch (const std::out_of_range& e) {
     f.problems.push_back(e.what());

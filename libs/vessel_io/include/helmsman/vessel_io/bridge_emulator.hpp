@@ -27,7 +27,10 @@ struct BridgeTelemetry {
 
 class BridgeEmulator {
  public:
-  explicit BridgeEmulator(const BridgeParams& p) : p_(p), firmware_(p.firmware) {}
+  // The Arduino behind it boots at boot_ns (its telemetry clock counts from there).
+  BridgeEmulator(const BridgeParams& p, std::int64_t boot_ns) : p_(p), firmware_(p.firmware) {
+    firmware_.reset(boot_ns);
+  }
   // A JointState on reference/actuation (priority: reference/actuation_prio). False when it
   // was ignored (wrong array lengths, or the normal channel while the priority one holds).
   bool on_reference(std::int64_t now_ns, const ros2::JointReference& j, bool priority);
