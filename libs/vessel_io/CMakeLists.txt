@@ -17,11 +17,12 @@ if(HELMSMAN_TESTS)
     LIBS helmsman::vessel_io)
 endif()
 
-# libFuzzer targets (preset fuzz, clang): the serial line and NMEA parsers through the
-# whole GatewayLoop, from the seed corpora, $HELMSMAN_FUZZ_SECONDS (default 20) each. New
-# inputs go to the build tree, never into the committed seeds.
+# libFuzzer targets (preset fuzz, clang): the serial line and NMEA parsers, and the ros2
+# backend's sample decoding, through the whole GatewayLoop, from the seed corpora,
+# $HELMSMAN_FUZZ_SECONDS (default 20) each. New inputs go to the build tree, never into the
+# committed seeds.
 if(HELMSMAN_FUZZ)
-  foreach(input serial_line nmea)
+  foreach(input serial_line nmea ros2_sample)
     add_executable(${input}_fuzz fuzz/${input}_fuzz.cpp)
     target_link_libraries(${input}_fuzz PRIVATE helmsman::vessel_io)
     target_link_options(${input}_fuzz PRIVATE -fsanitize=fuzzer)

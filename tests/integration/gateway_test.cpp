@@ -637,7 +637,7 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
         return bus.diagnostic("navsatfix_non_finite") >= 20 &&
                bus.diagnostic("telemetry_wrong_length") >= 20 &&
                bus.diagnostic("telemetry_non_finite") >= 20 &&
-               bus.diagnostic("yaw_non_finite") >= 20 && bus.diagnostic("imu_non_finite") >= 20;
+               bus.diagnostic("yaw_invalid") >= 20 && bus.diagnostic("imu_invalid") >= 20;
       },
       3s))
       << read_file(err);

@@ -58,8 +58,8 @@ constexpr std::array<const char*, kGatewayEventCount> kEventNames = {
     "navsatfix_non_finite",
     "telemetry_wrong_length",
     "telemetry_non_finite",
-    "yaw_non_finite",
-    "imu_non_finite",
+    "yaw_invalid",
+    "imu_invalid",
 };
 
 }  // namespace

@@ -45,6 +45,7 @@ void NavEstimator::on_fix(std::int64_t t_ns, double north_m, double east_m) {
 }
 
 void NavEstimator::on_heading(std::int64_t t_ns, double psi_rad, std::optional<double> gyro_r) {
+  if (gyro_r && !(std::abs(*gyro_r) <= kMaxYawRateRadps)) gyro_r.reset();  // NaN fails too
   const double dt = static_cast<double>(t_ns - heading_ns_) * 1e-9;
   if (headings_ == 0 || dt <= 0.0 || dt > p_.restart_after_s) {
     psi_ = psi_rad;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace helmsman::vessel_io::ros2 {
 namespace {
@@ -159,6 +160,16 @@ std::vector<float> encode_telemetry(const Telemetry& t) {
   std::vector<float> out;
   for (double v : telemetry_fields(t)) out.push_back(static_cast<float>(v));
   return out;
+}
+
+std::optional<double> usable_yaw(double yaw_rad) {
+  if (!std::isfinite(yaw_rad) || std::abs(yaw_rad) > 2.0 * std::numbers::pi) return std::nullopt;
+  return yaw_rad;
+}
+
+std::optional<double> usable_yaw_rate(double r) {
+  if (!std::isfinite(r) || std::abs(r) > kMaxYawRateRadps) return std::nullopt;
+  return r;
 }
 
 std::array<double, 4> yaw_quaternion(double psi_rad) {

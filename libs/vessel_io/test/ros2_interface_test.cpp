@@ -11,6 +11,7 @@
 #include "helmsman/vessel_io/bridge_emulator.hpp"
 #include "helmsman/vessel_io/gateway_loop.hpp"
 #include "helmsman/vessel_io/local_frame.hpp"
+#include "helmsman/vessel_io/nav_estimator.hpp"
 
 namespace helmsman::vessel_io {
 namespace {
@@ -156,6 +157,25 @@ TEST(Ros2Telemetry, TwentyOneNumbersRoundTripOthersAreRefused) {
   EXPECT_EQ(ros2::decode_telemetry(nan).fault, ros2::TelemetryFault::kNonFinite);
 }
 
+TEST(Ros2YawAndRate, ImplausibleValuesAreRefusedAndTheEstimatorIgnoresAHugeGyro) {
+  EXPECT_EQ(ros2::usable_yaw(-3.0), -3.0);
+  EXPECT_EQ(ros2::usable_yaw(6.0), 6.0);  // [0, 2 pi) convention
+  EXPECT_FALSE(ros2::usable_yaw(7.0));
+  EXPECT_FALSE(ros2::usable_yaw(kNan));
+  EXPECT_EQ(ros2::usable_yaw_rate(-1.5), -1.5);
+  EXPECT_FALSE(ros2::usable_yaw_rate(1e308));
+  EXPECT_FALSE(ros2::usable_yaw_rate(INFINITY));
+  // Found by ros2_sample_fuzz: a 1e308 rad/s gyro drove the heading to inf. The estimator
+  // now estimates the rate instead.
+  NavEstimator e{NavEstimatorParams{}};
+  e.on_heading(kStart, 0.3, 0.0);
+  e.on_heading(kStart + 40 * kMs, 0.3, 1e308);
+  e.on_heading(kStart + 80 * kMs, 0.3, kNan);
+  EXPECT_TRUE(std::isfinite(e.psi_rad()));
+  EXPECT_NEAR(e.psi_rad(), 0.3, 1e-9);
+  EXPECT_NEAR(e.r_radps(), 0.0, 1e-9);
+}
+
 TEST(BridgeEmulator, ReferenceDrivesTheFirmwareWithItsWatchdogAndPriority) {
   BridgeEmulator bridge{BridgeParams{}, kStart};
   const auto j = ros2::to_joint_reference(WireReference{1200.0, 1500.0, 0.0, 10, -10});
@@ -238,11 +258,11 @@ TEST(GatewayLoopOnRos2, NoYawInvalidatesTheHeadingRefusedSamplesAreCountedOnly) 
   EXPECT_TRUE(loop.last_state().heading_valid);
   // Only refused samples afterwards: counted, the heading times out, zero reference.
   GatewayInputs bad;
-  bad.refused = {GatewayEvent::kYawNonFinite, GatewayEvent::kTelemetryWrongLength,
+  bad.refused = {GatewayEvent::kYawInvalid, GatewayEvent::kTelemetryWrongLength,
                  GatewayEvent::kNavSatFixNonFinite};
   const auto out = loop.step(kStart + 600 * kMs, bad);
   EXPECT_FALSE(loop.last_state().heading_valid);
-  EXPECT_EQ(loop.count(GatewayEvent::kYawNonFinite), 1u);
+  EXPECT_EQ(loop.count(GatewayEvent::kYawInvalid), 1u);
   EXPECT_EQ(loop.count(GatewayEvent::kTelemetryWrongLength), 1u);
   EXPECT_EQ(loop.count(GatewayEvent::kNavSatFixNonFinite), 1u);
   ASSERT_TRUE(out.reference);

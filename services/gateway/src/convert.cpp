@@ -58,8 +58,7 @@ vessel_io::ros2::NavSatFix to_navsatfix(const sensor_msgs::msg::dds_::NavSatFix_
 }
 
 std::optional<double> yaw_rate_radps(const sensor_msgs::msg::dds_::Imu_& m) {
-  const double r = m.angular_velocity_().z_();
-  return std::isfinite(r) ? std::optional(r) : std::nullopt;
+  return vessel_io::ros2::usable_yaw_rate(m.angular_velocity_().z_());
 }
 
 }  // namespace helmsman::gateway_service

@@ -21,7 +21,7 @@ sensor_msgs::msg::dds_::JointState_ to_joint_state(const vessel_io::ros2::JointR
                                                    std::int64_t stamp_ns);
 vessel_io::ros2::NavSatFix to_navsatfix(const sensor_msgs::msg::dds_::NavSatFix_& m);
 // The Imu's yaw rate (angular_velocity.z, as the firmware's gyro reports it); nullopt when
-// not finite.
+// not plausible (ros2::usable_yaw_rate).
 std::optional<double> yaw_rate_radps(const sensor_msgs::msg::dds_::Imu_& m);
 
 }  // namespace helmsman::gateway_service

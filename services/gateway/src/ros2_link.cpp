@@ -55,7 +55,7 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
           if (std::isfinite(m.data_())) {
             in.yaw_rad.push_back({now, m.data_()});
           } else {
-            in.refused.push_back(GatewayEvent::kYawNonFinite);
+            in.refused.push_back(GatewayEvent::kYawInvalid);
           }
         });
       }));
@@ -65,7 +65,7 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
       if (r) {
         in.yaw_rate_radps.push_back({now, *r});
       } else {
-        in.refused.push_back(GatewayEvent::kImuNonFinite);
+        in.refused.push_back(GatewayEvent::kImuInvalid);
       }
     });
   }));

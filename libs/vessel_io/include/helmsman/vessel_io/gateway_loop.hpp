@@ -89,8 +89,8 @@ enum class GatewayEvent : int {
   kNavSatFixNonFinite,
   kTelemetryWrongLength,
   kTelemetryNonFinite,
-  kYawNonFinite,
-  kImuNonFinite,
+  kYawInvalid,
+  kImuInvalid,
   kCount
 };
 inline constexpr std::size_t kGatewayEventCount = static_cast<std::size_t>(GatewayEvent::kCount);

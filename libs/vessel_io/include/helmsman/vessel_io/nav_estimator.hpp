@@ -25,11 +25,16 @@ std::optional<double> magnetometer_heading(double mx, double my, double offset_r
 
 double wrap_pi(double rad);  // to [-pi, pi)
 
+// A gyro yaw rate beyond this is not a measurement (a MEMS gyro's range, 2000 deg/s); the
+// estimator then estimates the rate from the heading instead [rad/s].
+inline constexpr double kMaxYawRateRadps = 35.0;
+
 class NavEstimator {
  public:
   explicit NavEstimator(const NavEstimatorParams& p) : p_(p) {}
   void on_fix(std::int64_t t_ns, double north_m, double east_m);
-  // gyro_r: the IMU's yaw rate (clockwise +) [rad/s], or nullopt to estimate it.
+  // gyro_r: the IMU's yaw rate (clockwise +) [rad/s], or nullopt to estimate it (so is a
+  // non-finite one or one beyond kMaxYawRateRadps).
   void on_heading(std::int64_t t_ns, double psi_rad, std::optional<double> gyro_r);
   void reset_position() { fixes_ = 0; }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "helmsman/vessel_io/firmware_protocol.hpp"
+#include "helmsman/vessel_io/nav_estimator.hpp"
 #include "helmsman/vessel_io/nmea.hpp"
 
 namespace helmsman::vessel_io::ros2 {
@@ -86,6 +87,11 @@ struct DecodedTelemetry {
 };
 DecodedTelemetry decode_telemetry(const std::vector<float>& data);
 std::vector<float> encode_telemetry(const Telemetry& t);
+
+// The bridge's yaw [rad] and the Imu's yaw rate [rad/s] when plausible: finite, the yaw
+// within +-2 pi (either angle convention), the rate within kMaxYawRateRadps.
+std::optional<double> usable_yaw(double yaw_rad);
+std::optional<double> usable_yaw_rate(double yaw_rate_radps);
 
 // Orientation quaternion (w, x, y, z) of a heading with roll = pitch = 0, as the bridge
 // fills sensor_msgs/Imu from its yaw.
