@@ -232,25 +232,36 @@ TEST(GatewayWithSimulator, CommandMovesTheHullAndStateTracksTheTruth) {
 }
 
 // The same through the lab's ROS 2 interface: the simulator as the bridge (own_ship_io
-// ros2), the gateway's ros2 backend, JointState / NavSatFix / telemetry over DDS.
-TEST(GatewayWithSimulator, Ros2BridgeCommandMovesTheHullAndStateTracksTheTruth) {
-  const int domain = test_domain(2);
+// ros2), the gateway's ros2 backend, JointState / NavSatFix / telemetry over DDS; heading
+// from the telemetry's magnetometer or from the bridge's yaw and Imu.
+void drive_through_ros2_bridge(int domain, const std::string& gateway_yaml) {
   Bus bus(domain);
+  const std::string tag = std::to_string(domain);
   ChildProcess sim(
-      {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
-       write_file("sim_ros2.yaml", "camera: {enabled: false}\nown_ship_io: ros2\n")},
-      temp_path("sim_ros2_stderr.txt"));
-  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", std::to_string(domain), "--config",
-                        write_file("gw_ros2.yaml", "backend: ros2\nheartbeat_period_s: 0.1\n")},
-                       temp_path("gw_ros2_stderr.txt"));
+      {HELMSMAN_SIMULATOR, "--domain", tag, "--log-level", "warn", "--config",
+       write_file("sim_ros2_" + tag + ".yaml", "camera: {enabled: false}\nown_ship_io: ros2\n")},
+      temp_path("sim_ros2_stderr_" + tag + ".txt"));
+  ChildProcess gateway({HELMSMAN_GATEWAY, "--domain", tag, "--config",
+                        write_file("gw_ros2_" + tag + ".yaml",
+                                   "backend: ros2\nheartbeat_period_s: 0.1\n" + gateway_yaml)},
+                       temp_path("gw_ros2_stderr_" + tag + ".txt"));
   auto log = [&] {
-    return "gateway:\n" + read_file(temp_path("gw_ros2_stderr.txt")) + "simulator:\n" +
-           read_file(temp_path("sim_ros2_stderr.txt"));
+    return "gateway:\n" + read_file(temp_path("gw_ros2_stderr_" + tag + ".txt")) + "simulator:\n" +
+           read_file(temp_path("sim_ros2_stderr_" + tag + ".txt"));
   };
   drive_and_track(bus, log);
   EXPECT_EQ(bus.diagnostic("actuation_rejected", "simulator"), 0u) << log();
+  EXPECT_EQ(bus.diagnostic("imu_invalid"), 0u) << log();
   EXPECT_EQ(gateway.stop(), 0) << log();
   EXPECT_EQ(sim.stop(), 0) << log();
+}
+
+TEST(GatewayWithSimulator, Ros2BridgeCommandMovesTheHullAndStateTracksTheTruth) {
+  drive_through_ros2_bridge(test_domain(0), "");
+}
+
+TEST(GatewayWithSimulator, Ros2BridgeWithTheYawHeadingSource) {
+  drive_through_ros2_bridge(test_domain(1), "heading: {source: yaw}\n");
 }
 
 // The test plays the boat: a pty whose master end is the firmware, and an NMEA server.
@@ -593,7 +604,7 @@ class FakeRos2Bridge {
 };
 
 TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheState) {
-  const int domain = test_domain(3);
+  const int domain = test_domain(1);
   Bus bus(domain);
   FakeRos2Bridge bridge(domain);
   const std::string err = temp_path("gw_fake_ros2_stderr.txt");
@@ -667,7 +678,7 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
 // arrays do not match its names, NaN values, unknown joints. Counted in the simulator's
 // heartbeat; the hull does not move.
 TEST(GatewayWithSimulator, Ros2BridgeRefusesBadJointStatesAndTheHullStays) {
-  const int domain = test_domain(4);
+  const int domain = test_domain(0);
   Bus bus(domain);
   ChildProcess sim(
       {HELMSMAN_SIMULATOR, "--domain", std::to_string(domain), "--log-level", "warn", "--config",
