@@ -3,10 +3,12 @@
 // (rt/RAS_TN_DB/reference/actuation): a known thruster_command arrives as the lab's
 // JointState (five named joints; propellers in rpm, bow normalised, azimuths in rad of whole
 // degrees; NaN where a joint has no such field), and when the commands stop the gateway
-// sends explicit zeros (angles held) within command_timeout_s plus one period.
+// sends explicit zeros (angles held) within command_timeout_s plus one period. Prints the
+// command -> JointState latency (figures come from runs, not from timed assertions).
 #include <gtest/gtest.h>
 #include <helmsman/ros2_c/sensor_msgs.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -29,7 +31,8 @@ using Clock = std::chrono::steady_clock;
 struct Joints {
   std::vector<std::string> name;
   std::vector<double> position, velocity;
-  Clock::time_point at;
+  Clock::time_point at;         // taken by the test
+  std::int64_t written_ns = 0;  // the gateway's write (source timestamp, system clock)
 };
 
 class CycloneJointReader {
@@ -64,6 +67,7 @@ class CycloneJointReader {
       c.position.assign(j->position_._buffer, j->position_._buffer + j->position_._length);
       c.velocity.assign(j->velocity_._buffer, j->velocity_._buffer + j->velocity_._length);
       c.at = Clock::now();
+      c.written_ns = infos[i].source_timestamp;
       out.push_back(std::move(c));
     }
     if (n > 0) dds_return_loan(reader_, samples, n);
@@ -130,6 +134,35 @@ TEST(GatewayRos2Output, CycloneDecodesTheLabsJointStateForAKnownCommand) {
   EXPECT_NEAR(j.position[*ps_az], -11.0 * M_PI / 180.0, 1e-12);
   EXPECT_TRUE(std::isnan(j.position[*ps]));     // a propeller has no position
   EXPECT_TRUE(std::isnan(j.velocity[*sb_az]));  // an azimuth joint no velocity
+
+  // Each command with its own value, at once (not at the next period): from the command's
+  // write to the gateway's JointState write (both stamped by the same system clock, so the
+  // test's polling does not count); reported, not timed.
+  std::vector<double> latency_ms;
+  for (int i = 0; i < 40; ++i) {
+    const double rpm = 60.0 * (10.0 + 0.5 * i);
+    const std::int64_t sent_ns = dds_time();
+    commands.write(command(rpm / 60.0, 15.0));
+    const bool arrived = eventually(
+        [&] {
+          for (auto& z : cyclone.take()) {
+            const auto sb = joint(z, "SB_aft_thruster_propeller");
+            if (sb && z.velocity[*sb] == rpm) {
+              latency_ms.push_back(static_cast<double>(z.written_ns - sent_ns) * 1e-6);
+              return true;
+            }
+          }
+          return false;
+        },
+        3s);
+    ASSERT_TRUE(arrived) << "no JointState with " << rpm << " rpm";
+    std::this_thread::sleep_for(20ms);
+  }
+  std::sort(latency_ms.begin(), latency_ms.end());
+  std::cout << "thruster_command write -> JointState write: p50 "
+            << latency_ms[latency_ms.size() / 2] << " ms, p99 "
+            << latency_ms[(latency_ms.size() - 1) * 99 / 100] << " ms (" << latency_ms.size()
+            << " commands)\n";
 
   // The commands stop: zeros (angles held) within 0.25 s + one 0.05 s period (+ slack).
   commands.write(command(20.0, 15.0));
