@@ -55,10 +55,14 @@ void GatewayService::activate(node::Context& ctx) {
                 {},   -1, 0,
                 false};
   };
-  serial_.emplace(link("serial", settings_.serial.link));
-  nmea_.emplace(link("nmea", settings_.nmea.link));
   wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (wake_fd_ < 0) throw std::runtime_error("eventfd failed");
+  if (settings_.backend == "ros2") {
+    ros2_.emplace(ctx.bus, settings_.ros2, ctx.clock, [this] { wake(); });
+  } else {
+    serial_.emplace(link("serial", settings_.serial.link));
+    nmea_.emplace(link("nmea", settings_.nmea.link));
+  }
   state_writer_.emplace(ctx.bus.writer<msg::VesselState>("helmsman/vessel_state"));
   command_reader_.emplace(ctx.bus.reader<msg::ThrusterCommand>(
       kCommandTopic,
@@ -73,10 +77,22 @@ void GatewayService::activate(node::Context& ctx) {
     spdlog::warn("gateway: {}", realtime_);
   }
   diagnostics_->report("scheduling", granted ? node::Level::kOk : node::Level::kWarn, realtime_);
-  spdlog::info(
-      "gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}", settings_.serial.device,
-      settings_.serial.baud, vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,
-      settings_.nmea.port, settings_.loop.datum.latitude_deg, settings_.loop.datum.longitude_deg);
+  const auto& d = settings_.loop.datum;
+  if (ros2_) {
+    spdlog::info("gateway: ROS 2 interface of vessel {} (rt/{}/...), datum {:.6f} {:.6f}",
+                 settings_.ros2.vessel_id, settings_.ros2.vessel_id, d.latitude_deg,
+                 d.longitude_deg);
+    return;
+  }
+  spdlog::info("gateway: serial {} ({} baud, {}), NMEA {}:{}, datum {:.6f} {:.6f}",
+               settings_.serial.device, settings_.serial.baud,
+               vessel_io::to_string(settings_.loop.field_order), settings_.nmea.host,
+               settings_.nmea.port, d.latitude_deg, d.longitude_deg);
+}
+
+void GatewayService::wake() {
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
 }
 
 // DDS thread: the command's step runs here, so its line is written without waiting for the
@@ -100,11 +116,12 @@ void GatewayService::run() {
     {
       std::lock_guard step(step_mutex_);
       const std::int64_t now = clock_->steady_ns();
-      keep_connected(*serial_, now);
-      keep_connected(*nmea_, now);
+      if (serial_) keep_connected(*serial_, now);
+      if (nmea_) keep_connected(*nmea_, now);
+      // A negative fd (a link that is down, or none with ros2) is skipped by poll.
       fds[0] = {wake_fd_, POLLIN, 0};
-      fds[1] = {serial_->fd, POLLIN, 0};
-      fds[2] = {nmea_->fd, POLLIN, 0};
+      fds[1] = {serial_ ? serial_->fd : -1, POLLIN, 0};
+      fds[2] = {nmea_ ? nmea_->fd : -1, POLLIN, 0};
       timeout_ms = poll_timeout_ms(now);
     }
     ::poll(fds, 3, timeout_ms);
@@ -125,7 +142,7 @@ void GatewayService::guarded_step(std::int64_t now_ns) {
     // Never leave the boat on the last reference because of a bug here.
     diagnostics_->report("step_error", node::Level::kError, e.what());
     spdlog::error("gateway step failed: {}", e.what());
-    write_lines({loop_->zero_reference_line()});
+    send_zero();
   }
 }
 
@@ -136,8 +153,9 @@ int GatewayService::poll_timeout_ms(std::int64_t now_ns) const {
 
 void GatewayService::step_once(std::int64_t now_ns) {
   vessel_io::GatewayInputs in;
-  read_link(*serial_, now_ns, in.serial_lines);
-  read_link(*nmea_, now_ns, in.nmea_sentences);
+  if (serial_) read_link(*serial_, now_ns, in.serial_lines);
+  if (nmea_) read_link(*nmea_, now_ns, in.nmea_sentences);
+  if (ros2_) ros2_->take(in);
   {
     std::lock_guard lock(command_mutex_);
     in.command = command_;
@@ -148,7 +166,7 @@ void GatewayService::step_once(std::int64_t now_ns) {
   in.utc_ns = clock_->system_ns();
   const auto step = loop_->step(now_ns, in);
   next_step_ns_ = now_ns + to_ns(settings_.loop.reference_period_s);
-  write_lines(step.lines);
+  send(step);
   if (step.state) {
     state_writer_->write(to_message(*step.state, settings_.vessel_id, *in.utc_ns, seq_++));
   }
@@ -207,6 +225,16 @@ void GatewayService::read_link(Link& link, std::int64_t now_ns,
   for (auto& l : link.lines.feed(bytes)) out.push_back({now_ns, std::move(l)});
 }
 
+void GatewayService::send(const vessel_io::GatewayStep& step) {
+  if (ros2_ && step.reference) ros2_->publish(*step.reference, clock_->system_ns());
+  if (serial_) write_lines(step.lines);
+}
+
+void GatewayService::send_zero() {
+  if (ros2_) ros2_->publish(loop_->zero_reference(), clock_->system_ns());
+  if (serial_) write_lines({loop_->zero_reference_line()});
+}
+
 void GatewayService::write_lines(const std::vector<std::string>& lines) {
   if (serial_->fd < 0) return;
   for (const auto& l : lines) {
@@ -233,11 +261,15 @@ void GatewayService::deactivate() {
   command_reader_.reset();
   if (io_.joinable()) {
     stop_ = true;
-    const std::uint64_t one = 1;
-    [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
+    wake();
     io_.join();
   }
   // Leave the boat stopped, not on the last reference (the firmware would keep it 4 s).
+  if (ros2_) {
+    send_zero();
+    ros2_->flush(0.5);
+    ros2_.reset();
+  }
   if (serial_ && serial_->fd >= 0) {
     write_lines({loop_->zero_reference_line()});
     ::close(serial_->fd);

@@ -26,8 +26,15 @@ struct NmeaSettings {
   LinkSettings link;
 };
 
+// The lab's ROS 2 interface (backend ros2): topics rt/<vessel_id>/... (idl/topics.yaml).
+struct Ros2Settings {
+  std::string vessel_id = "RAS_TN_DB";  // the lab's VESSEL_ID
+  // A GBAS (RTK) NavSatFix with a horizontal 1-sigma up to this is RTK fixed, else float [m].
+  double rtk_fixed_max_std_m = 0.05;
+};
+
 struct GatewaySettings {
-  std::string backend = "serial";
+  std::string backend = "serial";  // serial | ros2
   std::string vessel_id = "own";
   // SCHED_FIFO priority of the gateway's threads (1..99), 0 = the normal scheduler. For a
   // boat computer shared with heavy loads; on the bench machine it made no measurable
@@ -35,6 +42,7 @@ struct GatewaySettings {
   int realtime_priority = 0;
   SerialSettings serial;
   NmeaSettings nmea;
+  Ros2Settings ros2;
   vessel_io::GatewayParams loop;
 };
 

@@ -46,14 +46,14 @@ void compare_qos(const contract::Qos& want, const contract::Qos& got, bool write
 }
 
 void check_against_contract(const contract::Contract& c, const std::string& service, Found& f) {
-  const auto* t = c.find(f.topic);
+  const auto* t = c.match(f.topic);  // rt/<VESSEL_ID>/... matches rt/{vessel_id}/...
   if (t == nullptr) {
     f.problems.push_back("topic not in the contract");
     return;
   }
   if (f.type != t->type) f.problems.push_back("type " + f.type + ", contract " + t->type);
   try {
-    const auto& want = f.writer ? c.writer_qos(f.topic, service) : c.reader_qos(f.topic, service);
+    const auto& want = f.writer ? c.writer_qos(t->name, service) : c.reader_qos(t->name, service);
     compare_qos(want, f.qos, f.writer, f.problems);
   } catch (const std::out_of_range& e) {
     f.problems.push_back(e.what());
@@ -87,7 +87,7 @@ std::vector<std::string> missing_endpoints(const contract::Contract& c, const st
                                            const std::map<std::string, Found>& found) {
   auto discovered = [&](const std::string& topic, bool writer) {
     for (const auto& [guid, f] : found) {
-      if (f.topic == topic && f.writer == writer) return true;
+      if (contract::name_matches(topic, f.topic) && f.writer == writer) return true;
     }
     return false;
   };
