@@ -329,7 +329,7 @@ dds::TopicDataType* serialized_type_of(const contract::Contract& c, std::string_
 }  // namespace
 
 Writer<SerializedSample> Participant::serialized_writer(std::string_view topic) {
-  return Writer<SerializedSample>(make_writer(topic, serialized_type_of(contract_, topic)));
+  return Writer<SerializedSample>(make_writer(topic, "", serialized_type_of(contract_, topic)));
 }
 
 Reader<SerializedSample> Participant::serialized_reader(std::string_view topic,
@@ -338,7 +338,7 @@ Reader<SerializedSample> Participant::serialized_reader(std::string_view topic,
     h(*static_cast<const SerializedSample*>(s), m);
   };
   return Reader<SerializedSample>(
-      make_reader(topic, serialized_type_of(contract_, topic), std::move(raw)));
+      make_reader(topic, "", serialized_type_of(contract_, topic), std::move(raw)));
 }
 
 const char* to_string(Event::Kind k) {
