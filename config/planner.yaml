@@ -40,6 +40,9 @@ receding:
   colregs_head_on_bearing_deg: 10.0  # ... and the target within this of own bow [deg]
   colregs_min_speed_mps: 0.05 # slower vessels are not under way: no encounter [m/s]
   colregs_overtaking_side: any  # side of the overtaken vessel to pass on: any | port | starboard
+  colregs_give_way_course_change_deg: 30.0  # Rule 16: give-way alters to starboard by this at once; 0: off [deg]
+  colregs_stand_on_action_tcpa_s: 20.0      # Rule 17: stand-on keeps course until the CPA is this near ... [s]
+  colregs_stand_on_course_change_deg: 30.0  # ... then alters to starboard by this; 0: off [deg]
 limits:
   max_speed_mps: 0.5          # own ship speed limit [m/s]
   max_accel_mps2: 0.1         # acceleration limit [m/s^2]; 0 switches it off

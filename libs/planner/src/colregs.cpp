@@ -77,6 +77,19 @@ Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params) {
   }
 }
 
+double starboard_alteration_rad(Encounter encounter, double tcpa_s, const ColregsParams& params) {
+  switch (encounter) {
+    case Encounter::kHeadOn:
+    case Encounter::kCrossingGiveWay:
+      return radians(params.give_way_course_change_deg);
+    case Encounter::kCrossingStandOn:
+      return tcpa_s <= params.stand_on_action_tcpa_s ? radians(params.stand_on_course_change_deg)
+                                                     : 0.0;
+    default:
+      return 0.0;
+  }
+}
+
 std::optional<geometry::Vec2> forbidden_direction(Manoeuvre manoeuvre,
                                                   geometry::Vec2 target_velocity_mps) {
   const double speed = norm(target_velocity_mps);

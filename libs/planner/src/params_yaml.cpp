@@ -50,6 +50,9 @@ void colregs_fields(Fields& f, RecedingParams& p) {
            {{"any", TargetSide::kAny},
             {"port", TargetSide::kPort},
             {"starboard", TargetSide::kStarboard}});
+  f.number("colregs_give_way_course_change_deg", c.give_way_course_change_deg, Range{0.0, 90.0});
+  f.number("colregs_stand_on_action_tcpa_s", c.stand_on_action_tcpa_s, Range{0.0, 3600.0});
+  f.number("colregs_stand_on_course_change_deg", c.stand_on_course_change_deg, Range{0.0, 90.0});
 }
 
 void receding_fields(Fields& f, RecedingParams& p) {

@@ -136,7 +136,7 @@ void RecedingHorizonPlanner::advance_lead(const ReplanInput& input, const Planni
 Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
   const double t0 = clock_ ? clock_() : 0.0;
   advance_lead(input, problem_for(input));
-  const PlanningProblem problem = problem_for(input);
+  PlanningProblem problem = problem_for(input);
   const auto warm = shifted_previous(input.now_s, problem.steps);
   Plan plan = receding_.colregs ? colregs_plan(problem, warm) : planner_.plan(problem, warm);
   if (!(is_usable(plan.status) && plan.verified)) plan = fallback(problem, input, std::move(plan));
@@ -145,11 +145,14 @@ Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
   return plan;
 }
 
-Plan RecedingHorizonPlanner::colregs_plan(const PlanningProblem& problem,
+Plan RecedingHorizonPlanner::colregs_plan(PlanningProblem& problem,
                                           const std::optional<std::vector<geometry::Vec2>>& warm) {
   PlanningProblem ruled = problem;
   bool given_up = false;
   const std::vector<int> restricted = apply_colregs(ruled, given_up);
+  // The steered reference without the passing sides: the relaxed plan and the fallback
+  // still alter course as the rules demand.
+  problem.waypoints_m = ruled.waypoints_m;
   if (restricted.empty()) return still_given_up(planner_.plan(problem, warm), given_up);
   Plan plan = planner_.plan(ruled, warm);
   if (is_usable(plan.status) && plan.verified) return still_given_up(std::move(plan), given_up);
@@ -170,6 +173,7 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool&
   const VesselMotion own{p.start_m, (1.0 / p.dt_s) * (p.reference_at(1) - p.reference_at(0))};
   std::map<int, Remembered> kept;
   std::vector<int> restricted;
+  double alteration = 0.0;
   any_relaxed = false;
   for (Obstacle& o : p.obstacles) {
     if (!o.is_moving()) continue;
@@ -189,6 +193,12 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool&
     if (now.encounter == Encounter::kNone) continue;
     kept[o.id] = now;
     any_relaxed = any_relaxed || now.relaxed;
+    // A given-up encounter has the own ship on the other side already: a starboard turn
+    // would cut across its bow.
+    if (!now.relaxed) {
+      alteration =
+          std::max(alteration, starboard_alteration_rad(now.encounter, fresh.tcpa_s, rules));
+    }
     const auto side = forbidden_direction(manoeuvre_for(now.encounter, rules), o.velocity_mps);
     if (!side || now.relaxed) continue;
     o.forbidden_direction = side;
@@ -196,7 +206,31 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool&
     restricted.push_back(o.id);
   }
   encounters_ = std::move(kept);
+  alter_course(p, std::atan2(own.velocity_mps.y, own.velocity_mps.x), alteration);
   return restricted;
+}
+
+void RecedingHorizonPlanner::alter_course(PlanningProblem& p, double route_course_rad,
+                                          double alteration_rad) {
+  if (!(alteration_rad > 0.0)) {
+    alteration_.reset();
+    return;
+  }
+  // Held on one course while the encounters last (Rule 16: a clear, steady alteration), not
+  // re-aimed at the goal as the vessel moves off the route; only a larger demand (a stand-on
+  // vessel acting on top of a give-way one) turns it further.
+  if (!alteration_) alteration_ = Alteration{route_course_rad, 0.0};
+  alteration_->by_rad = std::max(alteration_->by_rad, alteration_rad);
+  const double course = alteration_->route_course_rad + alteration_->by_rad;
+  // One leg on that course, longer than the horizon's reference, then the route again.
+  const double leg_m = p.reference_lead_m + p.nominal_speed_mps * p.dt_s * p.steps + 1.0;
+  p.waypoints_m.insert(p.waypoints_m.begin(),
+                       p.start_m + leg_m * geometry::Vec2{std::cos(course), std::sin(course)});
+}
+
+std::optional<double> RecedingHorizonPlanner::altered_course_rad() const {
+  if (!alteration_) return std::nullopt;
+  return alteration_->route_course_rad + alteration_->by_rad;
 }
 
 std::map<int, Encounter> RecedingHorizonPlanner::encounters() const {

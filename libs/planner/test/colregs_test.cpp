@@ -187,6 +187,41 @@ TEST(Colregs, NoRiskOfCollisionIsNoEncounter) {
   EXPECT_FALSE(forbidden_direction(Manoeuvre::kPassAstern, {std::nan(""), 0.0}));
 }
 
+TEST(Colregs, Rule16GiveWayAltersToStarboardAtOnceByTheConfiguredChange) {
+  ColregsParams params;
+  const double thirty = 30.0 * kPi / 180.0;
+  for (Encounter e : {Encounter::kHeadOn, Encounter::kCrossingGiveWay}) {
+    // Early: from the first assessment, however far off the closest approach still is.
+    EXPECT_NEAR(starboard_alteration_rad(e, 59.0, params), thirty, 1e-12) << to_string(e);
+    EXPECT_NEAR(starboard_alteration_rad(e, 3.0, params), thirty, 1e-12) << to_string(e);
+  }
+  params.give_way_course_change_deg = 45.0;
+  EXPECT_NEAR(starboard_alteration_rad(Encounter::kHeadOn, 30.0, params), kPi / 4.0, 1e-12);
+  params.give_way_course_change_deg = 0.0;
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kCrossingGiveWay, 30.0, params), 0.0);
+  // Overtaking gives way too, but on a side Rule 13 leaves free: no turn demanded.
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaking, 30.0, ColregsParams{}), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kNone, 30.0, ColregsParams{}), 0.0);
+}
+
+TEST(Colregs, Rule17StandOnKeepsCourseUntilTheClosestApproachIsNear) {
+  ColregsParams params;
+  params.stand_on_action_tcpa_s = 20.0;
+  params.stand_on_course_change_deg = 40.0;
+  const Encounter stand_on = Encounter::kCrossingStandOn;
+  EXPECT_EQ(starboard_alteration_rad(stand_on, 20.5, params), 0.0);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 20.0, params), 40.0 * kPi / 180.0, 1e-12);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 2.0, params), 40.0 * kPi / 180.0, 1e-12);
+  EXPECT_EQ(starboard_alteration_rad(stand_on, std::nan(""), params), 0.0);
+  // Overtaken: the overtaker may pass either side, a turn could meet it.
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaken, 5.0, params), 0.0);
+  // The classification feeds it: a target from port meeting in 40 s is a stand-on case
+  // that does not act yet.
+  const EncounterAssessment a = classify_encounter(kOwn, collision_course(-90.0, 0.5, 40.0), {});
+  ASSERT_EQ(a.encounter, stand_on);
+  EXPECT_EQ(starboard_alteration_rad(a.encounter, a.tcpa_s, params), 0.0);
+}
+
 // Own ship east along x = 0 from the origin (as the scenarios), 20 s horizon.
 PlanningProblem eastward(Obstacle target) {
   PlanningProblem p = route_problem({0.0, 0.0}, {0.0, 30.0}, {0.5, 0.6, 0.3}, 0.5, 40, 1.0);
@@ -419,11 +454,80 @@ TEST(ColregsPlanning, NoCompliantPlanRelaxesInsteadOfHolding) {
   EXPECT_NE(later.reason.find("given up earlier"), std::string::npos) << later.reason;
 }
 
+// Receding plans followed for duration_s against one target moving straight at
+// target_velocity that meets the own ship (east at 0.5 m/s from the origin, goal 40 m
+// east) 20 m east after 40 s, beyond the 15 s horizon at first. Per replan: the own ship's
+// course over the step taken [deg, 90 = east] and the planner's altered course (NaN: none).
+struct RuleTrace {
+  std::vector<double> t_s, course_deg, altered_deg;
+};
+RuleTrace follow_against(bool colregs, Vec2 target_velocity, double duration_s) {
+  RecedingHorizonPlanner planner(generous(), colregs_receding(colregs), test::one_metre_margin());
+  const Vec2 start = Vec2{0.0, 20.0} - 40.0 * target_velocity;
+  const Obstacle target = Obstacle::rectangle(
+      9, start, std::atan2(target_velocity.y, target_velocity.x), 1.0, 0.4, target_velocity);
+  ReplanInput in;
+  in.position_m = {0.0, 0.0};
+  in.velocity_mps = Vec2{0.0, 0.5};
+  in.goal_m = {0.0, 40.0};
+  RuleTrace trace;
+  for (int i = 0; 0.5 * i < duration_s; ++i) {
+    in.now_s = 0.5 * i;
+    Obstacle now = target;
+    now.shape = translated(target.shape, in.now_s * target.velocity_mps);
+    in.obstacles = {now};
+    const Plan plan = planner.replan(in);
+    EXPECT_TRUE(is_usable(plan.status) && plan.verified) << in.now_s << ": " << plan.reason;
+    EXPECT_FALSE(plan.colregs_relaxed) << plan.reason;
+    const Vec2 step = plan.points[1].position_m - in.position_m;
+    in.position_m = plan.points[1].position_m;
+    in.velocity_mps = plan.points[1].velocity_mps;
+    const auto altered = planner.altered_course_rad();
+    trace.t_s.push_back(in.now_s);
+    trace.course_deg.push_back(std::atan2(step.y, step.x) * 180.0 / kPi);
+    trace.altered_deg.push_back(altered ? *altered * 180.0 / kPi : std::nan(""));
+  }
+  return trace;
+}
+
+TEST(ColregsPlanning, Rule16GiveWayAltersEarlyAndSubstantially) {
+  // From the south (own starboard) heading north: a give-way crossing 40 s ahead.
+  const Vec2 northward{0.4, 0.0};
+  const RuleTrace off = follow_against(false, northward, 8.0);
+  const RuleTrace on = follow_against(true, northward, 8.0);
+  // Without the rules the conflict is beyond the horizon: straight on.
+  for (double c : off.course_deg) EXPECT_NEAR(c, 90.0, 3.0);
+  // With them: the reference held 30 deg to starboard (south of east) from the first
+  // replan, and the own ship on it within a few seconds, 25 s before the MILP would see
+  // the conflict.
+  for (double a : on.altered_deg) EXPECT_NEAR(a, 120.0, 1e-6);
+  for (std::size_t k = 0; k < on.t_s.size(); ++k) {
+    if (on.t_s[k] >= 4.0) EXPECT_GT(on.course_deg[k], 115.0) << on.t_s[k];
+  }
+}
+
+TEST(ColregsPlanning, Rule17StandOnKeepsCourseThenAltersToStarboard) {
+  // From the north (own port side) heading south: the own ship stands on.
+  const Vec2 southward{-0.4, 0.0};
+  const RuleTrace on = follow_against(true, southward, 26.0);
+  for (std::size_t k = 0; k < on.t_s.size(); ++k) {
+    const double t = on.t_s[k];
+    if (t < 19.0) {  // the closest approach more than 20 s ahead: course and speed kept
+      EXPECT_NEAR(on.course_deg[k], 90.0, 3.0) << t;
+      EXPECT_TRUE(std::isnan(on.altered_deg[k])) << t;
+    }
+    if (t >= 21.0) EXPECT_NEAR(on.altered_deg[k], 120.0, 1e-6) << t;  // then it acts
+    if (t >= 24.0) EXPECT_GT(on.course_deg[k], 115.0) << t;           // to starboard, not to port
+  }
+}
+
 TEST(ColregsPlanning, ConfigReadsTheKeysAndRefusesBadValues) {
   auto r = config::Reader::from_string(R"(
 receding: {colregs: true, colregs_cpa_m: 6.0, colregs_horizon_s: 30.0,
            colregs_head_on_course_deg: 6.0, colregs_head_on_bearing_deg: 8.0,
-           colregs_min_speed_mps: 0.1, colregs_overtaking_side: port}
+           colregs_min_speed_mps: 0.1, colregs_overtaking_side: port,
+           colregs_give_way_course_change_deg: 40.0, colregs_stand_on_action_tcpa_s: 25.0,
+           colregs_stand_on_course_change_deg: 50.0}
 )",
                                        "t.yaml");
   const PlannerConfig c = read_planner_config(r);
@@ -434,13 +538,19 @@ receding: {colregs: true, colregs_cpa_m: 6.0, colregs_horizon_s: 30.0,
   EXPECT_EQ(c.receding.colregs_rules.head_on_bearing_deg, 8.0);
   EXPECT_EQ(c.receding.colregs_rules.min_speed_mps, 0.1);
   EXPECT_EQ(c.receding.colregs_rules.overtaking_side, TargetSide::kPort);
+  EXPECT_EQ(c.receding.colregs_rules.give_way_course_change_deg, 40.0);
+  EXPECT_EQ(c.receding.colregs_rules.stand_on_action_tcpa_s, 25.0);
+  EXPECT_EQ(c.receding.colregs_rules.stand_on_course_change_deg, 50.0);
   auto off = config::Reader::from_string("receding: {horizon_steps: 30}\n", "t.yaml");
   EXPECT_FALSE(read_planner_config(off).receding.colregs);
   for (const char* bad :
        {"receding: {colregs: maybe}\n", "receding: {colregs: 1.5}\n",
         "receding: {colregs_overtaking_side: left}\n", "receding: {colregs_cpa_m: -1.0}\n",
         "receding: {colregs_head_on_course_deg: .nan}\n",
-        "receding: {colregs_head_on_bearing_deg: 90.0}\n"}) {
+        "receding: {colregs_head_on_bearing_deg: 90.0}\n",
+        "receding: {colregs_give_way_course_change_deg: 91.0}\n",
+        "receding: {colregs_stand_on_action_tcpa_s: -1.0}\n",
+        "receding: {colregs_stand_on_course_change_deg: .nan}\n"}) {
     auto reader = config::Reader::from_string(bad, "t.yaml");
     EXPECT_THROW(read_planner_config(reader), config::ConfigError) << bad;
   }

@@ -47,6 +47,16 @@ struct ColregsParams {
   double min_speed_mps = 0.05;
   // Rule 13 leaves the overtaking side free; a policy may fix it.
   TargetSide overtaking_side = TargetSide::kAny;
+  // Rule 16: a give-way vessel (head-on, crossing from starboard) alters course to
+  // starboard by at least this as soon as the risk of collision exists, early and large
+  // enough to be seen; 0: only the passing side is enforced [deg].
+  double give_way_course_change_deg = 30.0;
+  // Rule 17: a stand-on vessel (crossing from port) keeps course and speed until the
+  // closest approach is this near in time, the give-way vessel having done nothing, then
+  // acts by altering course to starboard (17(c): not to port for a vessel on her port
+  // side) by this; 0 s: never before the planner must avoid anyway [s, deg].
+  double stand_on_action_tcpa_s = 20.0;
+  double stand_on_course_change_deg = 30.0;
 };
 
 struct VesselMotion {
@@ -73,6 +83,13 @@ EncounterAssessment classify_encounter(const VesselMotion& own, const VesselMoti
 
 // The manoeuvre an encounter demands under params (the overtaking policy).
 Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params);
+
+// Rules 16-17: the course alteration to starboard the encounter demands of the own ship
+// with the closest approach tcpa_s ahead [rad]; 0: keep course (stand on, overtaking with
+// the side free, no encounter). Head-on and give-way crossing: give_way_course_change_deg
+// from the first assessment on; crossing stand-on: stand_on_course_change_deg once tcpa_s
+// <= stand_on_action_tcpa_s; overtaken: 0 (an overtaker may pass on either side).
+double starboard_alteration_rad(Encounter encounter, double tcpa_s, const ColregsParams& params);
 
 // The side of a target moving at target_velocity that the manoeuvre forbids, as an outward
 // direction (unit, NED): the planner drops the faces of the target's footprint facing

@@ -51,7 +51,10 @@ struct RecedingParams {
   // faces (a wide berth of colregs_rules.cpa_distance_m on the wrong side). No plan within
   // the rules: the plan is made without them and says so (Plan::colregs_relaxed), and the
   // encounters restricted then stay unrestricted until they are over (a later replan must
-  // not cut back across the target's bow to the side the rules wanted).
+  // not cut back across the target's bow to the side the rules wanted). Rules 16-17: while
+  // an encounter demands a course alteration (starboard_alteration_rad), the reference
+  // runs on the route's course at its start plus that alteration, held until no encounter
+  // demands one; the MILP still avoids everything and keeps the passing sides.
   bool colregs = false;
   ColregsParams colregs_rules;
 };
@@ -91,9 +94,13 @@ class RecedingHorizonPlanner {
     lead_m_ = 0.0;
     lead_at_s_.reset();
     encounters_.clear();
+    alteration_.reset();
   }
   // COLREGs mode: the encounter of every vessel in one (by obstacle id) at the last replan.
   std::map<int, Encounter> encounters() const;
+  // COLREGs mode: the course the reference is held on for Rules 16-17 at the last replan
+  // (none: the route's) [rad, NED, clockwise from north].
+  std::optional<double> altered_course_rad() const;
 
  private:
   struct Remembered {
@@ -103,8 +110,11 @@ class RecedingHorizonPlanner {
   };
   // Sets the passing-side restrictions on p's obstacles; returns the ids restricted and
   // sets any_relaxed when an ongoing encounter was given up.
+  // Also steers p's reference for Rules 16-17 (alter_course).
   std::vector<int> apply_colregs(PlanningProblem& p, bool& any_relaxed);
-  Plan colregs_plan(const PlanningProblem& problem,
+  void alter_course(PlanningProblem& p, double route_course_rad, double alteration_rad);
+  // Plans within the rules; leaves problem steered as the rules demand (for the fallback).
+  Plan colregs_plan(PlanningProblem& problem,
                     const std::optional<std::vector<geometry::Vec2>>& warm);
   std::optional<std::vector<geometry::Vec2>> shifted_previous(double now_s, int steps) const;
   void forgive_start_deficits(PlanningProblem& p) const;
@@ -123,6 +133,11 @@ class RecedingHorizonPlanner {
   double lead_m_ = 0.0;              // reference ahead of the vessel [m]
   std::optional<double> lead_at_s_;  // when lead_m_ was last advanced
   std::map<int, Remembered> encounters_;
+  struct Alteration {
+    double route_course_rad;  // the route's course when the alteration began
+    double by_rad;            // the largest alteration demanded since, to starboard
+  };
+  std::optional<Alteration> alteration_;
 };
 
 }  // namespace helmsman::planner
