@@ -77,14 +77,18 @@ Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params) {
   }
 }
 
-double starboard_alteration_rad(Encounter encounter, double tcpa_s, const ColregsParams& params) {
+double starboard_alteration_rad(Encounter encounter, double tcpa_s, double target_course_rad,
+                                const ColregsParams& params) {
   switch (encounter) {
     case Encounter::kHeadOn:
     case Encounter::kCrossingGiveWay:
       return radians(params.give_way_course_change_deg);
-    case Encounter::kCrossingStandOn:
-      return tcpa_s <= params.stand_on_action_tcpa_s ? radians(params.stand_on_course_change_deg)
-                                                     : 0.0;
+    case Encounter::kCrossingStandOn: {
+      if (!(tcpa_s <= params.stand_on_action_tcpa_s)) return 0.0;
+      const double change = radians(params.stand_on_course_change_deg);
+      const double relative = wrapped(target_course_rad);
+      return relative > 0.0 && relative < 2.0 * change ? relative + change : change;
+    }
     default:
       return 0.0;
   }

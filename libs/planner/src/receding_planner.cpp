@@ -138,18 +138,19 @@ Plan RecedingHorizonPlanner::replan(const ReplanInput& input) {
   advance_lead(input, problem_for(input));
   PlanningProblem problem = problem_for(input);
   const auto warm = shifted_previous(input.now_s, problem.steps);
-  Plan plan = receding_.colregs ? colregs_plan(problem, warm) : planner_.plan(problem, warm);
+  Plan plan =
+      receding_.colregs ? colregs_plan(problem, input.now_s, warm) : planner_.plan(problem, warm);
   if (!(is_usable(plan.status) && plan.verified)) plan = fallback(problem, input, std::move(plan));
   if (is_usable(plan.status)) previous_ = Previous{input.now_s, plan.points};
   if (clock_) plan.solve_time_s = clock_() - t0;
   return plan;
 }
 
-Plan RecedingHorizonPlanner::colregs_plan(PlanningProblem& problem,
+Plan RecedingHorizonPlanner::colregs_plan(PlanningProblem& problem, double now_s,
                                           const std::optional<std::vector<geometry::Vec2>>& warm) {
   PlanningProblem ruled = problem;
   bool given_up = false;
-  const std::vector<int> restricted = apply_colregs(ruled, given_up);
+  const std::vector<int> restricted = apply_colregs(ruled, now_s, given_up);
   // The steered reference without the passing sides: the relaxed plan and the fallback
   // still alter course as the rules demand.
   problem.waypoints_m = ruled.waypoints_m;
@@ -165,16 +166,20 @@ Plan RecedingHorizonPlanner::colregs_plan(PlanningProblem& problem,
   return free;
 }
 
-std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool& any_relaxed) {
+std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, double now_s,
+                                                       bool& any_relaxed) {
   constexpr double kSameCourse = 0.8;  // [rad] a target turned more is a new encounter
   const ColregsParams& rules = receding_.colregs_rules;
   // The own ship's course is the reference's, not the measured velocity, which the
   // avoidance itself turns: the encounter is judged as if the vessel kept to its route.
   const VesselMotion own{p.start_m, (1.0 / p.dt_s) * (p.reference_at(1) - p.reference_at(0))};
+  const double route_course = std::atan2(own.velocity_mps.y, own.velocity_mps.x);
   std::map<int, Remembered> kept;
   std::vector<int> restricted;
   double alteration = 0.0;
+  double passed_at_s = -kInfinity;  // the last closest approach of those demanding it
   any_relaxed = false;
+  altered_now_ = false;
   for (Obstacle& o : p.obstacles) {
     if (!o.is_moving()) continue;
     const EncounterAssessment fresh =
@@ -195,9 +200,12 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool&
     any_relaxed = any_relaxed || now.relaxed;
     // A given-up encounter has the own ship on the other side already: a starboard turn
     // would cut across its bow.
-    if (!now.relaxed) {
-      alteration =
-          std::max(alteration, starboard_alteration_rad(now.encounter, fresh.tcpa_s, rules));
+    const double demanded = now.relaxed ? 0.0
+                                        : starboard_alteration_rad(now.encounter, fresh.tcpa_s,
+                                                                   course - route_course, rules);
+    if (demanded > 0.0) {
+      alteration = std::max(alteration, demanded);
+      passed_at_s = std::max(passed_at_s, now_s + fresh.tcpa_s);
     }
     const auto side = forbidden_direction(manoeuvre_for(now.encounter, rules), o.velocity_mps);
     if (!side || now.relaxed) continue;
@@ -206,30 +214,38 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, bool&
     restricted.push_back(o.id);
   }
   encounters_ = std::move(kept);
-  alter_course(p, std::atan2(own.velocity_mps.y, own.velocity_mps.x), alteration);
+  alter_course(p, now_s, route_course, alteration, passed_at_s);
   return restricted;
 }
 
-void RecedingHorizonPlanner::alter_course(PlanningProblem& p, double route_course_rad,
-                                          double alteration_rad) {
+void RecedingHorizonPlanner::alter_course(PlanningProblem& p, double now_s, double route_course_rad,
+                                          double alteration_rad, double passed_at_s) {
   if (!(alteration_rad > 0.0)) {
     alteration_.reset();
     return;
   }
-  // Held on one course while the encounters last (Rule 16: a clear, steady alteration), not
-  // re-aimed at the goal as the vessel moves off the route; only a larger demand (a stand-on
-  // vessel acting on top of a give-way one) turns it further.
-  if (!alteration_) alteration_ = Alteration{route_course_rad, 0.0};
-  alteration_->by_rad = std::max(alteration_->by_rad, alteration_rad);
+  // Held on one course (Rule 16: a clear, steady alteration), not re-aimed at the goal as the
+  // vessel moves off the route. Only a larger demand (a stand-on vessel acting on top of a
+  // give-way one) turns it further. It ends at the closest approach foreseen when it began or
+  // grew, not when the route's closest approach has passed: on the altered course the own
+  // ship may run beside a target whose closest approach on the route course never comes; by
+  // then the passing sides and the MILP's avoidance do the rest.
+  if (!alteration_) alteration_ = Alteration{route_course_rad, 0.0, passed_at_s};
+  if (alteration_rad > alteration_->by_rad) {
+    alteration_->by_rad = alteration_rad;
+    alteration_->until_s = std::max(alteration_->until_s, passed_at_s);
+  }
+  if (now_s > alteration_->until_s) return;
   const double course = alteration_->route_course_rad + alteration_->by_rad;
   // One leg on that course, longer than the horizon's reference, then the route again.
   const double leg_m = p.reference_lead_m + p.nominal_speed_mps * p.dt_s * p.steps + 1.0;
   p.waypoints_m.insert(p.waypoints_m.begin(),
                        p.start_m + leg_m * geometry::Vec2{std::cos(course), std::sin(course)});
+  altered_now_ = true;
 }
 
 std::optional<double> RecedingHorizonPlanner::altered_course_rad() const {
-  if (!alteration_) return std::nullopt;
+  if (!alteration_ || !altered_now_) return std::nullopt;
   return alteration_->route_course_rad + alteration_->by_rad;
 }
 

@@ -192,16 +192,17 @@ TEST(Colregs, Rule16GiveWayAltersToStarboardAtOnceByTheConfiguredChange) {
   const double thirty = 30.0 * kPi / 180.0;
   for (Encounter e : {Encounter::kHeadOn, Encounter::kCrossingGiveWay}) {
     // Early: from the first assessment, however far off the closest approach still is.
-    EXPECT_NEAR(starboard_alteration_rad(e, 59.0, params), thirty, 1e-12) << to_string(e);
-    EXPECT_NEAR(starboard_alteration_rad(e, 3.0, params), thirty, 1e-12) << to_string(e);
+    EXPECT_NEAR(starboard_alteration_rad(e, 59.0, kPi, params), thirty, 1e-12) << to_string(e);
+    EXPECT_NEAR(starboard_alteration_rad(e, 3.0, -kPi / 2.0, params), thirty, 1e-12)
+        << to_string(e);
   }
   params.give_way_course_change_deg = 45.0;
-  EXPECT_NEAR(starboard_alteration_rad(Encounter::kHeadOn, 30.0, params), kPi / 4.0, 1e-12);
+  EXPECT_NEAR(starboard_alteration_rad(Encounter::kHeadOn, 30.0, kPi, params), kPi / 4.0, 1e-12);
   params.give_way_course_change_deg = 0.0;
-  EXPECT_EQ(starboard_alteration_rad(Encounter::kCrossingGiveWay, 30.0, params), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kCrossingGiveWay, 30.0, -kPi / 2.0, params), 0.0);
   // Overtaking gives way too, but on a side Rule 13 leaves free: no turn demanded.
-  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaking, 30.0, ColregsParams{}), 0.0);
-  EXPECT_EQ(starboard_alteration_rad(Encounter::kNone, 30.0, ColregsParams{}), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaking, 30.0, 0.0, ColregsParams{}), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kNone, 30.0, 0.0, ColregsParams{}), 0.0);
 }
 
 TEST(Colregs, Rule17StandOnKeepsCourseUntilTheClosestApproachIsNear) {
@@ -209,17 +210,25 @@ TEST(Colregs, Rule17StandOnKeepsCourseUntilTheClosestApproachIsNear) {
   params.stand_on_action_tcpa_s = 20.0;
   params.stand_on_course_change_deg = 40.0;
   const Encounter stand_on = Encounter::kCrossingStandOn;
-  EXPECT_EQ(starboard_alteration_rad(stand_on, 20.5, params), 0.0);
-  EXPECT_NEAR(starboard_alteration_rad(stand_on, 20.0, params), 40.0 * kPi / 180.0, 1e-12);
-  EXPECT_NEAR(starboard_alteration_rad(stand_on, 2.0, params), 40.0 * kPi / 180.0, 1e-12);
-  EXPECT_EQ(starboard_alteration_rad(stand_on, std::nan(""), params), 0.0);
+  const double forty = 40.0 * kPi / 180.0;
+  const double square = kPi / 2.0;  // crossing at right angles from port
+  EXPECT_EQ(starboard_alteration_rad(stand_on, 20.5, square, params), 0.0);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 20.0, square, params), forty, 1e-12);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 2.0, square, params), forty, 1e-12);
+  EXPECT_EQ(starboard_alteration_rad(stand_on, std::nan(""), square, params), 0.0);
+  // A target on course 45 deg (Imazu 4, from the port quarter): 40 deg would run beside
+  // it, so beyond its course by 40; from 80 deg on, 40 keeps the courses that far apart.
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 10.0, kPi / 4.0, params), kPi / 4.0 + forty,
+              1e-12);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 10.0, 2.0 * forty, params), forty, 1e-12);
+  EXPECT_NEAR(starboard_alteration_rad(stand_on, 10.0, square + 2.0 * kPi, params), forty, 1e-12);
   // Overtaken: the overtaker may pass either side, a turn could meet it.
-  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaken, 5.0, params), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(Encounter::kOvertaken, 5.0, 0.0, params), 0.0);
   // The classification feeds it: a target from port meeting in 40 s is a stand-on case
   // that does not act yet.
-  const EncounterAssessment a = classify_encounter(kOwn, collision_course(-90.0, 0.5, 40.0), {});
+  const EncounterAssessment a = classify_encounter(kOwn, collision_course(90.0, 0.5, 40.0), {});
   ASSERT_EQ(a.encounter, stand_on);
-  EXPECT_EQ(starboard_alteration_rad(a.encounter, a.tcpa_s, params), 0.0);
+  EXPECT_EQ(starboard_alteration_rad(a.encounter, a.tcpa_s, kPi / 2.0, params), 0.0);
 }
 
 // Own ship east along x = 0 from the origin (as the scenarios), 20 s horizon.
@@ -502,7 +511,9 @@ TEST(ColregsPlanning, Rule16GiveWayAltersEarlyAndSubstantially) {
   // the conflict.
   for (double a : on.altered_deg) EXPECT_NEAR(a, 120.0, 1e-6);
   for (std::size_t k = 0; k < on.t_s.size(); ++k) {
-    if (on.t_s[k] >= 4.0) EXPECT_GT(on.course_deg[k], 115.0) << on.t_s[k];
+    if (on.t_s[k] >= 4.0) {
+      EXPECT_GT(on.course_deg[k], 115.0) << on.t_s[k];
+    }
   }
 }
 
@@ -516,8 +527,12 @@ TEST(ColregsPlanning, Rule17StandOnKeepsCourseThenAltersToStarboard) {
       EXPECT_NEAR(on.course_deg[k], 90.0, 3.0) << t;
       EXPECT_TRUE(std::isnan(on.altered_deg[k])) << t;
     }
-    if (t >= 21.0) EXPECT_NEAR(on.altered_deg[k], 120.0, 1e-6) << t;  // then it acts
-    if (t >= 24.0) EXPECT_GT(on.course_deg[k], 115.0) << t;           // to starboard, not to port
+    if (t >= 21.0) {
+      EXPECT_NEAR(on.altered_deg[k], 120.0, 1e-6) << t;  // then it acts
+    }
+    if (t >= 24.0) {
+      EXPECT_GT(on.course_deg[k], 115.0) << t;  // to starboard, not to port
+    }
   }
 }
 

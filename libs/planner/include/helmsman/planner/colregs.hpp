@@ -85,11 +85,16 @@ EncounterAssessment classify_encounter(const VesselMotion& own, const VesselMoti
 Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params);
 
 // Rules 16-17: the course alteration to starboard the encounter demands of the own ship
-// with the closest approach tcpa_s ahead [rad]; 0: keep course (stand on, overtaking with
-// the side free, no encounter). Head-on and give-way crossing: give_way_course_change_deg
-// from the first assessment on; crossing stand-on: stand_on_course_change_deg once tcpa_s
-// <= stand_on_action_tcpa_s; overtaken: 0 (an overtaker may pass on either side).
-double starboard_alteration_rad(Encounter encounter, double tcpa_s, const ColregsParams& params);
+// with the closest approach tcpa_s ahead, the target on target_course_rad relative to own
+// course (positive: to starboard) [rad]; 0: keep course (stand on, overtaking with the
+// side free, no encounter). Head-on and give-way crossing: give_way_course_change_deg
+// from the first assessment on. Crossing stand-on, once tcpa_s <= stand_on_action_tcpa_s:
+// stand_on_course_change_deg, or, where that would leave the own ship within the change
+// of the target's course (running beside a target crossing from the port quarter, the
+// encounter never resolving), the target's course plus the change, so it passes ahead.
+// Overtaken: 0 (an overtaker may pass on either side).
+double starboard_alteration_rad(Encounter encounter, double tcpa_s, double target_course_rad,
+                                const ColregsParams& params);
 
 // The side of a target moving at target_velocity that the manoeuvre forbids, as an outward
 // direction (unit, NED): the planner drops the faces of the target's footprint facing

@@ -54,7 +54,8 @@ struct RecedingParams {
   // not cut back across the target's bow to the side the rules wanted). Rules 16-17: while
   // an encounter demands a course alteration (starboard_alteration_rad), the reference
   // runs on the route's course at its start plus that alteration, held until no encounter
-  // demands one; the MILP still avoids everything and keeps the passing sides.
+  // demands one or its closest approach (foreseen when it began) has passed; the MILP still
+  // avoids everything and keeps the passing sides.
   bool colregs = false;
   ColregsParams colregs_rules;
 };
@@ -95,6 +96,7 @@ class RecedingHorizonPlanner {
     lead_at_s_.reset();
     encounters_.clear();
     alteration_.reset();
+    altered_now_ = false;
   }
   // COLREGs mode: the encounter of every vessel in one (by obstacle id) at the last replan.
   std::map<int, Encounter> encounters() const;
@@ -111,10 +113,11 @@ class RecedingHorizonPlanner {
   // Sets the passing-side restrictions on p's obstacles; returns the ids restricted and
   // sets any_relaxed when an ongoing encounter was given up.
   // Also steers p's reference for Rules 16-17 (alter_course).
-  std::vector<int> apply_colregs(PlanningProblem& p, bool& any_relaxed);
-  void alter_course(PlanningProblem& p, double route_course_rad, double alteration_rad);
+  std::vector<int> apply_colregs(PlanningProblem& p, double now_s, bool& any_relaxed);
+  void alter_course(PlanningProblem& p, double now_s, double route_course_rad,
+                    double alteration_rad, double passed_at_s);
   // Plans within the rules; leaves problem steered as the rules demand (for the fallback).
-  Plan colregs_plan(PlanningProblem& problem,
+  Plan colregs_plan(PlanningProblem& problem, double now_s,
                     const std::optional<std::vector<geometry::Vec2>>& warm);
   std::optional<std::vector<geometry::Vec2>> shifted_previous(double now_s, int steps) const;
   void forgive_start_deficits(PlanningProblem& p) const;
@@ -136,8 +139,10 @@ class RecedingHorizonPlanner {
   struct Alteration {
     double route_course_rad;  // the route's course when the alteration began
     double by_rad;            // the largest alteration demanded since, to starboard
+    double until_s;           // held until then: the closest approach foreseen [s]
   };
   std::optional<Alteration> alteration_;
+  bool altered_now_ = false;  // the last replan's reference was altered
 };
 
 }  // namespace helmsman::planner
