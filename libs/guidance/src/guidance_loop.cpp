@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
@@ -176,6 +177,16 @@ void GuidanceLoop::emit(planner::Plan plan, bool starts_at_publication, Guidance
   if (plan.colregs_relaxed) {
     out.diagnostics.push_back({"colregs_relaxed", Severity::kWarn, plan.reason});
     out.log.push_back({Severity::kWarn, "plan " + id + ": " + plan.reason});
+  }
+  // Rules 16-17: the course the planner holds while giving way or acting as stand-on, so an
+  // operator sees why the vessel leaves its route.
+  if (receding_now() && receding_) {
+    if (const auto course = receding_->altered_course_rad()) {
+      char text[80];
+      std::snprintf(text, sizeof text, "COLREGs: reference held on course %.0f deg",
+                    std::remainder(*course, 2.0 * std::numbers::pi) * 180.0 / std::numbers::pi);
+      out.diagnostics.push_back({"colregs_course_altered", Severity::kOk, text});
+    }
   }
   // An evasive manoeuvre is followable but means no MILP plan was found: said, like a hold.
   if (!planner::is_usable(plan.status) || plan.status == planner::PlanStatus::kEvasive) {

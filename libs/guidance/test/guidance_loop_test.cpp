@@ -191,6 +191,8 @@ TEST(GuidanceLoop, ARelaxedColregsPlanIsPublishedAndDiagnosed) {
   ASSERT_TRUE(first.plan);
   ASSERT_TRUE(planner::is_usable(first.plan->plan.status)) << first.plan->plan.reason;
   EXPECT_FALSE(has(first, "colregs_relaxed"));
+  // Head-on (Rule 14), giving way early and substantially (Rule 16): said.
+  EXPECT_TRUE(has(first, "colregs_course_altered"));
   in = fresh(kT0 + 500_ms, {tug(-1.6, 0.5)});
   in.mission->goal_m = {0.0, 30.0};
   in.mission->nominal_speed_mps = 0.5;
