@@ -77,6 +77,23 @@ Manoeuvre manoeuvre_for(Encounter encounter, const ColregsParams& params) {
   }
 }
 
+double starboard_alteration_rad(Encounter encounter, double tcpa_s, double target_course_rad,
+                                const ColregsParams& params) {
+  switch (encounter) {
+    case Encounter::kHeadOn:
+    case Encounter::kCrossingGiveWay:
+      return radians(params.give_way_course_change_deg);
+    case Encounter::kCrossingStandOn: {
+      if (!(tcpa_s <= params.stand_on_action_tcpa_s)) return 0.0;
+      const double change = radians(params.stand_on_course_change_deg);
+      const double relative = wrapped(target_course_rad);
+      return relative > 0.0 && relative < 2.0 * change ? relative + change : change;
+    }
+    default:
+      return 0.0;
+  }
+}
+
 std::optional<geometry::Vec2> forbidden_direction(Manoeuvre manoeuvre,
                                                   geometry::Vec2 target_velocity_mps) {
   const double speed = norm(target_velocity_mps);
