@@ -10,8 +10,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_program(IDLC idlc REQUIRED)
 
 # generate_idl(DIR dir NAMES n... FAST_OUT d CYCLONE_OUT d): fastddsgen and idlc over
-# dir/<n>.idl; appends the generated sources to _fast_srcs / _cyc_srcs and the IDL to
-# _idl_files.
+# dir/<n>.idl; appends the generated sources to _fast_srcs / _cyc_srcs.
 function(generate_idl)
   cmake_parse_arguments(G "" "DIR;FAST_OUT;CYCLONE_OUT;LABEL" "NAMES" ${ARGN})
   set(idl "")
@@ -46,8 +45,9 @@ endfunction()
 set(_fast_srcs "")
 set(_cyc_srcs "")
 # Helmsman's own messages: <helmsman/msg/NAME.h> (Fast DDS), <helmsman/msg_c/NAME.h> (Cyclone).
+set(_helmsman_idl common vessel guidance perception system)  # in dependency order
 generate_idl(LABEL helmsman DIR ${CMAKE_CURRENT_SOURCE_DIR}/helmsman
-  NAMES common vessel guidance perception system
+  NAMES ${_helmsman_idl}
   FAST_OUT ${CMAKE_CURRENT_BINARY_DIR}/fastdds/helmsman/msg
   CYCLONE_OUT ${CMAKE_CURRENT_BINARY_DIR}/cyclone/helmsman/msg_c)
 # The ROS 2 messages of the Tito Neri's ROS 2 interface, in ROS 2's DDS naming (the vessel
@@ -69,8 +69,11 @@ target_include_directories(helmsman_msgs_cyclone SYSTEM PUBLIC ${CMAKE_CURRENT_B
 target_link_libraries(helmsman_msgs_cyclone PUBLIC CycloneDDS::ddsc)
 target_compile_options(helmsman_msgs_cyclone PRIVATE -w)
 
-# The IDL files in dependency order, for libs/bus's embedded schema text (bus::idl_text()).
-set(HELMSMAN_IDL_FILES ${_idl_files} CACHE INTERNAL "")
+# Helmsman's IDL files in dependency order, for libs/bus's embedded schema text
+# (bus::idl_text(), the recordings' and the live view's omgidl schemas).
+list(TRANSFORM _helmsman_idl PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/helmsman/)
+list(TRANSFORM _helmsman_idl APPEND .idl)
+set(HELMSMAN_IDL_FILES ${_helmsman_idl} CACHE INTERNAL "")
 
 # The contract file itself, for tools that need its path at run time.
 set(HELMSMAN_CONTRACT_FILE ${CMAKE_CURRENT_SOURCE_DIR}/topics.yaml CACHE INTERNAL "")

@@ -2,6 +2,9 @@
 # serialized endpoints of the recorder and replay.
 
 # The message IDL without preprocessor lines, compiled in as the recordings' omgidl schema.
+if(NOT HELMSMAN_IDL_FILES)
+  message(FATAL_ERROR "libs/bus: HELMSMAN_IDL_FILES is empty (set by idl/CMakeLists.txt)")
+endif()
 set(HELMSMAN_IDL_TEXT "")
 foreach(_file IN LISTS HELMSMAN_IDL_FILES)
   file(READ ${_file} _text)

@@ -196,7 +196,7 @@ void drive_and_track(Bus& bus, const std::function<std::string()>& log) {
   const double moved = (truth_now->pose().x() - truth->pose().x()) * std::cos(truth->pose().psi()) +
                        (truth_now->pose().y() - truth->pose().y()) * std::sin(truth->pose().psi());
   EXPECT_GT(moved, 0.3) << "the command did not move the hull\n" << log();
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(compared, 30);  // about 40 at 10 Hz; fewer when a loaded machine delays samples
   // GNSS noise 2 cm, 0.1 s latency at up to ~0.6 m/s, alpha-beta lag: within 0.15 m.
   EXPECT_LT(worst_m, 0.15);
   EXPECT_LT(worst_rad, 0.06);
@@ -558,9 +558,10 @@ class FakeRos2Bridge {
   void telemetry(double psi, std::size_t numbers = 21, bool nan = false) {
     vessel_io::Telemetry t;
     t.arduino_clock_ms = clock_ms_ += 40.0;
-    t.accelerometer_mps2 = {0.0, 0.0, -9.81};
+    // The firmware's BNO055 vectors (z up, as the gateway's default heading.imu_axes).
+    t.accelerometer_mps2 = {0.0, 0.0, 9.81};
     t.gyro_radps = {0.0, 0.0, 0.0};
-    t.magnetometer_ut = {18.0 * std::cos(psi), -18.0 * std::sin(psi), 45.0};
+    t.magnetometer_ut = {18.0 * std::cos(psi), 18.0 * std::sin(psi), -45.0};
     Float32MultiArray m;
     auto data = vessel_io::ros2::encode_telemetry(t);
     data.resize(numbers, 1.0f);

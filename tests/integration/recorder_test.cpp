@@ -130,7 +130,9 @@ TEST(Recorder, EveryTopicDecodesIndependentlyToWhatWasPublished) {
     EXPECT_EQ(c["schemaName"], contract().topic(c["topic"].get<std::string>()).type);
     counts[c["topic"]] = c["count"];
   }
-  EXPECT_EQ(counts.size(), contract().topics.size()) << "a channel per contract topic";
+  EXPECT_EQ(counts.size(), contract().subscribed_by("recorder").size())
+      << "a channel per topic the contract lists the recorder on";
+  EXPECT_GE(counts.size(), 12u) << "every helmsman topic";
   EXPECT_GE(counts["helmsman/vessel_state"], 1) << "best effort: some of the 20";
   for (const char* t : {"helmsman/mission", "helmsman/trajectory", "helmsman/plan_status",
                         "helmsman/obstacles", "helmsman/thruster_command"}) {

@@ -201,7 +201,9 @@ TEST(BridgeEmulator, ReferenceDrivesTheFirmwareWithItsWatchdogAndPriority) {
 TEST(BridgeEmulator, TelemetryCarriesTheMagnetometerYaw) {
   BridgeEmulator bridge{BridgeParams{}, kStart};
   FirmwareSensors s;
-  s.magnetometer_ut = {18.5 * std::cos(1.0), -18.5 * std::sin(1.0), 45.5};
+  // Heading 1 rad, in the BNO055's frame (z up) as the firmware sends it.
+  s.magnetometer_ut = imu_from_body({18.5 * std::cos(1.0), -18.5 * std::sin(1.0), 45.5},
+                                    ImuAxes::kZUp);
   const auto t = bridge.telemetry(kStart + 100 * kMs, s);
   EXPECT_DOUBLE_EQ(t.telemetry.arduino_clock_ms, 100.0);
   // The first reference does not restart the board (the gateway would count a reset).
