@@ -23,7 +23,10 @@ target_compile_definitions(contract_endpoints_test PRIVATE
   HELMSMAN_CONTROL="$<TARGET_FILE:helmsman-control>"
   HELMSMAN_EVALUATION="$<TARGET_FILE:helmsman-evaluation>"
   HELMSMAN_RECORDER="$<TARGET_FILE:helmsman-recorder>"
+  HELMSMAN_BRIDGE="$<TARGET_FILE:helmsman-bridge>"
+  HELMSMAN_BRIDGE_PORT="28765"
   HELMSMAN_RUN_DIR="${CMAKE_CURRENT_BINARY_DIR}/endpoints_run"
   HELMSMAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(contract_endpoints_test helmsman-ddscheck helmsman-monitor helmsman-simulator
-  helmsman-guidance helmsman-perception helmsman-control helmsman-evaluation helmsman-recorder)
+  helmsman-guidance helmsman-perception helmsman-control helmsman-evaluation helmsman-recorder
+  helmsman-bridge)

@@ -134,7 +134,11 @@ INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
                                                "recorder",
                                                HELMSMAN_RECORDER,
                                                {"--set", "camera=true", "--set",
-                                                "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}}),
+                                                "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}},
+                                           ServiceBinary{"bridge",
+                                                         HELMSMAN_BRIDGE,
+                                                         {"--set", "camera=true", "--set",
+                                                          "port=" HELMSMAN_BRIDGE_PORT}}),
                          [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace

@@ -91,12 +91,13 @@ TEST(EmbeddedContract, EveryPairIsCompatibleAndEveryServiceKnown) {
   }
 }
 
-// Only observers that feed nothing back into the stack (scoring, recording) see the truth.
+// Only observers that feed nothing back into the stack (scoring, recording, the live view)
+// see the truth.
 TEST(EmbeddedContract, GroundTruthOnlyForEvaluationAndRecording) {
   for (const auto& t : hc::embedded().topics) {
     if (t.name.find("/truth/") == std::string::npos) continue;
     for (const auto& s : t.subscribers) {
-      EXPECT_TRUE(s.service == "evaluation" || s.service == "recorder")
+      EXPECT_TRUE(s.service == "evaluation" || s.service == "recorder" || s.service == "bridge")
           << t.name << ": " << s.service;
     }
   }

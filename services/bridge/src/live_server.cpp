@@ -1,0 +1,165 @@
+#include "live_server.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <unistd.h>
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+namespace helmsman::bridge_service {
+namespace {
+
+using Server = websocketpp::server<websocketpp::config::asio>;
+using Handle = websocketpp::connection_hdl;
+
+}  // namespace
+
+struct LiveServer::Impl {
+  LiveOptions settings;
+  std::vector<Channel> channels;
+  std::string schema;
+  Server server;
+  std::map<Handle, ClientSubscriptions, std::owner_less<Handle>> clients;  // I/O thread only
+  std::atomic<std::uint64_t> queued_bytes{0};
+  std::atomic<std::uint64_t> client_count{0}, sent{0}, dropped{0}, rejected{0};
+  std::thread io;
+
+  void send_text(Handle h, const std::string& text) {
+    websocketpp::lib::error_code ec;
+    server.send(h, text, websocketpp::frame::opcode::text, ec);
+  }
+
+  void reply(Handle h, const std::vector<std::string>& statuses) {
+    rejected += statuses.size();
+    for (const auto& s : statuses) send_text(h, s);
+  }
+
+  bool validate(Handle h) {
+    const auto con = server.get_con_from_hdl(h);
+    for (const auto& p : con->get_requested_subprotocols()) {
+      if (p == kSubprotocol) {
+        con->select_subprotocol(p);
+        return true;
+      }
+    }
+    con->set_body("the bridge speaks the foxglove.websocket.v1 subprotocol only\n");
+    return false;
+  }
+
+  void open(Handle h) {
+    clients.emplace(h, ClientSubscriptions(channels));
+    client_count = clients.size();
+    send_text(h, server_info("helmsman-bridge", std::to_string(::getpid())));
+    send_text(h, advertise(channels, schema));
+  }
+
+  void close(Handle h) {
+    clients.erase(h);
+    client_count = clients.size();
+  }
+
+  void message(Handle h, const Server::message_ptr& m) {
+    const auto c = clients.find(h);
+    if (c == clients.end()) return;
+    if (m->get_opcode() == websocketpp::frame::opcode::text) {
+      reply(h, c->second.handle_text(m->get_payload()));
+    } else {
+      reply(h, c->second.handle_binary());
+    }
+  }
+
+  void deliver(std::uint32_t channel, std::uint64_t log_time_ns,
+               const std::vector<std::uint8_t>& cdr) {
+    for (auto& [h, subscriptions] : clients) {
+      for (const std::uint32_t id : subscriptions.subscriptions_of(channel)) {
+        websocketpp::lib::error_code ec;
+        const auto con = server.get_con_from_hdl(h, ec);
+        if (ec || con->get_buffered_amount() > settings.max_pending_bytes) {
+          ++dropped;
+          continue;
+        }
+        const auto frame = message_data(id, log_time_ns, cdr);
+        server.send(h, frame.data(), frame.size(), websocketpp::frame::opcode::binary, ec);
+        ec ? ++dropped : ++sent;
+      }
+    }
+  }
+
+  void listen() {
+    server.clear_access_channels(websocketpp::log::alevel::all);
+    server.clear_error_channels(websocketpp::log::elevel::all);
+    server.init_asio();
+    server.set_reuse_addr(true);
+    server.set_validate_handler([this](Handle h) { return validate(h); });
+    server.set_open_handler([this](Handle h) { open(h); });
+    server.set_close_handler([this](Handle h) { close(h); });
+    server.set_fail_handler([this](Handle h) { close(h); });
+    server.set_message_handler([this](Handle h, Server::message_ptr m) { message(h, m); });
+    boost::system::error_code ec;
+    const auto address = boost::asio::ip::make_address(settings.bind_address, ec);
+    if (ec) throw std::runtime_error("bridge: bad bind_address '" + settings.bind_address + "'");
+    websocketpp::lib::error_code listen_ec;
+    server.listen(boost::asio::ip::tcp::endpoint(address, static_cast<unsigned short>(settings.port)),
+                  listen_ec);
+    if (listen_ec) {
+      throw std::runtime_error("bridge: cannot listen on " + settings.bind_address + ":" +
+                               std::to_string(settings.port) + ": " + listen_ec.message());
+    }
+    server.start_accept();
+    io = std::thread([this] { server.run(); });
+  }
+
+  // Closes every client with a close frame, then stops the loop (at most 1 s later).
+  void shut_down() {
+    boost::asio::post(server.get_io_service(), [this] {
+      websocketpp::lib::error_code ec;
+      server.stop_listening(ec);
+      for (auto& [h, subscriptions] : clients) {
+        server.close(h, websocketpp::close::status::going_away, "bridge stopping", ec);
+      }
+    });
+    auto timer = std::make_shared<boost::asio::steady_timer>(server.get_io_service(),
+                                                             std::chrono::seconds(1));
+    timer->async_wait([this, timer](const boost::system::error_code&) { server.stop(); });
+    if (io.joinable()) io.join();
+  }
+};
+
+LiveServer::LiveServer(const LiveOptions& settings, std::vector<Channel> channels,
+                       std::string schema)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->settings = settings;
+  impl_->channels = std::move(channels);
+  impl_->schema = std::move(schema);
+  impl_->listen();
+}
+
+LiveServer::~LiveServer() { impl_->shut_down(); }
+
+void LiveServer::publish(std::uint32_t channel_id, std::int64_t log_time_ns,
+                         const std::vector<std::uint8_t>& cdr) {
+  Impl& s = *impl_;
+  if (s.client_count == 0) return;
+  if (s.queued_bytes + cdr.size() > s.settings.max_pending_bytes) {
+    ++s.dropped;  // the I/O thread is behind: drop rather than queue without bound
+    return;
+  }
+  s.queued_bytes += cdr.size();
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(cdr);
+  const auto stamp = static_cast<std::uint64_t>(std::max<std::int64_t>(log_time_ns, 0));
+  boost::asio::post(s.server.get_io_service(), [&s, channel_id, stamp, bytes] {
+    s.queued_bytes -= bytes->size();
+    s.deliver(channel_id, stamp, *bytes);
+  });
+}
+
+LiveStats LiveServer::stats() const {
+  return {impl_->client_count, impl_->sent, impl_->dropped, impl_->rejected};
+}
+
+}  // namespace helmsman::bridge_service
