@@ -120,3 +120,11 @@ target_link_libraries(recorder_integration_test PRIVATE helmsman_test_samples he
 target_compile_definitions(recorder_integration_test PRIVATE
   HELMSMAN_NODE="${HELMSMAN_NODE_PROGRAM}" HELMSMAN_REPLAY="$<TARGET_FILE:helmsman-replay>")
 add_dependencies(recorder_integration_test helmsman-replay)
+
+# The live view over real DDS and a real WebSocket, checked by an independent Foxglove
+# client (node, @foxglove/ws-protocol and the omgidl decoder, tests/foxglove).
+service_test(bridge_integration_test SOURCE bridge_test.cpp TIMEOUT 120 SERVICES bridge)
+target_link_libraries(bridge_integration_test PRIVATE helmsman_test_samples
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(bridge_integration_test PRIVATE
+  HELMSMAN_NODE="${HELMSMAN_NODE_PROGRAM}")
