@@ -101,14 +101,14 @@ topics:
 
   - name: helmsman/truth/vessels
     type: helmsman::msg::VesselState
-    description: Ground truth of own ship and traffic, for evaluation only.
+    description: Ground truth of own ship and traffic, for evaluation only (recorder and bridge pass it on).
     qos: {reliability: best_effort, durability: volatile, history_depth: 8}
     publishers: [simulator]
     subscribers: [evaluation, recorder, bridge]
 
   - name: helmsman/truth/obstacles
     type: helmsman::msg::ObstacleList
-    description: Ground-truth obstacle list, for evaluation only.
+    description: Ground-truth obstacle list, for evaluation only (recorder and bridge pass it on).
     qos: {reliability: best_effort, durability: volatile, history_depth: 1}
     publishers: [simulator]
     subscribers: [evaluation, recorder, bridge]
