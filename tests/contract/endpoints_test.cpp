@@ -121,25 +121,23 @@ TEST(EndpointsNegative, NothingDiscoveredHasItsOwnExitCode) {
   EXPECT_EQ(r.report["discovered"].get<int>(), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Services, Endpoints,
-                         ::testing::Values(ServiceBinary{"monitor", HELMSMAN_MONITOR, {}, true},
-                                           ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
-                                           ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
-                                           ServiceBinary{"perception", HELMSMAN_PERCEPTION},
-                                           ServiceBinary{"control", HELMSMAN_CONTROL},
-                                           ServiceBinary{"evaluation",
-                                                         HELMSMAN_EVALUATION,
-                                                         {"--set", "run_dir=" HELMSMAN_RUN_DIR}},
-                                           ServiceBinary{
-                                               "recorder",
-                                               HELMSMAN_RECORDER,
-                                               {"--set", "camera=true", "--set",
-                                                "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}},
-                                           ServiceBinary{"bridge",
-                                                         HELMSMAN_BRIDGE,
-                                                         {"--set", "camera=true", "--set",
-                                                          "port=" HELMSMAN_BRIDGE_PORT}}),
-                         [](const auto& param_info) { return param_info.param.service; });
+INSTANTIATE_TEST_SUITE_P(
+    Services, Endpoints,
+    ::testing::Values(
+        ServiceBinary{"monitor", HELMSMAN_MONITOR, {}, true},
+        ServiceBinary{"simulator", HELMSMAN_SIMULATOR},
+        ServiceBinary{"guidance", HELMSMAN_GUIDANCE},
+        ServiceBinary{"perception", HELMSMAN_PERCEPTION},
+        ServiceBinary{"control", HELMSMAN_CONTROL},
+        ServiceBinary{"evaluation", HELMSMAN_EVALUATION, {"--set", "run_dir=" HELMSMAN_RUN_DIR}},
+        ServiceBinary{
+            "recorder",
+            HELMSMAN_RECORDER,
+            {"--set", "camera=true", "--set", "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}},
+        ServiceBinary{"bridge",
+                      HELMSMAN_BRIDGE,
+                      {"--set", "camera=true", "--set", "port=" HELMSMAN_BRIDGE_PORT}}),
+    [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace
 }  // namespace helmsman::test

@@ -66,6 +66,7 @@ function main() {
   client.on("status", (s) => { out.statuses.push(s); });
   client.on("advertise", (channels) => {
     out.channels.push(...channels.map((c) => ({ ...c, schema: `${c.schema.length} characters` })));
+    process.stderr.write(`live_view: ${channels.length} channels advertised\n`);
     if (probe) {
       ws.send("{not json");
       ws.send(JSON.stringify({ op: "fly" }));

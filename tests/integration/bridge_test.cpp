@@ -9,11 +9,12 @@
 #include <unistd.h>
 
 #include <cfloat>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <limits>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 
 #include "helmsman/bus/participant.hpp"
 #include "process.hpp"
@@ -68,11 +69,10 @@ TEST(Bridge, AFoxgloveClientDecodesWhatWasPublishedAndBadInputGetsErrorStatuses)
 
   const std::string out = temp_path("live_view.json");
   const std::string err = temp_path("live_view.err");
-  support::ChildProcess client({HELMSMAN_NODE, dir + "/live_view.js",
-                                "ws://127.0.0.1:" + std::to_string(port),
-                                "helmsman/plan_status,helmsman/vessel_state", "--count", "3",
-                                "--timeout", "40", "--probe"},
-                               support::SpawnOptions{"", out, err});
+  support::ChildProcess client(
+      {HELMSMAN_NODE, dir + "/live_view.js", "ws://127.0.0.1:" + std::to_string(port),
+       "helmsman/plan_status,helmsman/vessel_state", "--count", "3", "--timeout", "40", "--probe"},
+      support::SpawnOptions{"", out, err});
   // Publish until the client has its messages (it subscribes once advertised).
   const auto start_ns = std::chrono::system_clock::now().time_since_epoch() / 1ns;
   for (int i = 0; i < 900 && !client.exited(); ++i) {
@@ -140,6 +140,33 @@ TEST(Bridge, AFoxgloveClientDecodesWhatWasPublishedAndBadInputGetsErrorStatuses)
 
   EXPECT_FALSE(bridge.exited()) << "bad client input must not stop the bridge";
   EXPECT_EQ(bridge.stop(), 0) << read_file(bridge_err);
+}
+
+// SIGTERM with a client connected: the client gets a close frame, the bridge exits 0.
+TEST(Bridge, StopsCleanlyWithAClientConnected) {
+  const std::string dir = std::string(HELMSMAN_SOURCE_DIR) + "/tests/foxglove";
+  const int port = test_port(0);
+  const std::string bridge_err = temp_path("stopping_bridge.err");
+  ChildProcess bridge = start_bridge(test_domain(1), port, bridge_err);
+  const std::string err = temp_path("connected.err");
+  std::optional<support::ChildProcess> client;
+  ASSERT_TRUE(eventually(
+      [&] {  // the bridge may not listen yet: connect again until advertised
+        if (client && !client->exited())
+          return read_file(err).find("advertised") != std::string::npos;
+        client.emplace(std::vector<std::string>{HELMSMAN_NODE, dir + "/live_view.js",
+                                                "ws://127.0.0.1:" + std::to_string(port),
+                                                "helmsman/plan_status", "--count", "1000000",
+                                                "--timeout", "60"},
+                       support::SpawnOptions{"", temp_path("connected.json"), err});
+        return false;
+      },
+      20s))
+      << read_file(err) << read_file(bridge_err);
+  bridge.signal(SIGTERM);
+  EXPECT_EQ(bridge.wait_for_exit(10s), 0) << read_file(bridge_err);
+  EXPECT_EQ(client->wait_for_exit(10s), 1);
+  EXPECT_NE(read_file(err).find("closed the connection"), std::string::npos) << read_file(err);
 }
 
 TEST(Bridge, BadSettingsAndABusyPortExitWithAClearError) {

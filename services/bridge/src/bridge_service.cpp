@@ -32,9 +32,8 @@ void BridgeService::step(std::int64_t now_ns) {
   next_report_ns_ = now_ns + 5'000'000'000LL;
   const LiveStats s = server_->stats();
   context_->diagnostics.report("clients", node::Level::kOk,
-                               std::to_string(s.clients) + " client(s), " +
-                                   std::to_string(s.sent) + " sent, " + std::to_string(s.dropped) +
-                                   " dropped");
+                               std::to_string(s.clients) + " client(s), " + std::to_string(s.sent) +
+                                   " sent, " + std::to_string(s.dropped) + " dropped");
   if (s.rejected > 0) {
     context_->diagnostics.report("client_errors", node::Level::kWarn,
                                  std::to_string(s.rejected) + " client message(s) rejected");

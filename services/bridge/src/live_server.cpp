@@ -1,13 +1,13 @@
 #include "live_server.hpp"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <algorithm>
 #include <map>
 #include <stdexcept>
-#include <unistd.h>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -28,6 +28,7 @@ struct LiveServer::Impl {
   std::atomic<std::uint64_t> queued_bytes{0};
   std::atomic<std::uint64_t> client_count{0}, sent{0}, dropped{0}, rejected{0};
   std::thread io;
+  std::unique_ptr<boost::asio::steady_timer> stop_deadline;  // set once shutting down
 
   void send_text(Handle h, const std::string& text) {
     websocketpp::lib::error_code ec;
@@ -61,6 +62,7 @@ struct LiveServer::Impl {
   void close(Handle h) {
     clients.erase(h);
     client_count = clients.size();
+    if (stop_deadline && clients.empty()) stop_deadline->cancel();  // every client said goodbye
   }
 
   void message(Handle h, const Server::message_ptr& m) {
@@ -104,8 +106,9 @@ struct LiveServer::Impl {
     const auto address = boost::asio::ip::make_address(settings.bind_address, ec);
     if (ec) throw std::runtime_error("bridge: bad bind_address '" + settings.bind_address + "'");
     websocketpp::lib::error_code listen_ec;
-    server.listen(boost::asio::ip::tcp::endpoint(address, static_cast<unsigned short>(settings.port)),
-                  listen_ec);
+    server.listen(
+        boost::asio::ip::tcp::endpoint(address, static_cast<unsigned short>(settings.port)),
+        listen_ec);
     if (listen_ec) {
       throw std::runtime_error("bridge: cannot listen on " + settings.bind_address + ":" +
                                std::to_string(settings.port) + ": " + listen_ec.message());
@@ -114,18 +117,22 @@ struct LiveServer::Impl {
     io = std::thread([this] { server.run(); });
   }
 
-  // Closes every client with a close frame, then stops the loop (at most 1 s later).
+  // Closes every client with a close frame, then stops the loop once they have all closed
+  // (at most 1 s later).
   void shut_down() {
     boost::asio::post(server.get_io_service(), [this] {
       websocketpp::lib::error_code ec;
       server.stop_listening(ec);
-      for (auto& [h, subscriptions] : clients) {
+      stop_deadline = std::make_unique<boost::asio::steady_timer>(server.get_io_service(),
+                                                                  std::chrono::seconds(1));
+      stop_deadline->async_wait([this](const boost::system::error_code&) { server.stop(); });
+      if (clients.empty()) stop_deadline->cancel();
+      std::vector<Handle> open_clients;  // close() may end a connection, and erase it, at once
+      for (const auto& client : clients) open_clients.push_back(client.first);
+      for (const auto& h : open_clients) {
         server.close(h, websocketpp::close::status::going_away, "bridge stopping", ec);
       }
     });
-    auto timer = std::make_shared<boost::asio::steady_timer>(server.get_io_service(),
-                                                             std::chrono::seconds(1));
-    timer->async_wait([this, timer](const boost::system::error_code&) { server.stop(); });
     if (io.joinable()) io.join();
   }
 };

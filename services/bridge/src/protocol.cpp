@@ -84,8 +84,9 @@ std::vector<std::string> ClientSubscriptions::handle_text(std::string_view text)
 }
 
 std::vector<std::string> ClientSubscriptions::handle_binary() const {
-  return {error("binary client messages need the clientPublish capability, which this server "
-                "does not offer")};
+  return {
+      error("binary client messages need the clientPublish capability, which this server "
+            "does not offer")};
 }
 
 std::vector<std::string> ClientSubscriptions::subscribe(const json& subscriptions) {
@@ -102,7 +103,8 @@ std::vector<std::string> ClientSubscriptions::subscribe(const json& subscription
     } else if (by_subscription_.contains(id)) {
       replies.push_back(error("subscribe: subscription id " + std::to_string(id) + " is in use"));
     } else if (!subscriptions_of(channel).empty()) {
-      replies.push_back(error("subscribe: already subscribed to channel " + std::to_string(channel)));
+      replies.push_back(
+          error("subscribe: already subscribed to channel " + std::to_string(channel)));
     } else {
       by_subscription_[id] = channel;
     }
@@ -120,8 +122,8 @@ std::vector<std::string> ClientSubscriptions::unsubscribe(const json& subscripti
     if (!as_id(v, id)) {
       replies.push_back(error("unsubscribe: subscription ids are whole numbers"));
     } else if (by_subscription_.erase(id) == 0) {
-      replies.push_back(status(StatusLevel::kWarning,
-                               "unsubscribe: no subscription " + std::to_string(id)));
+      replies.push_back(
+          status(StatusLevel::kWarning, "unsubscribe: no subscription " + std::to_string(id)));
     }
   }
   return replies;

@@ -14,7 +14,7 @@ namespace helmsman::bridge_service {
 struct BridgeSettings {
   std::string bind_address = "127.0.0.1";  // loopback: no live view off the host by default
   int port = 8765;                         // Foxglove's default port
-  std::vector<std::string> topics;  // empty: every topic of the bridge (camera if `camera`)
+  std::vector<std::string> topics;         // empty: every topic of the bridge (camera if `camera`)
   bool camera = false;
   // A client whose unsent data exceeds this misses messages until it catches up.
   std::uint64_t max_pending_bytes = 8u << 20;

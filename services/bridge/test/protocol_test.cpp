@@ -1,13 +1,14 @@
 // The Foxglove WebSocket protocol pieces of helmsman-bridge: the server's JSON messages, the
 // binary message-data frame, a client's subscription table and its answers to bad input,
 // and the channels the bridge offers from the contract.
+#include "protocol.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "helmsman/config/reader.hpp"
 #include "helmsman/contract/contract.hpp"
-#include "protocol.hpp"
 #include "settings.hpp"
 
 namespace helmsman::bridge_service {
@@ -90,7 +91,8 @@ TEST(BridgeSubscriptions, BadInputIsAnErrorStatusAndChangesNothing) {
     EXPECT_EQ(s["level"], 2) << bad;
   }
   EXPECT_EQ(c.size(), 0u);
-  EXPECT_NE(only_status(c.handle_text(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":99}]})"))["message"]
+  EXPECT_NE(only_status(c.handle_text(
+                R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":99}]})"))["message"]
                 .get<std::string>()
                 .find("unknown channel id 99"),
             std::string::npos);
