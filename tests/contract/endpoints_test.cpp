@@ -134,7 +134,9 @@ INSTANTIATE_TEST_SUITE_P(
         // role exists (rt/RAS_TN_DB/... included).
         ServiceBinary{"vessel_gateway", HELMSMAN_GATEWAY, {"--set", "backend=ros2"}},
         ServiceBinary{"recorder", HELMSMAN_RECORDER,
-                      {"--set", "camera=true", "--set", "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}}),
+                      {"--set", "camera=true", "--set", "output=" HELMSMAN_RUN_DIR "/endpoints.mcap"}},
+        ServiceBinary{"bridge", HELMSMAN_BRIDGE,
+                      {"--set", "camera=true", "--set", "port=" HELMSMAN_BRIDGE_PORT}}),
     [](const auto& param_info) { return param_info.param.service; });
 
 }  // namespace
