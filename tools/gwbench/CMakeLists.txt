@@ -1,5 +1,6 @@
 # helmsman-gwbench: the vessel gateway's latency on the boat's wire protocols
-# (./helmsman bench gateway): helmsman-gateway against a pty and NMEA server it plays.
+# (./helmsman bench gateway): helmsman-gateway against a pty and NMEA server it plays (serial)
+# and against the lab's ROS 2 bridge it plays (ros2).
 if(NOT HELMSMAN_DDS)
   return()
 endif()

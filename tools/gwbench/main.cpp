@@ -564,8 +564,8 @@ Figures bench_ros2(const Options& o) {
   if (!up) throw std::runtime_error("the gateway did not come up (DDS match with the bridge)");
   int lost_commands = 0, lost_fixes = 0;
   const auto wire = command_to_wire(
-      bridge.references(), [](int rpm) { return "sb " + std::to_string(double(rpm)); }, control, o,
-      lost_commands);
+      bridge.references(), [](int rpm) { return "sb " + std::to_string(static_cast<double>(rpm)); },
+      control, o, lost_commands);
   receiver_on = false;  // the heading's telemetry goes on
   const auto state = fix_to_state(bridge, control, o, lost_fixes);
   if (wire.empty() || state.empty()) throw std::runtime_error("no sample measured");
@@ -632,12 +632,14 @@ int main(int argc, char** argv) {
   namespace cli = helmsman::cli;
   cli::App app("helmsman-gwbench",
                "The vessel gateway's latency on the boat's wire protocols: thruster_command -> "
-               "reference line on the serial device, NMEA fix -> vessel_state (p50, p99, max).",
+               "reference line on the serial device (serial) or JointState (ros2), NMEA fix or "
+               "NavSatFix -> vessel_state (p50, p99, max).",
                "0 measured, 1 the gateway did not come up or nothing was measured, 2 bad usage");
   Options o;
   std::string backend = "all";
   bool json = false;
-  auto* run_cmd = app.add_subcommand("run", "start helmsman-gateway against a bench boat, measure");
+  auto* run_cmd =
+      app.add_subcommand("run", "start helmsman-gateway against a bench boat or bridge, measure");
   app.require_subcommand(1);
   run_cmd->add_option("--samples", o.samples, "samples per figure (default 300)")
       ->check(cli::integer(10, 100000));
