@@ -179,6 +179,28 @@ std::vector<const Topic*> Contract::subscribed_by(std::string_view service) cons
   return topics_with(topics, &Topic::subscribers, service);
 }
 
+std::vector<const Topic*> Contract::observed_by(std::string_view service,
+                                                const std::vector<std::string>& listed,
+                                                bool camera) const {
+  const auto offered = subscribed_by(service);
+  std::vector<const Topic*> out;
+  for (const auto& name : listed) {
+    const auto it = std::find_if(offered.begin(), offered.end(),
+                                 [&](const Topic* t) { return t->name == name; });
+    if (it == offered.end()) {
+      throw std::invalid_argument(std::string(service) + ": topic '" + name +
+                                  "' is not among the contract's topics of the " +
+                                  std::string(service));
+    }
+    out.push_back(*it);
+  }
+  if (!listed.empty()) return out;
+  for (const auto* t : offered) {
+    if (t->name != "helmsman/camera_frame" || camera) out.push_back(t);
+  }
+  return out;
+}
+
 Contract parse(std::string_view yaml, const std::string& source_name) {
   return parse_root(Reader::from_string(yaml, source_name));
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -159,3 +160,27 @@ TEST(Readme, TopicTableIsGeneratedFromTheContract) {
 }
 
 }  // namespace
+
+TEST(EmbeddedContract, ObserversTakeTheirTopicsCameraFramesOnlyWhenAsked) {
+  const auto& c = hc::embedded();
+  const auto names = [](const std::vector<const hc::Topic*>& ts) {
+    std::vector<std::string> out;
+    for (const auto* t : ts) out.push_back(t->name);
+    return out;
+  };
+  const auto all = names(c.observed_by("recorder", {}, false));
+  EXPECT_EQ(all.size() + 1, c.subscribed_by("recorder").size());
+  EXPECT_EQ(std::count(all.begin(), all.end(), "helmsman/camera_frame"), 0);
+  EXPECT_EQ(c.observed_by("recorder", {}, true).size(), c.subscribed_by("recorder").size());
+  EXPECT_EQ(names(c.observed_by("bridge", {"helmsman/plan_status"}, false)),
+            std::vector<std::string>{"helmsman/plan_status"});
+  try {
+    c.observed_by("recorder", {"helmsman/nothing"}, false);
+    FAIL() << "an unknown topic was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("helmsman/nothing"), std::string::npos);
+  }
+  EXPECT_THROW(c.observed_by("recorder", {"rt/{vessel_id}/telemetry"}, false),
+               std::invalid_argument)
+      << "not a topic the contract lists the recorder on";
+}

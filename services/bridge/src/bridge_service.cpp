@@ -11,18 +11,17 @@ void BridgeService::activate(node::Context& ctx) {
   const auto channels = select_channels(ctx.bus.contract(), settings_);
   server_.emplace(LiveOptions{settings_.bind_address, settings_.port, settings_.max_pending_bytes},
                   channels, std::string(bus::idl_text()));
-  wire_.emplace(ctx.bus_config, ctx.bus.contract(), "bridge", [&ctx](const bus::Event& e) {
-    if (bus::is_fault(e.kind)) {
-      ctx.diagnostics.report(std::string("dds_") + bus::to_string(e.kind), node::Level::kWarn,
-                             e.topic + ": " + e.detail);
-    }
-  });
+  std::vector<const contract::Topic*> tapped;
+  std::vector<std::uint32_t> ids;
   for (const auto& c : channels) {
-    readers_.push_back(wire_->serialized_reader(
-        c.topic, [this, id = c.id](const bus::SerializedSample& s, const bus::SampleMeta& m) {
-          server_->publish(id, m.reception_timestamp_ns, s.bytes);
-        }));
+    tapped.push_back(&ctx.bus.contract().topic(c.topic));
+    ids.push_back(c.id);
   }
+  wire_.emplace(
+      ctx, "bridge", tapped,
+      [this, ids](std::size_t i, const bus::SerializedSample& s, const bus::SampleMeta& m) {
+        server_->publish(ids[i], m.reception_timestamp_ns, s.bytes);
+      });
   spdlog::info("live view of {} topics on ws://{}:{} (foxglove.websocket.v1)", channels.size(),
                settings_.bind_address, settings_.port);
 }
@@ -41,8 +40,7 @@ void BridgeService::step(std::int64_t now_ns) {
 }
 
 void BridgeService::deactivate() {
-  readers_.clear();  // no sample arrives while the server stops
-  wire_.reset();
+  wire_.reset();  // no sample arrives while the server stops
   server_.reset();
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "helmsman/node/service.hpp"
+#include "helmsman/node/wire_tap.hpp"
 #include "live_server.hpp"
 #include "settings.hpp"
 
@@ -24,10 +25,7 @@ class BridgeService final : public node::Service {
   BridgeSettings settings_;
   node::Context* context_ = nullptr;
   std::optional<LiveServer> server_;
-  // Its own participant: the node's carries the typed heartbeat, and a participant carries
-  // a type either typed or serialized (as the recorder's).
-  std::optional<bus::Participant> wire_;
-  std::vector<bus::Reader<bus::SerializedSample>> readers_;
+  std::optional<node::WireTap> wire_;
   std::int64_t next_report_ns_ = 0;
 };
 

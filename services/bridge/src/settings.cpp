@@ -3,9 +3,6 @@
 #include <stdexcept>
 
 namespace helmsman::bridge_service {
-namespace {
-constexpr std::string_view kCameraTopic = "helmsman/camera_frame";
-}  // namespace
 
 BridgeSettings read_settings(config::Reader& c) {
   BridgeSettings s;
@@ -22,22 +19,8 @@ BridgeSettings read_settings(config::Reader& c) {
 
 std::vector<Channel> select_channels(const contract::Contract& contract,
                                      const BridgeSettings& settings) {
-  const auto offered = contract.subscribed_by("bridge");
   std::vector<Channel> out;
-  for (const auto& name : settings.topics) {
-    const contract::Topic* found = nullptr;
-    for (const auto* t : offered) {
-      if (t->name == name) found = t;
-    }
-    if (found == nullptr) {
-      throw std::invalid_argument("bridge: topic '" + name +
-                                  "' is not among the contract's topics of the bridge");
-    }
-    out.push_back({static_cast<std::uint32_t>(out.size() + 1), found->name, found->type});
-  }
-  if (!settings.topics.empty()) return out;
-  for (const auto* t : offered) {
-    if (t->name == kCameraTopic && !settings.camera) continue;
+  for (const auto* t : contract.observed_by("bridge", settings.topics, settings.camera)) {
     out.push_back({static_cast<std::uint32_t>(out.size() + 1), t->name, t->type});
   }
   return out;

@@ -12,8 +12,6 @@
 namespace helmsman::recorder_service {
 namespace {
 
-constexpr std::string_view kCameraTopic = "helmsman/camera_frame";
-
 // Unbuffered file: every chunk is in the kernel once written, so SIGKILL keeps it.
 class FileSink final : public recording::ByteSink {
  public:
@@ -58,53 +56,21 @@ RecorderSettings read_settings(config::Reader& c) {
   return s;
 }
 
-std::vector<TopicSpec> select_topics(const contract::Contract& contract,
-                                     const RecorderSettings& settings) {
-  // The contract says which topics the recorder takes (its subscriptions).
-  const auto recordable = contract.subscribed_by("recorder");
-  const auto find = [&](std::string_view name) -> const contract::Topic* {
-    for (const auto* t : recordable) {
-      if (t->name == name) return t;
-    }
-    return nullptr;
-  };
-  std::vector<TopicSpec> out;
-  for (const auto& name : settings.topics) {
-    const auto* t = find(name);
-    if (t == nullptr) {
-      throw std::invalid_argument("recorder: topic '" + name +
-                                  "' is not among the contract's recorded topics");
-    }
-    out.push_back({t->name, t->type});
-  }
-  if (!settings.topics.empty()) return out;
-  for (const auto* t : recordable) {
-    if (t->name == kCameraTopic && !settings.camera) continue;
-    out.push_back({t->name, t->type});
-  }
-  return out;
-}
-
 void RecorderService::activate(node::Context& ctx) {
   context_ = &ctx;
-  const auto topics = select_topics(ctx.bus.contract(), settings_);
+  const auto tapped =
+      ctx.bus.contract().observed_by("recorder", settings_.topics, settings_.camera);
+  std::vector<TopicSpec> topics;
+  for (const auto* t : tapped) topics.push_back({t->name, t->type});
   const std::string first = settings_.output;
   session_.emplace(settings_.session, topics, std::string(bus::idl_text()), [first](int part) {
     return std::make_unique<FileSink>(part_path(first, part));
   });
-  wire_.emplace(ctx.bus_config, ctx.bus.contract(), "recorder", [&ctx](const bus::Event& e) {
-    if (bus::is_fault(e.kind)) {
-      ctx.diagnostics.report(std::string("dds_") + bus::to_string(e.kind), node::Level::kWarn,
-                             e.topic + ": " + e.detail);
-    }
-  });
-  for (std::size_t i = 0; i < topics.size(); ++i) {
-    readers_.push_back(wire_->serialized_reader(
-        topics[i].topic, [this, i](const bus::SerializedSample& s, const bus::SampleMeta& m) {
-          session_->record(i, m.reception_timestamp_ns, m.source_timestamp_ns,
-                           std::as_bytes(std::span(s.bytes)));
-        }));
-  }
+  wire_.emplace(ctx, "recorder", tapped,
+                [this](std::size_t i, const bus::SerializedSample& s, const bus::SampleMeta& m) {
+                  session_->record(i, m.reception_timestamp_ns, m.source_timestamp_ns,
+                                   std::as_bytes(std::span(s.bytes)));
+                });
   spdlog::info("recording {} topics into {}", topics.size(), first);
 }
 
@@ -120,8 +86,7 @@ void RecorderService::step(std::int64_t now_ns) {
 }
 
 void RecorderService::deactivate() {
-  readers_.clear();  // no sample arrives while the file closes
-  wire_.reset();
+  wire_.reset();  // no sample arrives while the file closes
   if (!session_) return;
   session_->close();
   const SessionStats s = session_->stats();

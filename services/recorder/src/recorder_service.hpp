@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "helmsman/node/service.hpp"
+#include "helmsman/node/wire_tap.hpp"
 #include "session.hpp"
 
 namespace helmsman::recorder_service {
@@ -20,10 +21,6 @@ struct RecorderSettings {
 
 // Reads and validates the recorder's keys (config::ConfigError on bad values).
 RecorderSettings read_settings(config::Reader& config);
-// The topics to record: the listed ones (each must be in the contract) or all of them.
-std::vector<TopicSpec> select_topics(const contract::Contract& contract,
-                                     const RecorderSettings& settings);
-
 class RecorderService final : public node::Service {
  public:
   std::string_view name() const override { return "recorder"; }
@@ -37,10 +34,7 @@ class RecorderService final : public node::Service {
   RecorderSettings settings_;
   node::Context* context_ = nullptr;
   std::optional<Session> session_;
-  // Its own participant: the node's carries the typed heartbeat, and a participant carries
-  // a type either typed or serialized.
-  std::optional<bus::Participant> wire_;
-  std::vector<bus::Reader<bus::SerializedSample>> readers_;
+  std::optional<node::WireTap> wire_;
   std::int64_t next_report_ns_ = 0;
 };
 

@@ -67,6 +67,11 @@ class Contract {
   const Qos& reader_qos(std::string_view topic, std::string_view service) const;
   std::vector<const Topic*> published_by(std::string_view service) const;
   std::vector<const Topic*> subscribed_by(std::string_view service) const;
+  // What an observer of the bus (recorder, live view) takes: the listed topics, each among
+  // those the contract lists `service` on (std::invalid_argument naming it otherwise), or
+  // with none listed all of them, camera frames (about 2 MB each) only when `camera`.
+  std::vector<const Topic*> observed_by(std::string_view service,
+                                        const std::vector<std::string>& listed, bool camera) const;
 };
 
 // Parsing validates strictly (unknown keys, bad values, unknown services, duplicate
