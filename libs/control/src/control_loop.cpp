@@ -146,13 +146,18 @@ bool ControlLoop::keeps_to_plan_end(std::int64_t now_ns, const Trajectory& t,
          std::all_of(t.points().begin(), t.points().end(), ahead_near_hold);
 }
 
-// The course over the plan's last capture radius of path (a short overshoot of the goal and
-// back, as coarse plans make, averages out); plans shorter than that leave it as it was.
+// The course from where the plan first comes within the capture radius of its end to that
+// end: a plan that overshoots the goal and comes back (a receding planner's, when the vessel
+// arrives fast) still gives the course it arrived on, not that of its way back. Plans that
+// begin inside the radius (the short replans at the goal) leave it as it was.
 void ControlLoop::note_approach(const Trajectory& t) {
-  const double length = t.length_m();
-  if (t.empty() || length < p_.capture_radius_m) return;
+  if (t.empty()) return;
+  const auto& start = t.points().front();
   const auto& end = t.points().back();
-  approach_ = Approach{t.chord_direction(length - p_.capture_radius_m, length), end.x_m, end.y_m};
+  const double r = p_.capture_radius_m;
+  if (distance_m(start.x_m, start.y_m, end.x_m, end.y_m) <= r) return;
+  const double entry_m = t.first_along_within_m(end.x_m, end.y_m, r);
+  approach_ = Approach{t.chord_direction(entry_m, t.length_m()), end.x_m, end.y_m};
 }
 
 ControlStep ControlLoop::track(std::int64_t now_ns, const ControlInputs& in, double dt_s) {

@@ -166,6 +166,20 @@ double Trajectory::chord_direction(double from, double to) const {
   return std::atan2(yb - ya, xb - xa);
 }
 
+double Trajectory::first_along_within_m(double x, double y, double radius_m) const {
+  const auto gap = [&](std::size_t i) {
+    return std::hypot(points_[i].x_m - x, points_[i].y_m - y) - radius_m;
+  };
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (gap(i) > 0.0) continue;
+    if (i == 0) return 0.0;
+    // Linear in the gap along the segment: close enough at the planner's point spacing.
+    const double w = gap(i - 1) / (gap(i - 1) - gap(i));
+    return along_[i - 1] + w * (along_[i] - along_[i - 1]);
+  }
+  return length_m();
+}
+
 double Trajectory::distance_to_path_m(double x, double y) const {
   return std::abs(project(x, y).cross_m);
 }

@@ -145,6 +145,32 @@ TEST(ControlLoop, ShortReplansAtTheGoalKeepStationWithTheArrivalHeading) {
   }
 }
 
+// A receding plan made while the vessel arrives too fast runs 0.6 m past the goal and back:
+// the heading held at the goal is the course it arrived on (east), not the way back (west),
+// through the later short plans that begin near the goal.
+TEST(ControlLoop, OvershootingPlanKeepsStationWithTheArrivalCourse) {
+  ControlLoop loop(default_loop_params(tito_neri()));
+  std::vector<TrajectoryPoint> overshoot;
+  for (int k = 0; k <= 26; ++k) overshoot.push_back({0.5 * k, 0.0, 1.0 + 0.1 * k});
+  for (int k = 1; k <= 6; ++k) overshoot.push_back({13.0 + 0.5 * k, 0.0, 3.6 - 0.1 * k});
+  for (int k = 1; k <= 10; ++k) overshoot.push_back({16.0 + 0.5 * k, 0.0, 3.0});
+  const Trajectory plan(0, overshoot);
+  ControlInputs in;
+  in.state = vessel::VesselState{0.0, 1.0, M_PI / 2, 0.2, 0.0, 0.0};
+  in.state_is_truth = true;
+  in.trajectory = &plan;
+  in.state_received_ns = in.trajectory_fresh_ns = 0;
+  ASSERT_EQ(loop.step(0, in, 0.05).mode, ControlMode::kTracking);
+  const std::int64_t t = 500'000'000;
+  const Trajectory at_goal = short_replan_to(0.0, 3.0, 0.0, 2.85, t);
+  in.state = vessel::VesselState{0.0, 2.85, M_PI / 2, 0.05, 0.0, 0.0};
+  in.trajectory = &at_goal;
+  in.state_received_ns = in.trajectory_fresh_ns = t;
+  const ControlStep step = loop.step(t, in, 0.05);
+  ASSERT_EQ(step.mode, ControlMode::kHoldStationKeeping);
+  EXPECT_NEAR(wrap_angle(step.heading_ref_rad - M_PI / 2), 0.0, 0.05);
+}
+
 // Station keeping at the goal ends when the plan leaves it: for a new goal, and for a detour
 // (evading traffic) that comes back to the same goal.
 TEST(ControlLoop, PlanLeavingTheHeldGoalIsTrackedAgain) {

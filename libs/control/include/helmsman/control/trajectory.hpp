@@ -54,6 +54,9 @@ class Trajectory {
   // Direction of the chord between the path's points at two arc lengths (clamped to the
   // path): the mean direction over that stretch; tangent_at(from) when they coincide.
   double chord_direction(double from_m, double to_m) const;
+  // Arc length at which the path first comes within a radius of a point (its length when
+  // it never does).
+  double first_along_within_m(double x_m, double y_m, double radius_m) const;
   std::size_t segments() const { return points_.size() < 2 ? 0 : points_.size() - 1; }
 
  private:
