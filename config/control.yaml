@@ -13,7 +13,7 @@ arrive_radius_m: 0.15       # plan remaining shorter than this and stopped: keep
 failsafe:
   state_deadline_s: 0.25      # vessel state older than this -> HOLD with zero thrust [s]
   trajectory_deadline_s: 2.0  # receding plan older than this -> HOLD, hold_action [s]
-                              # (a global plan stays valid until it ends)
+                              # (a global plan: guidance's heartbeat older than this)
   hold_action: station_keeping  # on a stale trajectory: station_keeping | zero_thrust
   recovery_delay_s: 0.0       # data fresh this long before tracking resumes [s]
 

@@ -96,7 +96,8 @@ topics:
           liveliness: automatic, liveliness_lease_s: 3.0}
     publishers: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, recorder,
                  bridge]
-    subscribers: [supervisor, monitor, {service: recorder, qos: {deadline_s: 0}},
+    subscribers: [supervisor, monitor, {service: control, qos: {deadline_s: 0}},
+                  {service: recorder, qos: {deadline_s: 0}},
                   {service: bridge, qos: {deadline_s: 0}}]
 
   - name: helmsman/truth/vessels
@@ -133,7 +134,7 @@ topics:
     description: The same on the priority channel; while it was heard in the last 3 s the bridge ignores the normal one.
     qos: {reliability: reliable, durability: volatile, history_depth: 10}
     publishers: [ros2_operator]
-    subscribers: [tito_neri]
+    subscribers: [tito_neri, vessel_gateway]
 
   - name: rt/{vessel_id}/telemetry
     type: std_msgs::msg::dds_::Float32MultiArray_

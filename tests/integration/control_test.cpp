@@ -160,6 +160,34 @@ TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
   EXPECT_EQ(guidance.stop(), 0);
 }
 
+// A global plan is published once; it stays in force only while guidance lives. Guidance
+// killed: control leaves tracking within trajectory_deadline_s (2 s) of its last heartbeat.
+TEST(Control, HoldsWhenGuidanceDiesUnderAGlobalPlan) {
+  const int domain = test_domain(1);
+  LoopWatcher watch(domain);
+  const std::string d = std::to_string(domain);
+  ChildProcess sim(paper_simulator(domain, "control_global_sim.yaml"));
+  ChildProcess guidance(
+      {HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set", "mode=global"});
+  ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
+  const auto tracking = [&] {
+    return watch.with(
+        [](auto& w) { return w.status_msg_ && w.status_msg_->mode() == msg::CONTROL_TRACKING; });
+  };
+  ASSERT_TRUE(eventually(tracking, 15s)) << "control never tracked";
+  ASSERT_EQ(watch.with([](auto& w) { return w.plan_msg_->mode(); }), msg::PLAN_GLOBAL);
+  std::this_thread::sleep_for(3s);
+  ASSERT_TRUE(tracking()) << "a live guidance's global plan went stale";
+  guidance.signal(SIGKILL);
+  const auto killed = Clock::now();
+  ASSERT_TRUE(eventually([&] { return !tracking(); }, 4s))
+      << "control flew the global plan on with guidance dead";
+  const double after_s = std::chrono::duration<double>(Clock::now() - killed).count();
+  std::printf("control held %.2f s after guidance was killed\n", after_s);
+  EXPECT_GT(after_s, 1.0) << "held before the deadline";
+  EXPECT_EQ(control.stop(), 0);
+}
+
 TEST(Control, BadConfigExitsTwo) {
   expect_config_rejected(HELMSMAN_CONTROL,
                          {"--config", write_file("control_bad.yaml", "controller: lqr\n")},

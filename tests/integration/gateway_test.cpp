@@ -667,6 +667,20 @@ TEST(GatewayOnAFakeRos2Bridge, BadSamplesAreCountedAndNeverMoveOrValidateTheStat
       3s))
       << read_file(err);
 
+  // A lab node takes over on the priority channel: the heartbeat says so.
+  bus::Participant operator_role(on_domain(domain), contract::embedded(), "ros2_operator", nullptr);
+  const char* prio = "rt/{vessel_id}/reference/actuation_prio";
+  auto takeover = operator_role.writer<sensor_msgs::msg::dds_::JointState_>(
+      prio, contract::resolve_name(prio, contract::kLabVesselId));
+  EXPECT_TRUE(eventually(
+      [&] {
+        takeover.write(sensor_msgs::msg::dds_::JointState_{});
+        std::this_thread::sleep_for(40ms);
+        return bus.diagnostic("operator_override") >= 1;
+      },
+      5s))
+      << read_file(err);
+
   // No command ever: every reference the bridge got is zero; the fixes stop: invalid.
   const auto refs = bridge.references();
   ASSERT_FALSE(refs.empty()) << "the gateway sent no reference";

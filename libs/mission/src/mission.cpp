@@ -21,12 +21,9 @@ std::string point(geometry::Vec2 p) { return "(" + metres(p.x) + ", " + metres(p
 void check_clear(const std::string& what, geometry::Vec2 p, double margin_m,
                  const std::vector<scenario::StaticObstacle>& obstacles,
                  std::vector<std::string>& out) {
-  for (const auto& o : obstacles) {
-    const double d = geometry::distance(p, geometry::ConvexPolygon{o.vertices});
-    if (d < margin_m) {
-      out.push_back(what + " " + point(p) + " is " + metres(d) + " m from obstacle '" + o.id +
-                    "', inside the " + metres(margin_m) + " m safety margin");
-    }
+  for (const auto& v : scenario::margin_violations(p, margin_m, obstacles)) {
+    out.push_back(what + " " + point(p) + " is " + metres(v.distance_m) + " m from obstacle '" +
+                  v.obstacle->id + "', inside the " + metres(margin_m) + " m safety margin");
   }
 }
 

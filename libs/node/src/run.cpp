@@ -166,7 +166,12 @@ void loop(Service& service, Heartbeat& heartbeat, Diagnostics& diagnostics, cons
       step_safely(service, diagnostics);
       next_step +=
           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(step_s));
-      if (next_step < now) next_step = now;  // overran: do not burst to catch up
+      if (const auto after = Clock::now(); next_step < after) {
+        // Overran its period: counted (the heartbeat shows it), no burst to catch up.
+        diagnostics.report("step_overrun", Level::kWarn,
+                           "step took longer than its period " + std::to_string(step_s) + " s");
+        next_step = after;
+      }
     }
     if (now >= next_beat) {
       heartbeat.publish("active");

@@ -1,6 +1,7 @@
 #include "helmsman/scenario/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "helmsman/scenario/pieces.hpp"
@@ -217,7 +218,31 @@ void check_unique_ids(Reader& r, const Scenario& s) {
   }
 }
 
+void check_clear_of_obstacles(Reader& r, const Scenario& s) {
+  const auto check = [&](const char* key, geometry::Vec2 p) {
+    for (const auto& v : margin_violations(p, s.safety_margin_m, s.obstacles)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "is %.2f m from obstacle '%s', inside the %.2f m safety margin", v.distance_m,
+                    v.obstacle->id.c_str(), s.safety_margin_m);
+      r.fail(key, buf);
+    }
+  };
+  check("start", s.start.position());
+  check("goal", s.goal);
+}
+
 }  // namespace
+
+std::vector<MarginViolation> margin_violations(geometry::Vec2 p, double margin_m,
+                                               const std::vector<StaticObstacle>& obstacles) {
+  std::vector<MarginViolation> out;
+  for (const auto& o : obstacles) {
+    const double d = geometry::distance(p, geometry::ConvexPolygon{o.vertices});
+    if (d < margin_m) out.push_back({&o, d});
+  }
+  return out;
+}
 
 const char* to_string(VesselClass c) { return c == VesselClass::kTugboat ? "tugboat" : "offshore"; }
 
@@ -258,6 +283,7 @@ Scenario load(const std::string& path) {
   s.camera = read_camera(r.child_if("camera"));
   s.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, INT64_MAX));
   check_unique_ids(r, s);
+  check_clear_of_obstacles(r, s);
   r.finish();
   s.classes = load_classes(s.classes_path);
   return s;

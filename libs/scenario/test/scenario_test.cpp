@@ -216,6 +216,21 @@ TEST(ScenarioErrors, NestedBadValueIsNamed) {
   EXPECT_EQ(e.key(), "obstacles[0].box.length_m");
 }
 
+// No plan can leave a start, or reach a goal, inside an obstacle's safety margin: refused
+// at load, naming the point and the obstacle, instead of running until the duration.
+TEST(ScenarioErrors, StartOrGoalInsideAnObstaclesMarginIsRefused) {
+  const std::string box =
+      "obstacles:\n  - id: quay\n    box: {x_m: 1.5, y_m: 1.0, length_m: 0.4, "
+      "width_m: 0.4}\n";
+  auto goal = load_error(minimal("safety_margin_m: 0.5\n" + box));
+  EXPECT_EQ(goal.key(), "goal");
+  EXPECT_NE(goal.reason().find("'quay'"), std::string::npos) << goal.reason();
+  auto start = load_error(minimal("safety_margin_m: 1.7\n" + box));
+  EXPECT_EQ(start.key(), "start");
+  // Outside the margin (0.3 m from the box's side): loads.
+  EXPECT_NO_THROW(sc::load(write_temp("clear.yaml", minimal("safety_margin_m: 0.25\n" + box))));
+}
+
 TEST(ScenarioErrors, MissingRequiredKey) {
   auto e = load_error("name: t\nstart: {x_m: 0, y_m: 0, psi_rad: 0}\n");
   EXPECT_EQ(e.key(), "goal");

@@ -41,7 +41,7 @@ void add_telemetry(Bytes& b, std::int64_t t_ns, GatewayInputs& in) {
   if (d.telemetry) {
     in.telemetry.push_back({t_ns, *d.telemetry});
   } else {
-    in.refused.push_back(GatewayEvent::kTelemetryNonFinite);
+    in.link_events.push_back(GatewayEvent::kTelemetryNonFinite);
   }
 }
 
@@ -56,7 +56,7 @@ void add_fix(Bytes& b, std::int64_t t_ns, GatewayInputs& in) {
   f.position_covariance_type = b.next<std::uint8_t>();
   const auto d = ros2::to_gga(f, 0.05);
   if (!d.gga) {
-    in.refused.push_back(GatewayEvent::kNavSatFixNonFinite);
+    in.link_events.push_back(GatewayEvent::kNavSatFixNonFinite);
     return;
   }
   if (d.gga->has_position) {

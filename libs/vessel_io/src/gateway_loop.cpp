@@ -60,6 +60,7 @@ constexpr std::array<const char*, kGatewayEventCount> kEventNames = {
     "telemetry_non_finite",
     "yaw_invalid",
     "imu_invalid",
+    "operator_override",
 };
 
 }  // namespace
@@ -90,7 +91,7 @@ GatewayStep GatewayLoop::step(std::int64_t now_ns, const GatewayInputs& in) {
   const auto heading_before = heading_seen_ ? heading_ns_ : -1;
   const auto fix_before = fix_seen_ ? fix_ns_ : -1;
   const std::int64_t utc_ns = in.utc_ns.value_or(now_ns);
-  for (const auto e : in.refused) note(out, e);
+  for (const auto e : in.link_events) note(out, e);
   for (const auto& line : in.serial_lines) on_serial_line(out, line);
   for (const auto& s : in.nmea_sentences) on_sentence(out, utc_ns, s);
   // The bridge's Imu carries the firmware's gyro in the IMU's axes: clockwise in the body.

@@ -260,7 +260,7 @@ TEST(GatewayLoopOnRos2, NoYawInvalidatesTheHeadingRefusedSamplesAreCountedOnly) 
   EXPECT_TRUE(loop.last_state().heading_valid);
   // Only refused samples afterwards: counted, the heading times out, zero reference.
   GatewayInputs bad;
-  bad.refused = {GatewayEvent::kYawInvalid, GatewayEvent::kTelemetryWrongLength,
+  bad.link_events = {GatewayEvent::kYawInvalid, GatewayEvent::kTelemetryWrongLength,
                  GatewayEvent::kNavSatFixNonFinite};
   const auto out = loop.step(kStart + 600 * kMs, bad);
   EXPECT_FALSE(loop.last_state().heading_valid);

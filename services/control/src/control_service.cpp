@@ -27,6 +27,9 @@ void ControlService::activate(node::Context& ctx) {
   trajectory_reader_.emplace(ctx.bus.reader<msg::Trajectory>(
       "helmsman/trajectory",
       [this](const msg::Trajectory& t, const bus::SampleMeta&) { on_trajectory(t); }));
+  status_reader_.emplace(ctx.bus.reader<msg::ServiceStatus>(
+      "helmsman/service_status",
+      [this](const msg::ServiceStatus& s, const bus::SampleMeta&) { on_service_status(s); }));
   spdlog::info("control: {} at {:.0f} Hz for '{}'", config_.loop.controller, config_.rate_hz,
                config_.vessel_id);
 }
@@ -59,6 +62,13 @@ void ControlService::on_trajectory(const msg::Trajectory& t) {
   inputs_.plan = std::move(p);
 }
 
+void ControlService::on_service_status(const msg::ServiceStatus& s) {
+  if (s.service_name() != "guidance" || s.state() != msg::LIFECYCLE_ACTIVE) return;
+  const std::int64_t now = clock_->steady_ns();
+  std::lock_guard lock(mutex_);
+  inputs_.guidance_alive_ns = now;
+}
+
 ControlService::Inputs ControlService::snapshot() {
   std::lock_guard lock(mutex_);
   return inputs_;
@@ -79,9 +89,14 @@ control::ControlInputs ControlService::loop_inputs(const Inputs& in, std::int64_
   }
   if (in.plan && in.plan->trajectory) {
     li.trajectory = in.plan->trajectory.get();
-    // A global plan is published once and stays valid; a receding one must be refreshed.
-    li.trajectory_fresh_ns =
-        in.plan->mode == msg::PLAN_GLOBAL ? now_ns : loop_time(in.plan->received_ns);
+    // A receding plan is fresh while refreshed. A global plan is published once: it is
+    // fresh while guidance, which would replace or withdraw it, is alive (its heartbeat),
+    // so a dead guidance makes the plan stale after trajectory_deadline_s and control holds.
+    const bool global = in.plan->mode == msg::PLAN_GLOBAL;
+    const std::int64_t fresh_ns =
+        global ? std::max(in.plan->received_ns, in.guidance_alive_ns.value_or(0))
+               : in.plan->received_ns;
+    li.trajectory_fresh_ns = loop_time(fresh_ns);
     li.plan_hold = in.plan->mode == msg::PLAN_HOLD;
   }
   return li;

@@ -34,9 +34,12 @@ class ControlService final : public node::Service {
     std::optional<vessel::VesselState> state;  // nullopt after an invalid sample
     std::int64_t state_received_ns = 0;        // steady clock
     std::optional<Plan> plan;
+    // Last heartbeat of an active guidance (steady clock): what keeps a global plan fresh.
+    std::optional<std::int64_t> guidance_alive_ns;
   };
   void on_state(const msg::VesselState& s);
   void on_trajectory(const msg::Trajectory& t);
+  void on_service_status(const msg::ServiceStatus& s);
   Inputs snapshot();
   control::ControlInputs loop_inputs(const Inputs& in, std::int64_t now_ns) const;
   void publish(const control::ControlStep& step, const Inputs& in, std::int64_t now_ns,
@@ -58,6 +61,7 @@ class ControlService final : public node::Service {
   std::optional<bus::Writer<msg::ControlStatus>> status_writer_;
   std::optional<bus::Reader<msg::VesselState>> state_reader_;
   std::optional<bus::Reader<msg::Trajectory>> trajectory_reader_;
+  std::optional<bus::Reader<msg::ServiceStatus>> status_reader_;
 };
 
 }  // namespace helmsman::control_service

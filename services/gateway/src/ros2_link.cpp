@@ -18,6 +18,7 @@ using JointState = sensor_msgs::msg::dds_::JointState_;
 using NavSatFix = sensor_msgs::msg::dds_::NavSatFix_;
 
 constexpr const char* kActuation = "rt/{vessel_id}/reference/actuation";
+constexpr const char* kActuationPrio = "rt/{vessel_id}/reference/actuation_prio";
 constexpr const char* kTelemetry = "rt/{vessel_id}/telemetry";
 constexpr const char* kYaw = "rt/{vessel_id}/state/yaw";
 constexpr const char* kImu = "rt/{vessel_id}/telemetry/imu";
@@ -45,7 +46,7 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
           if (d.telemetry) {
             in.telemetry.push_back({now, *d.telemetry});
           } else {
-            in.refused.push_back(telemetry_event(d.fault));
+            in.link_events.push_back(telemetry_event(d.fault));
           }
         });
       }));
@@ -55,7 +56,7 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
           if (std::isfinite(m.data_())) {
             in.yaw_rad.push_back({now, m.data_()});
           } else {
-            in.refused.push_back(GatewayEvent::kYawInvalid);
+            in.link_events.push_back(GatewayEvent::kYawInvalid);
           }
         });
       }));
@@ -65,10 +66,17 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
       if (r) {
         in.yaw_rate_radps.push_back({now, *r});
       } else {
-        in.refused.push_back(GatewayEvent::kImuInvalid);
+        in.link_events.push_back(GatewayEvent::kImuInvalid);
       }
     });
   }));
+  // Not decoded: that it arrives is what counts (the boat now follows someone else).
+  priority_.emplace(bus.reader<JointState>(
+      kActuationPrio, name(kActuationPrio), [this](const JointState&, const bus::SampleMeta&) {
+        queue([](vessel_io::GatewayInputs& in, std::int64_t) {
+          in.link_events.push_back(GatewayEvent::kOperatorOverride);
+        });
+      }));
   fix_.emplace(
       bus.reader<NavSatFix>(kFix, name(kFix), [this](const NavSatFix& m, const bus::SampleMeta&) {
         const auto d = ros2::to_gga(to_navsatfix(m), s_.rtk_fixed_max_std_m);
@@ -76,7 +84,7 @@ Ros2Link::Ros2Link(bus::Participant& bus, const Ros2Settings& s, const support::
           if (d.gga) {
             in.fixes.push_back({now, *d.gga});
           } else {
-            in.refused.push_back(GatewayEvent::kNavSatFixNonFinite);
+            in.link_events.push_back(GatewayEvent::kNavSatFixNonFinite);
           }
         });
       }));
@@ -102,7 +110,7 @@ void Ros2Link::take(vessel_io::GatewayInputs& in) {
   move_into(in.fixes, pending_.fixes);
   move_into(in.yaw_rad, pending_.yaw_rad);
   move_into(in.yaw_rate_radps, pending_.yaw_rate_radps);
-  move_into(in.refused, pending_.refused);
+  move_into(in.link_events, pending_.link_events);
 }
 
 void Ros2Link::publish(const vessel_io::WireReference& r, std::int64_t utc_ns) {

@@ -35,6 +35,7 @@ class Ros2Link {
   std::mutex m_;
   vessel_io::GatewayInputs pending_;
   bus::Writer<sensor_msgs::msg::dds_::JointState_> actuation_;
+  std::optional<bus::Reader<sensor_msgs::msg::dds_::JointState_>> priority_;
   std::optional<bus::Reader<std_msgs::msg::dds_::Float32MultiArray_>> telemetry_;
   std::optional<bus::Reader<std_msgs::msg::dds_::Float32_>> yaw_;
   std::optional<bus::Reader<sensor_msgs::msg::dds_::Imu_>> imu_;

@@ -61,6 +61,15 @@ struct StaticObstacle {
   std::optional<VesselClass> vessel_class;  // set when the obstacle is a moored vessel
 };
 
+// A static obstacle a point lies nearer to than a safety margin (the planner's rule: the
+// point is blocked), with that distance.
+struct MarginViolation {
+  const StaticObstacle* obstacle = nullptr;
+  double distance_m = 0.0;
+};
+std::vector<MarginViolation> margin_violations(geometry::Vec2 p, double margin_m,
+                                               const std::vector<StaticObstacle>& obstacles);
+
 struct TrafficVessel {
   enum class Motion { kWaypoints, kConstantVelocity };
   std::string id;
@@ -132,10 +141,12 @@ struct Scenario {
   ClassTable classes;
 };
 
-// Loads and validates a scenario. Relative file references (vessel, classes) are resolved
-// against the scenario file's directory, then against each of its parent directories (so a
-// path relative to the repository root works from config/scenarios/), then in the shipped
-// configuration (config::find_shipped: $HELMSMAN_CONFIG_DIR, else the source tree).
+// Loads and validates a scenario; a start or goal inside a static obstacle's safety margin
+// is refused (config::ConfigError naming the obstacle: no plan could leave or reach it). Relative
+// file references (vessel, classes) are resolved against the scenario file's directory, then
+// against each of its parent directories (so a path relative to the repository root works from
+// config/scenarios/), then in the shipped configuration (config::find_shipped:
+// $HELMSMAN_CONFIG_DIR, else the source tree).
 Scenario load(const std::string& path);
 
 // Loads a class table (config/vessels/classes.yaml): both classes must be present.

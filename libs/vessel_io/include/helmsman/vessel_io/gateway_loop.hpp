@@ -92,6 +92,8 @@ enum class GatewayEvent : int {
   kTelemetryNonFinite,
   kYawInvalid,
   kImuInvalid,
+  // A lab node publishes on the priority channel: the bridge ignores our references for 3 s.
+  kOperatorOverride,
   kCount
 };
 inline constexpr std::size_t kGatewayEventCount = static_cast<std::size_t>(GatewayEvent::kCount);
@@ -129,7 +131,8 @@ struct GatewayInputs {
   std::vector<TimedFix> fixes;             // ros2 backend: NavSatFix as fixes
   std::vector<TimedValue> yaw_rad;         // ros2 backend: state/yaw [rad]
   std::vector<TimedValue> yaw_rate_radps;  // ros2 backend: Imu gyro z in the IMU axes [rad/s]
-  std::vector<GatewayEvent> refused;       // ros2 backend: bad samples, counted here
+  // ros2 backend: refused samples and priority-channel references, counted here.
+  std::vector<GatewayEvent> link_events;
   // UTC now [ns since the Unix epoch], for the fixes' UTC age; nullopt: now_ns is UTC. (The
   // node steps on a steady clock, which a clock adjustment cannot turn into a timeout.)
   std::optional<std::int64_t> utc_ns;
