@@ -46,16 +46,6 @@ TrackingCase paper_like_case() {
   return c;
 }
 
-vessel::VesselState from_measured(const vessel::MeasuredState& m) {
-  const double c = std::cos(m.psi_rad), s = std::sin(m.psi_rad);
-  return {m.x_m,
-          m.y_m,
-          m.psi_rad,
-          c * m.velocity_north_mps + s * m.velocity_east_mps,
-          -s * m.velocity_north_mps + c * m.velocity_east_mps,
-          m.r_radps};
-}
-
 std::optional<vessel::VesselState> observed_state(const vessel::VesselSimulator& sim,
                                                   bool measured) {
   if (!measured) return sim.truth();
@@ -104,16 +94,6 @@ TrackingRun run_tracking_case(const TrackingCase& c, const ControlLoopParams& lp
   run.kpis = compute_kpis(run.log, traj, c.obstacles, {5.0, c.vessel_radius_m});
   run.kpis.max_path_deviation_m = tracked_m;  // while tracking, as the scorer counts it
   return run;
-}
-
-std::vector<std::string> actuator_names(const vessel::VesselParams& vessel) {
-  std::vector<std::string> names;
-  for (const auto& a : vessel.azimuths) {
-    names.push_back(a.id + "_speed_rps");
-    names.push_back(a.id + "_angle_rad");
-  }
-  names.push_back("bow_pwm");
-  return names;
 }
 
 RunSample run_sample(const vessel::VesselSimulator& sim, double t_s) {

@@ -76,6 +76,16 @@ void ThrusterSet::step(double dt_s) {
   if (bow_.params().present) bow_.step(setpoint_.bow_pwm, dt_s);
 }
 
+std::vector<std::string> actuator_names(const VesselParams& p) {
+  std::vector<std::string> names;
+  for (const auto& a : p.azimuths) {
+    names.push_back(a.id + "_speed_rps");
+    names.push_back(a.id + "_angle_rad");
+  }
+  names.push_back("bow_pwm");
+  return names;
+}
+
 Vector3 ThrusterSet::tau() const {
   Vector3 t = bow_.params().present ? bow_.tau() : Vector3::Zero();
   for (const auto& a : azimuths_) t += a.tau();

@@ -81,4 +81,14 @@ const MeasuredState& SensorModel::step(std::int64_t now_ns, const VesselState& t
   return out_;
 }
 
+VesselState from_measured(const MeasuredState& m) {
+  const double c = std::cos(m.psi_rad), s = std::sin(m.psi_rad);
+  return {m.x_m,
+          m.y_m,
+          m.psi_rad,
+          c * m.velocity_north_mps + s * m.velocity_east_mps,
+          -s * m.velocity_north_mps + c * m.velocity_east_mps,
+          m.r_radps};
+}
+
 }  // namespace helmsman::vessel

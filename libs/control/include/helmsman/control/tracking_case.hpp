@@ -59,9 +59,8 @@ using StepHook = std::function<ControlStep(const std::function<ControlStep()>&)>
 TrackingRun run_tracking_case(const TrackingCase& c, const ControlLoopParams& loop,
                               const StepHook& on_step = {});
 
-// Vessel state as the controller sees it from the sensor model (body velocity from the
-// GNSS velocity over ground rotated by the heading).
-vessel::VesselState from_measured(const vessel::MeasuredState& m);
+// Vessel state as the controller sees it from the sensor model (libs/vessel).
+using vessel::from_measured;
 // What a controller sees of the simulated vessel: the truth, or the sensor model once it
 // has a position fix and a heading (nullopt before).
 std::optional<vessel::VesselState> observed_state(const vessel::VesselSimulator& sim,
@@ -69,7 +68,7 @@ std::optional<vessel::VesselState> observed_state(const vessel::VesselSimulator&
 
 // The actuator columns of a run log of this vessel (per azimuth speed and angle, bow PWM)
 // and one sample of the simulator in that order.
-std::vector<std::string> actuator_names(const vessel::VesselParams& vessel);
+using vessel::actuator_names;
 RunSample run_sample(const vessel::VesselSimulator& sim, double t_s);
 
 }  // namespace helmsman::control

@@ -5,6 +5,7 @@
 // does that).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "helmsman/vessel/fossen_model.hpp"
@@ -81,6 +82,10 @@ class ThrusterSet {
   ThrusterCommand setpoint_;
   CommandDiagnostics diag_;
 };
+
+// The actuator columns of a run log of this vessel: <azimuth id>_speed_rps,
+// <id>_angle_rad per azimuth, then bow_pwm (docs/run-folder.md).
+std::vector<std::string> actuator_names(const VesselParams& p);
 
 // Rate limit then saturate: the next value moving from `current` towards `target`.
 double slew(double current, double target, double max_rate, double dt_s, double lo, double hi);

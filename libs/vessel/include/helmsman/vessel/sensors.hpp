@@ -32,6 +32,10 @@ struct MeasuredState {
   std::uint64_t heading_dropouts = 0;
 };
 
+// The vessel state a controller sees in a measurement: the body velocity is the GNSS
+// velocity over ground rotated by the measured heading.
+VesselState from_measured(const MeasuredState& m);
+
 class SensorModel {
  public:
   SensorModel(const SensorParams& p, std::uint64_t seed);
