@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "helmsman/vessel/fossen_model.hpp"
 
 namespace helmsman::vessel_fit {
 namespace {
 
-constexpr double kMinSpeedStepRps = 1.0;     // a set-point change that counts as excitation
+// Set-point changes that count as excitation (a transient to learn the dynamics from).
+constexpr double kMinSpeedStepRps = 1.0;
+constexpr double kMinAngleStepRad = 0.05;
+constexpr double kMinPwmStep = 0.05;
 constexpr double kMinHeadingSpanRad = 0.17;  // ~10 deg: yaw damping observable
 
 std::size_t column_of(const runfolder::ActuatorLog& log, const std::string& name) {
@@ -73,31 +77,45 @@ void mark_driven(ManoeuvreRecord& r) {
   }
 }
 
+bool set_point_changes(const ManoeuvreRecord& r) {
+  const vessel::ThrusterCommand& first = r.commands.front().command;
+  for (const auto& c : r.commands) {
+    if (std::abs(c.command.bow_pwm - first.bow_pwm) >= kMinPwmStep) return true;
+    for (std::size_t a = 0; a < first.azimuths.size(); ++a) {
+      const auto &now = c.command.azimuths[a], &then = first.azimuths[a];
+      if (std::abs(now.speed_rps - then.speed_rps) >= kMinSpeedStepRps ||
+          std::abs(now.angle_rad - then.angle_rad) >= kMinAngleStepRad) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+double heading_span_rad(const std::vector<PoseSample>& poses) {
+  double lo = 0.0, hi = 0.0, unwrapped = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    unwrapped += vessel::wrap_angle(poses[i].psi_rad - poses[i - 1].psi_rad);
+    lo = std::min(lo, unwrapped), hi = std::max(hi, unwrapped);
+  }
+  return hi - lo;
+}
+
 // Excitation: some thrust, a change of set-point (a transient to learn the dynamics from)
 // and a turn (yaw damping is invisible on a straight course).
 void check_excitation(const ManoeuvreRecord& r) {
   if (std::none_of(r.azimuth_driven.begin(), r.azimuth_driven.end(), [](bool d) { return d; })) {
     throw FitInputError("no excitation: no azimuth was ever commanded a propeller speed");
   }
-  double lo = 1e300, hi = -1e300;
-  for (const auto& c : r.commands) {
-    for (const auto& a : c.command.azimuths)
-      lo = std::min(lo, a.speed_rps), hi = std::max(hi, a.speed_rps);
-  }
-  if (hi - lo < kMinSpeedStepRps) {
-    throw FitInputError("no excitation: the propeller speed set-points never change by 1 rev/s");
-  }
-  double psi_lo = 1e300, psi_hi = -1e300, unwrapped = r.poses.front().psi_rad;
-  for (std::size_t i = 0; i < r.poses.size(); ++i) {
-    if (i > 0)
-      unwrapped +=
-          std::remainder(r.poses[i].psi_rad - r.poses[i - 1].psi_rad, 2.0 * std::numbers::pi);
-    psi_lo = std::min(psi_lo, unwrapped), psi_hi = std::max(psi_hi, unwrapped);
-  }
-  if (psi_hi - psi_lo < kMinHeadingSpanRad) {
+  if (!set_point_changes(r)) {
     throw FitInputError(
-        "no excitation: the heading never changes by 10 deg (no turn, yaw "
-        "damping not observable)");
+        "no excitation: the set-points never change (by 1 rev/s, 0.05 rad or "
+        "0.05 PWM)");
+  }
+  if (heading_span_rad(r.poses) < kMinHeadingSpanRad) {
+    throw FitInputError(
+        "no excitation: the heading never changes by 10 deg (no turn: yaw "
+        "damping is not observable)");
   }
 }
 

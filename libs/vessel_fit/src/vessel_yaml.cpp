@@ -2,11 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 namespace helmsman::vessel_fit {
 namespace {
+
+// Nine significant digits, as the run folder's batch writer writes numbers (yaml-cpp turns a
+// double into its shortest exact text when it is assigned, before any emitter setting).
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 
 YAML::Node mapping(YAML::Node parent, const char* key) {
   YAML::Node n = parent[key];
@@ -16,14 +25,14 @@ YAML::Node mapping(YAML::Node parent, const char* key) {
 
 void put_hull(YAML::Node root, const vessel::HullParams& h) {
   YAML::Node d = mapping(root, "damping");
-  d["d11_ns_per_m"] = h.damping.d11_ns_per_m;
-  d["d22_ns_per_m"] = h.damping.d22_ns_per_m;
-  d["d66_nms"] = h.damping.d66_nms;
-  d["quadratic"]["n_rr_nms2"] = h.damping.n_rr_nms2;
+  d["d11_ns_per_m"] = number(h.damping.d11_ns_per_m);
+  d["d22_ns_per_m"] = number(h.damping.d22_ns_per_m);
+  d["d66_nms"] = number(h.damping.d66_nms);
+  d["quadratic"]["n_rr_nms2"] = number(h.damping.n_rr_nms2);
   YAML::Node a = mapping(root, "added_mass");
-  a["x_udot_kg"] = h.added_mass.x_udot_kg;
-  a["y_vdot_kg"] = h.added_mass.y_vdot_kg;
-  a["n_rdot_kgm2"] = h.added_mass.n_rdot_kgm2;
+  a["x_udot_kg"] = number(h.added_mass.x_udot_kg);
+  a["y_vdot_kg"] = number(h.added_mass.y_vdot_kg);
+  a["n_rdot_kgm2"] = number(h.added_mass.n_rdot_kgm2);
 }
 
 void put_thrusters(YAML::Node root, const vessel::VesselParams& p) {
@@ -32,10 +41,10 @@ void put_thrusters(YAML::Node root, const vessel::VesselParams& p) {
     throw std::runtime_error("vessel file's azimuths differ from the fitted vessel's");
   }
   for (std::size_t i = 0; i < p.azimuths.size(); ++i) {
-    list[i]["thrust_coefficient_ns2"] = p.azimuths[i].thrust_coefficient_ns2;
+    list[i]["thrust_coefficient_ns2"] = number(p.azimuths[i].thrust_coefficient_ns2);
   }
   if (p.bow_thruster.present) {
-    mapping(root, "bow_thruster")["thrust_per_pwm_n"] = p.bow_thruster.thrust_per_pwm_n;
+    mapping(root, "bow_thruster")["thrust_per_pwm_n"] = number(p.bow_thruster.thrust_per_pwm_n);
   }
 }
 
@@ -48,7 +57,6 @@ std::string fitted_vessel_yaml(const std::string& start_yaml, const vessel::Vess
   put_hull(root, fitted.hull);
   put_thrusters(root, fitted);
   YAML::Emitter out;
-  out.SetDoublePrecision(9);
   out << root;
   std::ostringstream text;
   std::istringstream comment(header_comment);

@@ -2,8 +2,11 @@
 //   helmsman-simtool identify [--json] [options]
 //   helmsman-simtool manoeuvre turning|zigzag [--json] [options]
 //   helmsman-simtool bench [--json] [--seconds S]
+//   helmsman-simtool fit RUN_DIR [--vessel START.yaml] [--out FITTED.yaml] [--json]
+//   helmsman-simtool excite --run-dir DIR [--measured] [--json]
 // Human text on stderr; with --json exactly one JSON object on stdout.
-// Exit codes: 0 ok, 1 failed (bad config, fit or manoeuvre failed), 2 bad usage.
+// Exit codes: 0 ok, 1 failed (bad config, fit or manoeuvre failed), 2 bad usage or a run
+// folder the fit cannot use.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "fit_commands.hpp"
 #include "helmsman/cli/cli.hpp"
 #include "helmsman/config/reader.hpp"
 #include "helmsman/support/repo_file.hpp"
@@ -31,7 +35,30 @@ struct Args {
   double steering_deg = 0.0;  // 0: the manoeuvre's own (turning 35, zigzag 10)
   double switch_deg = 10.0, seconds = 2.0;
   bool json = false, no_noise = false;
+  std::string run_dir, out;  // fit: RUN_DIR, --out; excite: --run-dir
+  helmsman::vessel_fit::FitSettings fit;
+  helmsman::vessel_fit::ExcitationSettings excite;
 };
+
+void add_fit_options(CLI::App& app, CLI::App& fit, CLI::App& excite, Args& a) {
+  namespace cli = helmsman::cli;
+  fit.add_option("RUN_DIR", a.run_dir, "run folder with trace.csv and actuators.csv")->required();
+  app.add_option("--out", a.out, "fit: write the fitted vessel file here")->type_name("FILE");
+  app.add_option("--window-s", a.fit.window_s, "fit: simulation window [s] (default 8)")
+      ->check(cli::number(0.5, 600.0));
+  app.add_option("--max-evaluations", a.fit.max_evaluations,
+                 "fit: model evaluations at most (default 4000)")
+      ->check(cli::integer(10, 1000000));
+  app.add_flag("--added-mass", a.fit.fit_added_mass,
+               "fit: also fit the added-mass diagonal (x_udot, y_vdot, n_rdot)");
+  excite.add_option("--run-dir", a.run_dir, "where to write the run folder")->required();
+  app.add_flag("--measured", a.excite.measured_state,
+               "excite: record the sensor model's measurement instead of the true state");
+  app.add_option("--duration-s", a.excite.duration_s, "excite: trial length [s] (default 120)")
+      ->check(cli::number(10.0, 3600.0));
+  app.add_option("--seed", a.excite.seed, "excite: sensor noise seed (default 1)")
+      ->check(cli::integer(0, 1000000000));
+}
 
 // Returns an exit code when the command line ends the process (help, bad usage).
 std::optional<int> parse(int argc, char** argv, Args& a) {
@@ -47,6 +74,10 @@ std::optional<int> parse(int argc, char** argv, Args& a) {
   manoeuvre->add_subcommand("zigzag", "10/10 zig-zag: first and second overshoot angles");
   manoeuvre->require_subcommand(1);
   app.add_subcommand("bench", "vessel model steps per second (wall clock)");
+  auto* fit = app.add_subcommand(
+      "fit", "fit damping and thrust coefficients to a run folder (NLopt, simulation error)");
+  auto* excite = app.add_subcommand(
+      "excite", "record an excitation trial (surge steps, zig-zag, turns) as a run folder");
   app.require_subcommand(1);
   app.add_option("--vessel", a.vessel, "vessel config (default config/vessels/tito_neri.yaml)")
       ->type_name("FILE");
@@ -70,6 +101,7 @@ std::optional<int> parse(int argc, char** argv, Args& a) {
       ->check(cli::number(1.0, 90.0));
   app.add_option("--seconds", a.seconds, "bench: measuring time [s] (default 2)")
       ->check(cli::number(0.1, 600.0));
+  add_fit_options(app, *fit, *excite, a);
   cli::add_json(app, a.json);
   if (auto code = app.parse_args(argc, argv)) return code;
   a.words.push_back(app.command());
@@ -112,11 +144,33 @@ nlohmann::json run(const Args& a, const helmsman::vessel::VesselParams& p, std::
   return hs::zigzag(p, s, text);
 }
 
+// fit and excite: bad input (the run folder) is exit 2, a fit that did not converge 1.
+int run_fit_tool(const Args& a) {
+  return helmsman::cli::run("helmsman-simtool", [&] {
+    const std::string vessel = a.vessel.empty() ? default_vessel() : a.vessel;
+    nlohmann::json out;
+    try {
+      if (a.words[0] == "fit") {
+        out = helmsman::simtool::fit({a.run_dir, vessel, a.out, a.fit}, std::cerr);
+      } else {
+        const auto params = helmsman::vessel::load_vessel_params(vessel);
+        out = helmsman::simtool::excite(params, a.excite, a.run_dir, std::cerr);
+      }
+    } catch (const std::exception& e) {
+      if (a.json) std::cout << nlohmann::json{{"ok", false}, {"error", e.what()}}.dump() << "\n";
+      throw;
+    }
+    if (a.json) std::cout << out.dump(2) << std::endl;
+    return out.value("ok", false) ? kExitOk : kExitFailed;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Args args;
   if (const auto code = parse(argc, argv, args)) return *code;
+  if (args.words[0] == "fit" || args.words[0] == "excite") return run_fit_tool(args);
   try {
     const auto params =
         helmsman::vessel::load_vessel_params(args.vessel.empty() ? default_vessel() : args.vessel);
