@@ -12,3 +12,6 @@ if(HELMSMAN_TESTS)
   helmsman_test(vessel_fit_test SOURCES test/fit_test.cpp test/record_test.cpp
     LIBS helmsman::vessel_fit helmsman::runfolder SOURCE_DIR)
 endif()
+
+helmsman_benchmark(vessel_fit_bench SOURCES bench/vessel_fit_bench.cpp
+  LIBS helmsman::vessel_fit benchmark::benchmark SOURCE_DIR)

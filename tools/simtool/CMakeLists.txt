@@ -19,7 +19,7 @@ if(HELMSMAN_TESTS)
   set(_fit ${CMAKE_CURRENT_BINARY_DIR}/fit)
   set(_start ${CMAKE_CURRENT_SOURCE_DIR}/test/tito_neri_30pct_off.yaml)
   helmsman_json_test(simtool.excite_json COMMAND helmsman-simtool excite --run-dir ${_fit}/run
-    --json CHECKS "ok==true" "samples==2401")
+    --json CHECKS "ok==true" "samples==3401")
   helmsman_json_test(simtool.fit_json COMMAND helmsman-simtool fit ${_fit}/run --vessel ${_start}
     --out ${_fit}/fitted.yaml --json
     CHECKS "converged==true" "fitted.d11_ns_per_m>2.5095" "fitted.d11_ns_per_m<2.7737"

@@ -18,13 +18,16 @@ struct Leg {
 // Each leg excites what the fit needs: the surge steps thrust against mass and surge
 // damping, the zig-zag sway and yaw, the differential legs each azimuth's coefficient on
 // its own (through the yaw moment of its lever), the bow pulses the tunnel thruster, the
-// tight turns the quadratic yaw damping at high yaw rate, the coast-down damping alone.
+// tight turns the quadratic yaw damping at high yaw rate, the gentle turns and the
+// coast-downs the linear yaw damping (at low yaw rate it dominates, with a time constant of
+// some 20 s: without these legs d66 is off by 20-35 % on the sensor model).
 constexpr std::array kLegs = {
     Leg{2.0, 0, 0, 0, 0},       Leg{15.0, 25, 25, 0, 0},   Leg{10.0, 40, 40, 0, 0},
     Leg{6.0, 30, 30, 0.5, 0},   Leg{6.0, 30, 30, -0.5, 0}, Leg{6.0, 30, 30, 0.5, 0},
     Leg{6.0, 30, 30, -0.5, 0},  Leg{10.0, 40, 10, 0, 0},   Leg{10.0, 10, 40, 0, 0},
     Leg{8.0, 15, 15, 0, 0.8},   Leg{8.0, 15, 15, 0, -0.8}, Leg{15.0, 40, 40, 1.0, 0},
-    Leg{10.0, 40, 40, -1.0, 0}, Leg{8.0, 0, 0, 0, 0},
+    Leg{10.0, 40, 40, -1.0, 0}, Leg{8.0, 0, 0, 0, 0},      Leg{12.0, 15, 15, 0.3, 0},
+    Leg{12.0, 15, 15, -0.3, 0}, Leg{10.0, 20, 20, 0.6, 0}, Leg{15.0, 0, 0, 0, 0},
 };
 
 double schedule_period_s() {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "helmsman/vessel/actuators.hpp"
 #include "helmsman/vessel/fossen_model.hpp"
@@ -89,6 +90,27 @@ std::vector<Parameter> thrust_parameters(const VesselParams& p, const ManoeuvreR
   return out;
 }
 
+// The recorded state at sample i; velocities the trace does not have are differenced from
+// the poses over about half a second.
+VesselState initial_state(const std::vector<PoseSample>& poses, std::size_t i) {
+  const PoseSample& s = poses[i];
+  if (s.u_mps && s.v_mps && s.r_radps) {
+    return {s.x_m, s.y_m, s.psi_rad, *s.u_mps, *s.v_mps, *s.r_radps};
+  }
+  std::size_t j = i;
+  while (j + 1 < poses.size() && poses[j].t_s < s.t_s + 0.5) ++j;
+  const PoseSample& e = poses[j];
+  const double dt = std::max(e.t_s - s.t_s, 1e-9);
+  const double vn = (e.x_m - s.x_m) / dt, ve = (e.y_m - s.y_m) / dt;
+  const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
+  return {s.x_m,
+          s.y_m,
+          s.psi_rad,
+          c * vn + sn * ve,
+          -sn * vn + c * ve,
+          vessel::wrap_angle(e.psi_rad - s.psi_rad) / dt};
+}
+
 // The record on the simulator's integration grid, everything that does not depend on the
 // fitted values computed once: each thruster's force per unit coefficient at every step
 // (the actuators' rate limits are known, so their states follow from the set-points
@@ -96,7 +118,12 @@ std::vector<Parameter> thrust_parameters(const VesselParams& p, const ManoeuvreR
 class Problem {
  public:
   Problem(const ManoeuvreRecord& r, const VesselParams& start, const FitSettings& s)
-      : record_(r), settings_(s), dt_(1.0 / start.integration_rate_hz) {
+      : record_(r),
+        settings_(s),
+        fine_dt_(1.0 / start.integration_rate_hz),
+        substeps_(
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(s.step_s / fine_dt_)))),
+        dt_(fine_dt_ * static_cast<double>(substeps_)) {
     t0_ = r.poses.front().t_s;
     for (const auto& pose : r.poses) {
       sample_step_.push_back(static_cast<std::size_t>(std::llround((pose.t_s - t0_) / dt_)));
@@ -138,6 +165,7 @@ class Problem {
     }
   };
 
+  // The actuators at the simulator's own rate; their force averaged over each fit step.
   void unit_forces(const VesselParams& start) {
     VesselParams unit = start;
     for (auto& a : unit.azimuths) a.thrust_coefficient_ns2 = 1.0;
@@ -145,37 +173,44 @@ class Problem {
     vessel::ThrusterSet thrusters(unit);  // at rest at the first sample
     const std::size_t steps = sample_step_.back();
     const std::size_t n_thrusters = start.azimuths.size() + (start.bow_thruster.present ? 1 : 0);
-    unit_tau_.assign(n_thrusters, std::vector<Vector3>(steps));
+    unit_tau_.assign(n_thrusters, std::vector<Vector3>(steps, Vector3::Zero()));
+    const double share = 1.0 / static_cast<double>(substeps_);
     std::size_t next = 0;
     const auto& cmds = record_.commands;
-    for (std::size_t k = 0; k < steps; ++k) {
-      const double t = t0_ + static_cast<double>(k) * dt_ + 1e-9;
+    for (std::size_t k = 0; k < steps * substeps_; ++k) {
+      const double t = t0_ + static_cast<double>(k) * fine_dt_ + 1e-9;
       bool changed = false;
       while (next < cmds.size() && cmds[next].t_s <= t) ++next, changed = true;
       if (changed) thrusters.command(cmds[next - 1].command);
-      thrusters.step(dt_);
+      thrusters.step(fine_dt_);
+      const std::size_t step = k / substeps_;
       for (std::size_t a = 0; a < start.azimuths.size(); ++a) {
-        unit_tau_[a][k] = thrusters.azimuths()[a].tau();
+        unit_tau_[a][step] += share * thrusters.azimuths()[a].tau();
       }
-      if (start.bow_thruster.present) unit_tau_.back()[k] = thrusters.bow().tau();
+      if (start.bow_thruster.present) unit_tau_.back()[step] += share * thrusters.bow().tau();
     }
   }
 
+  // Windows of window_s, each starting inside the last by window_overlap of its length: more
+  // windows, more recorded start states, so the noise of any one weighs less.
   void make_windows() {
     const auto& poses = record_.poses;
+    const double stride = settings_.window_s * (1.0 - settings_.window_overlap);
     std::size_t first = 0;
     while (first + 2 < poses.size()) {
-      std::size_t last = first;
+      std::size_t last = first, next = first;
       while (last + 1 < poses.size() &&
-             poses[last + 1].t_s < poses[first].t_s + settings_.window_s) {
+             poses[last + 1].t_s <= poses[first].t_s + settings_.window_s + 1e-9) {
         ++last;
       }
-      if (last + 1 < poses.size()) ++last;  // the next window starts where this one ends
+      while (next + 1 < poses.size() && poses[next].t_s < poses[first].t_s + stride - 1e-9) ++next;
       if (last >= first + 2) {
         windows_.push_back({first, last});
+        initial_.push_back(initial_state(poses, first));
         residual_samples_ += last - first;
       }
-      first = last;
+      if (last + 1 >= poses.size()) break;
+      first = std::max(next, first + 1);
     }
     if (windows_.empty()) throw FitInputError("the trace is too short for one fit window");
   }
@@ -185,26 +220,6 @@ class Problem {
     for (const auto& a : p.azimuths) k.push_back(a.thrust_coefficient_ns2);
     if (p.bow_thruster.present) k.push_back(p.bow_thruster.thrust_per_pwm_n);
     return k;
-  }
-
-  // The recorded state at sample i; velocities the trace does not have are differenced
-  // from the poses over about half a second.
-  VesselState initial_state(std::size_t i) const {
-    const auto& s = record_.poses[i];
-    if (s.u_mps && s.v_mps && s.r_radps)
-      return {s.x_m, s.y_m, s.psi_rad, *s.u_mps, *s.v_mps, *s.r_radps};
-    std::size_t j = i;
-    while (j + 1 < record_.poses.size() && record_.poses[j].t_s < s.t_s + 0.5) ++j;
-    const auto& e = record_.poses[j];
-    const double dt = std::max(e.t_s - s.t_s, 1e-9);
-    const double vn = (e.x_m - s.x_m) / dt, ve = (e.y_m - s.y_m) / dt;
-    const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
-    return {s.x_m,
-            s.y_m,
-            s.psi_rad,
-            c * vn + sn * ve,
-            -sn * vn + c * ve,
-            vessel::wrap_angle(e.psi_rad - s.psi_rad) / dt};
   }
 
   void add_residual(const VesselState& sim, const PoseSample& m, Sums& sums) const {
@@ -233,7 +248,7 @@ class Problem {
 
   void fly_window(const vessel::FossenModel& model, const std::vector<double>& k, const Window& w,
                   Sums& sums) const {
-    VesselState x = initial_state(w.first);
+    VesselState x = initial_[&w - windows_.data()];
     std::size_t next = w.first + 1;
     for (std::size_t step = sample_step_[w.first]; next <= w.last; ++step) {
       while (next <= w.last && sample_step_[next] == step) {
@@ -253,10 +268,13 @@ class Problem {
 
   const ManoeuvreRecord& record_;
   FitSettings settings_;
-  double dt_, t0_ = 0.0;
+  double fine_dt_;        // the simulator's step
+  std::size_t substeps_;  // simulator steps per fit step
+  double dt_, t0_ = 0.0;  // the fit's step
   std::vector<std::size_t> sample_step_;
   std::vector<std::vector<Vector3>> unit_tau_;  // [thruster][grid step]
   std::vector<Window> windows_;
+  std::vector<VesselState> initial_;  // per window
   std::size_t residual_samples_ = 0;
 };
 
@@ -344,30 +362,43 @@ FitErrors simulation_errors(const ManoeuvreRecord& record, const VesselParams& p
 
 FitResult fit_vessel(const ManoeuvreRecord& record, const VesselParams& start,
                      const FitSettings& settings, const ProgressSink& progress) {
-  const Problem problem(record, start, settings);
   FitResult out;
   std::vector<Parameter> params = hull_parameters(start, settings.fit_added_mass);
   for (auto& p : thrust_parameters(start, record, out.held)) params.push_back(std::move(p));
-  Objective f{problem, params, start, progress};
   std::vector<double> x;
   for (const auto& p : params) {
     VesselParams copy = start;
     x.push_back(p.ref(copy) / p.scale);
   }
-  const nlopt_result r = minimise(f, x, settings);
+  // Short windows first (they converge from far off), then longer ones from there (more of
+  // the slow surge and yaw decay in each, less weight on each window's noisy start).
+  FitSettings stage = settings;
+  const Problem first(record, start, stage);
+  Objective f{first, params, start, progress};
+  nlopt_result r = minimise(f, x, stage);
+  const Problem* last = &first;
+  std::optional<Problem> refined;
+  if (settings.refine_window_s > settings.window_s) {
+    stage.window_s = settings.refine_window_s;
+    stage.initial_step = 0.5 * settings.initial_step;
+    last = &refined.emplace(record, start, stage);
+    Objective g{*last, params, start, progress, f.evaluations, f.improvements};
+    r = minimise(g, x, stage);
+    f.evaluations = g.evaluations, f.improvements = g.improvements;
+  }
   out.fitted = f.model(x.data());
   for (std::size_t i = 0; i < params.size(); ++i) {
     VesselParams copy = start;
     out.values.push_back({params[i].key, params[i].ref(copy), params[i].ref(out.fitted)});
   }
-  out.start_errors = problem.evaluate(start);
-  out.errors = problem.evaluate(out.fitted);
+  out.start_errors = last->evaluate(start);
+  out.errors = last->evaluate(out.fitted);
   out.evaluations = f.evaluations;
   out.improvements = f.improvements;
   out.stop_reason = stop_reason(r);
   out.converged = r == NLOPT_SUCCESS || r == NLOPT_FTOL_REACHED || r == NLOPT_XTOL_REACHED;
-  out.windows = problem.windows();
-  out.samples = problem.samples();
+  out.windows = last->windows();
+  out.samples = last->samples();
   return out;
 }
 

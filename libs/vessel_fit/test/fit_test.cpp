@@ -26,23 +26,30 @@ std::map<std::string, double> truth_values(const hv::VesselParams& p) {
   return v;
 }
 
-// Every fitted value 30 % off the truth, up and down in turn.
-hv::VesselParams perturbed(hv::VesselParams p) {
+// Every fitted value 30 % off the truth, up and down in turn (first = 1.3: d11 up).
+hv::VesselParams perturbed(hv::VesselParams p, double first = 1.3) {
+  const double second = 2.0 - first;
   auto& d = p.hull.damping;
-  d.d11_ns_per_m *= 1.3, d.d22_ns_per_m *= 0.7, d.d66_nms *= 1.3, d.n_rr_nms2 *= 0.7;
-  double f = 1.3;
+  d.d11_ns_per_m *= first, d.d22_ns_per_m *= second, d.d66_nms *= first, d.n_rr_nms2 *= second;
+  double f = first;
   for (auto& a : p.azimuths) a.thrust_coefficient_ns2 *= f, f = 2.0 - f;
-  p.bow_thruster.thrust_per_pwm_n *= 0.7;
+  p.bow_thruster.thrust_per_pwm_n *= second;
   return p;
 }
 
-hf::FitResult fit_trial(bool measured_state) {
+hf::ManoeuvreRecord trial(bool measured_state, std::uint64_t seed = 1) {
   const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
   hf::ExcitationSettings s;
   s.measured_state = measured_state;
-  const auto run = hf::excitation_run(truth, s);
-  const hf::ManoeuvreRecord record = hf::record_from_run(run, truth);
-  return hf::fit_vessel(record, perturbed(truth));
+  s.seed = seed;
+  return hf::record_from_run(hf::excitation_run(truth, s), truth);
+}
+
+void print(const hf::FitResult& r) {
+  std::cerr << r.evaluations << " evaluations, " << r.stop_reason << ", rms position "
+            << r.errors.rms_position_m << " m, heading " << r.errors.rms_heading_rad << " rad\n";
+  for (const auto& v : r.values)
+    std::cerr << "  " << v.key << " " << v.start << " -> " << v.fitted << "\n";
 }
 
 void expect_recovered(const hf::FitResult& r, double tolerance) {
@@ -60,19 +67,47 @@ void expect_recovered(const hf::FitResult& r, double tolerance) {
 }  // namespace
 
 TEST(VesselFit, RecoversThirtyPercentOffWithinFivePercentOnTheTrueState) {
-  const hf::FitResult r = fit_trial(false);
+  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hf::FitResult r = hf::fit_vessel(trial(false), perturbed(truth));
+  print(r);
   expect_recovered(r, 0.05);
   EXPECT_TRUE(r.converged) << r.stop_reason;
   EXPECT_LT(r.errors.rms_position_m, 0.005);
   EXPECT_LT(r.errors.rms_heading_rad, 0.002);
-  std::cerr << "evaluations " << r.evaluations << " stop " << r.stop_reason << "\n";
-  for (const auto& v : r.values) std::cerr << v.key << " " << v.start << " -> " << v.fitted << "\n";
+  EXPECT_GT(r.start_errors.rms_position_m, 0.2);
 }
 
+// The sensor model of the vessel file: GNSS at 5 Hz with 2 cm noise and 0.1 s latency,
+// heading at 16 Hz with 0.01 rad noise, held between fixes at the 20 Hz trace rate.
 TEST(VesselFit, RecoversThirtyPercentOffWithinTenPercentWithTheSensorModel) {
-  const hf::FitResult r = fit_trial(true);
+  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hf::FitResult r = hf::fit_vessel(trial(true), perturbed(truth));
+  print(r);
   expect_recovered(r, 0.10);
-  std::cerr << "evaluations " << r.evaluations << " stop " << r.stop_reason << " rms pos "
-            << r.errors.rms_position_m << " psi " << r.errors.rms_heading_rad << "\n";
-  for (const auto& v : r.values) std::cerr << v.key << " " << v.start << " -> " << v.fitted << "\n";
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_LT(r.errors.rms_position_m, 0.15);
+}
+
+TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
+  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hf::FitResult r = hf::fit_vessel(trial(true, 4), perturbed(truth, 0.7));
+  print(r);
+  expect_recovered(r, 0.10);
+}
+
+// One window over the whole run (single shooting): the simulation of a model 30 % off
+// drifts away within seconds and the optimiser is lost; the windows are what converges.
+TEST(VesselFit, OneLongWindowDoesNotRecoverTheParameters) {
+  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  hf::FitSettings s;
+  s.window_s = 1000.0, s.refine_window_s = 0.0, s.max_evaluations = 400;
+  const hf::FitResult r = hf::fit_vessel(trial(false), perturbed(truth), s);
+  print(r);
+  EXPECT_EQ(r.windows, 1u);
+  const auto truth_by_key = truth_values(truth);
+  double worst = 0.0;
+  for (const auto& v : r.values) {
+    worst = std::max(worst, std::abs(v.fitted / truth_by_key.at(v.key) - 1.0));
+  }
+  EXPECT_GT(worst, 0.10);
 }

@@ -46,6 +46,9 @@ void add_fit_options(CLI::App& app, CLI::App& fit, CLI::App& excite, Args& a) {
   app.add_option("--out", a.out, "fit: write the fitted vessel file here")->type_name("FILE");
   app.add_option("--window-s", a.fit.window_s, "fit: simulation window [s] (default 8)")
       ->check(cli::number(0.5, 600.0));
+  app.add_option("--refine-window-s", a.fit.refine_window_s,
+                 "fit: second stage's window [s] (default 16; 0: none)")
+      ->check(cli::number(0.0, 600.0));
   app.add_option("--max-evaluations", a.fit.max_evaluations,
                  "fit: model evaluations at most (default 4000)")
       ->check(cli::integer(10, 1000000));
@@ -54,7 +57,7 @@ void add_fit_options(CLI::App& app, CLI::App& fit, CLI::App& excite, Args& a) {
   excite.add_option("--run-dir", a.run_dir, "where to write the run folder")->required();
   app.add_flag("--measured", a.excite.measured_state,
                "excite: record the sensor model's measurement instead of the true state");
-  app.add_option("--duration-s", a.excite.duration_s, "excite: trial length [s] (default 120)")
+  app.add_option("--duration-s", a.excite.duration_s, "excite: trial length [s] (default 170)")
       ->check(cli::number(10.0, 3600.0));
   app.add_option("--seed", a.excite.seed, "excite: sensor noise seed (default 1)")
       ->check(cli::integer(0, 1000000000));

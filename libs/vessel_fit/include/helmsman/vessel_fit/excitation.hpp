@@ -1,6 +1,7 @@
 #pragma once
 // An identification trial on the simulated vessel: an open-loop excitation manoeuvre
-// (surge steps, zig-zag, differential thrust, bow-thruster pulses, tight turns) flown in
+// (surge steps, zig-zag, differential thrust, bow-thruster pulses, tight and gentle turns,
+// coasting) flown in
 // lockstep with the simulator (libs/vessel) and recorded as a run folder (source
 // "lockstep"), the state at the control rate and the commanded set-points, exactly as
 // the lockstep runner records a scenario. What `helmsman-simtool excite` writes and what
@@ -16,7 +17,7 @@ namespace helmsman::vessel_fit {
 
 struct ExcitationSettings {
   double control_rate_hz = 20.0;
-  double duration_s = 120.0;  // the schedule repeats if longer
+  double duration_s = 170.0;  // one pass of the schedule; it repeats if longer
   // Record what the sensor model measures (noise, rates, latency of the vessel file)
   // instead of the true state.
   bool measured_state = false;

@@ -5,7 +5,9 @@
 // far off from drifting into another part of the state space), and the weighted squared
 // difference between simulated and recorded pose and velocity is minimised over the
 // hull's damping, the thrust coefficients and optionally the added mass with NLopt's
-// bounded derivative-free BOBYQA. Pure: simulated time only, no clock, no I/O.
+// bounded derivative-free BOBYQA; then once more from there on longer windows, which see
+// more of the slow surge and yaw decay and weigh each window's noisy start state less.
+// Pure: simulated time only, no clock, no I/O.
 
 #include <cstddef>
 #include <functional>
@@ -18,12 +20,19 @@
 namespace helmsman::vessel_fit {
 
 struct FitSettings {
-  double window_s = 8.0;  // simulation window (multiple shooting)
+  double window_s = 8.0;          // simulation window (multiple shooting)
+  double window_overlap = 0.5;    // the share of a window the next one starts inside
+  double refine_window_s = 16.0;  // second stage's window; 0 (or <= window_s): none
+  // The hull's RK4 step (a whole number of the vessel's integration steps; the actuators
+  // run at the vessel's rate and their force is averaged over it). The hull's time
+  // constants are seconds; 25 ms is four times faster than the simulator's 5 ms and
+  // changes the fitted values by far less than the noise does.
+  double step_s = 0.025;
   // Residual scales (typical measurement noise): each residual is divided by its scale.
-  double position_scale_m = 0.05;
+  double position_scale_m = 0.1;
   double heading_scale_rad = 0.02;
   double speed_scale_mps = 0.02;
-  double yaw_rate_scale_radps = 0.01;
+  double yaw_rate_scale_radps = 0.005;
   bool use_velocities = true;  // include u, v, r residuals where the trace has them
   bool fit_added_mass = false;
   // Bounds of every parameter as a multiple of its start value (scale, see FitParameter).
