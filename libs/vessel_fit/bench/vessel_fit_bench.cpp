@@ -3,7 +3,7 @@
 // simulation error (what the optimiser pays per point).
 #include <benchmark/benchmark.h>
 
-#include "../test/fit_support.hpp"
+#include "../../vessel/test/test_support.hpp"
 #include "helmsman/vessel_fit/excitation.hpp"
 #include "helmsman/vessel_fit/fit.hpp"
 
@@ -23,13 +23,13 @@ hv::VesselParams thirty_percent_off(hv::VesselParams p) {
 hf::ManoeuvreRecord trial(bool measured) {
   hf::ExcitationSettings s;
   s.measured_state = measured;
-  const hv::VesselParams truth = hf::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   return hf::record_from_run(hf::excitation_run(truth, s), truth);
 }
 
 void BM_FitThirtyPercentOff(benchmark::State& state) {
   const hf::ManoeuvreRecord record = trial(state.range(0) != 0);
-  const hv::VesselParams start = thirty_percent_off(hf::test::tito_neri());
+  const hv::VesselParams start = thirty_percent_off(hv::test::tito_neri());
   int evaluations = 0;
   for (auto _ : state) {
     const hf::FitResult r = hf::fit_vessel(record, start);
@@ -48,7 +48,7 @@ BENCHMARK(BM_FitThirtyPercentOff)
 
 void BM_SimulationError(benchmark::State& state) {
   const hf::ManoeuvreRecord record = trial(false);
-  const hv::VesselParams start = thirty_percent_off(hf::test::tito_neri());
+  const hv::VesselParams start = thirty_percent_off(hv::test::tito_neri());
   for (auto _ : state) benchmark::DoNotOptimize(hf::simulation_errors(record, start).cost);
 }
 BENCHMARK(BM_SimulationError)->Unit(benchmark::kMillisecond);

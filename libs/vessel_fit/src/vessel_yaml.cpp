@@ -2,9 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
+
+#include "helmsman/runfolder/format.hpp"
 
 namespace helmsman::vessel_fit {
 namespace {
@@ -12,9 +13,7 @@ namespace {
 // Nine significant digits, as the run folder's batch writer writes numbers (yaml-cpp turns a
 // double into its shortest exact text when it is assigned, before any emitter setting).
 std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return runfolder::format_number(v, runfolder::NumberStyle::kSignificant9);
 }
 
 YAML::Node mapping(YAML::Node parent, const char* key) {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <map>
 
-#include "fit_support.hpp"
+#include "../../vessel/test/test_support.hpp"
 #include "helmsman/vessel_fit/excitation.hpp"
 
 namespace hf = helmsman::vessel_fit;
@@ -38,7 +38,7 @@ hv::VesselParams perturbed(hv::VesselParams p, double first = 1.3) {
 }
 
 hf::ManoeuvreRecord trial(bool measured_state, std::uint64_t seed = 1) {
-  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   hf::ExcitationSettings s;
   s.measured_state = measured_state;
   s.seed = seed;
@@ -53,7 +53,7 @@ void print(const hf::FitResult& r) {
 }
 
 void expect_recovered(const hf::FitResult& r, double tolerance) {
-  const auto truth = truth_values(helmsman::vessel_fit::test::tito_neri());
+  const auto truth = truth_values(hv::test::tito_neri());
   ASSERT_EQ(r.values.size(), truth.size());
   for (const auto& v : r.values) {
     const double t = truth.at(v.key);
@@ -67,7 +67,7 @@ void expect_recovered(const hf::FitResult& r, double tolerance) {
 }  // namespace
 
 TEST(VesselFit, RecoversThirtyPercentOffWithinFivePercentOnTheTrueState) {
-  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(false), perturbed(truth));
   print(r);
   expect_recovered(r, 0.05);
@@ -80,7 +80,7 @@ TEST(VesselFit, RecoversThirtyPercentOffWithinFivePercentOnTheTrueState) {
 // The sensor model of the vessel file: GNSS at 5 Hz with 2 cm noise and 0.1 s latency,
 // heading at 16 Hz with 0.01 rad noise, held between fixes at the 20 Hz trace rate.
 TEST(VesselFit, RecoversThirtyPercentOffWithinTenPercentWithTheSensorModel) {
-  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(true), perturbed(truth));
   print(r);
   expect_recovered(r, 0.10);
@@ -89,7 +89,7 @@ TEST(VesselFit, RecoversThirtyPercentOffWithinTenPercentWithTheSensorModel) {
 }
 
 TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
-  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(true, 4), perturbed(truth, 0.7));
   print(r);
   expect_recovered(r, 0.10);
@@ -98,7 +98,7 @@ TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
 // One window over the whole run (single shooting): the simulation of a model 30 % off
 // drifts away within seconds and the optimiser is lost; the windows are what converges.
 TEST(VesselFit, OneLongWindowDoesNotRecoverTheParameters) {
-  const hv::VesselParams truth = helmsman::vessel_fit::test::tito_neri();
+  const hv::VesselParams truth = hv::test::tito_neri();
   hf::FitSettings s;
   s.window_s = 1000.0, s.refine_window_s = 0.0, s.max_evaluations = 400;
   const hf::FitResult r = hf::fit_vessel(trial(false), perturbed(truth), s);

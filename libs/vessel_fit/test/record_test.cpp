@@ -6,14 +6,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "fit_support.hpp"
+#include "../../vessel/test/test_support.hpp"
 #include "helmsman/config/reader.hpp"
 #include "helmsman/vessel_fit/excitation.hpp"
 #include "helmsman/vessel_fit/vessel_yaml.hpp"
 
 namespace hf = helmsman::vessel_fit;
 namespace hv = helmsman::vessel;
-using helmsman::vessel_fit::test::tito_neri;
+using helmsman::vessel::test::tito_neri;
 
 namespace {
 
