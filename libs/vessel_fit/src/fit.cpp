@@ -90,25 +90,41 @@ std::vector<Parameter> thrust_parameters(const VesselParams& p, const ManoeuvreR
   return out;
 }
 
-// The recorded state at sample i; velocities the trace does not have are differenced from
-// the poses over about half a second.
+// The sample nearest to time t_s.
+std::size_t nearest(const std::vector<PoseSample>& poses, double t_s) {
+  const auto it = std::lower_bound(poses.begin(), poses.end(), t_s,
+                                   [](const PoseSample& p, double t) { return p.t_s < t; });
+  if (it == poses.end()) return poses.size() - 1;
+  if (it != poses.begin() && t_s - std::prev(it)->t_s < it->t_s - t_s)
+    return static_cast<std::size_t>(it - poses.begin()) - 1;
+  return static_cast<std::size_t>(it - poses.begin());
+}
+
+// d/dt at t0 of the parabola through (t0, 0), (ta, fa), (tb, fb): second order, so a
+// turn's curvature does not bias the start velocity of a window.
+double slope(double t0, double ta, double fa, double tb, double fb) {
+  const double a = ta - t0, b = tb - t0;
+  return (fa * b * b - fb * a * a) / (a * b * (b - a));
+}
+
+// The recorded state at sample i. Velocities the trace does not have are the slopes of
+// the poses around it (about 0.25 s either side, or ahead at the start of the record).
 VesselState initial_state(const std::vector<PoseSample>& poses, std::size_t i) {
   const PoseSample& s = poses[i];
   if (s.u_mps && s.v_mps && s.r_radps) {
     return {s.x_m, s.y_m, s.psi_rad, *s.u_mps, *s.v_mps, *s.r_radps};
   }
-  std::size_t j = i;
-  while (j + 1 < poses.size() && poses[j].t_s < s.t_s + 0.5) ++j;
-  const PoseSample& e = poses[j];
-  const double dt = std::max(e.t_s - s.t_s, 1e-9);
-  const double vn = (e.x_m - s.x_m) / dt, ve = (e.y_m - s.y_m) / dt;
+  constexpr double kHalfSpanS = 0.25;
+  std::size_t ia = nearest(poses, s.t_s - kHalfSpanS), ib = nearest(poses, s.t_s + kHalfSpanS);
+  if (ia == i) ia = ib, ib = nearest(poses, s.t_s + 2.0 * kHalfSpanS);  // no sample before
+  if (ia == i || ib == i || ia == ib) return {s.x_m, s.y_m, s.psi_rad, 0.0, 0.0, 0.0};
+  const PoseSample &pa = poses[ia], &pb = poses[ib];
+  auto d = [&](double fa, double fb) { return slope(s.t_s, pa.t_s, fa, pb.t_s, fb); };
+  const double vn = d(pa.x_m - s.x_m, pb.x_m - s.x_m), ve = d(pa.y_m - s.y_m, pb.y_m - s.y_m);
+  const double r =
+      d(vessel::wrap_angle(pa.psi_rad - s.psi_rad), vessel::wrap_angle(pb.psi_rad - s.psi_rad));
   const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
-  return {s.x_m,
-          s.y_m,
-          s.psi_rad,
-          c * vn + sn * ve,
-          -sn * vn + c * ve,
-          vessel::wrap_angle(e.psi_rad - s.psi_rad) / dt};
+  return {s.x_m, s.y_m, s.psi_rad, c * vn + sn * ve, -sn * vn + c * ve, r};
 }
 
 // The record on the simulator's integration grid, everything that does not depend on the

@@ -95,6 +95,23 @@ TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
   expect_recovered(r, 0.10);
 }
 
+// A run that logs only the pose, at 10 Hz (a boat whose log has no velocities): every
+// window starts from velocities differenced from the poses.
+TEST(VesselFit, FitsATraceWithoutVelocitiesAtTenHertz) {
+  const hv::VesselParams truth = hv::test::tito_neri();
+  auto run = hf::excitation_run(truth, {});
+  std::vector<helmsman::runfolder::TraceSample> poses;
+  for (std::size_t i = 0; i < run.trace.size(); i += 2) {
+    poses.push_back(run.trace[i]);
+    poses.back().u_mps = poses.back().v_mps = poses.back().r_radps = std::nullopt;
+  }
+  run.trace = poses;
+  const hf::FitResult r = hf::fit_vessel(hf::record_from_run(run, truth), perturbed(truth));
+  print(r);
+  expect_recovered(r, 0.05);
+  EXPECT_EQ(r.errors.rms_speed_mps, 0.0);  // nothing to compare with
+}
+
 // One window over the whole run (single shooting): the simulation of a model 30 % off
 // drifts away within seconds and the optimiser is lost; the windows are what converges.
 TEST(VesselFit, OneLongWindowDoesNotRecoverTheParameters) {
