@@ -6,7 +6,7 @@ file(READ ${_contract} HELMSMAN_CONTRACT_TEXT)
 configure_file(src/embedded.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp @ONLY)
 
 helmsman_library(contract
-  SOURCES src/contract.cpp src/qos.cpp src/table.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp
+  SOURCES src/contract.cpp src/qos.cpp src/security.cpp src/table.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp
   PUBLIC helmsman::config helmsman::support)
 
 # No number or choice among its flags: the bad value is a missing one.

@@ -21,6 +21,7 @@
 
 #include "helmsman/support/enum_table.hpp"
 #include "qos.hpp"
+#include "security.hpp"
 
 namespace helmsman::bus {
 namespace dds = eprosima::fastdds::dds;
@@ -60,6 +61,18 @@ void add_peers(const ParticipantConfig& c, dds::DomainParticipantQos& pq) {
       pq.wire_protocol().builtin.initialPeersList.push_back(loc);
     }
   }
+}
+
+// Why create_participant failed, with what Fast DDS logged meanwhile.
+// Fast DDS logs no reason when its security plugins refuse credentials, so they are checked
+// again here to name the file at fault.
+std::string creation_error(const ParticipantConfig& c, const std::string& role,
+                           const std::string& errors) {
+  const std::string logged = errors.empty() ? "no reason logged" : errors;
+  if (!c.security.enabled) return "cannot create DDS participant: " + logged;
+  const std::string problem = security_problem(security_files(c.security.dir, role));
+  return "DDS Security refused the participant of role '" + role + "' with the credentials in " +
+         c.security.dir + ": " + (problem.empty() ? logged : problem);
 }
 
 std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
@@ -222,9 +235,13 @@ Participant::Participant(const ParticipantConfig& config, const contract::Contra
   pq.name("helmsman/" + service_);
   add_transports(config, pq);
   add_peers(config, pq);
+  const std::string role = config.security.identity.empty() ? service_ : config.security.identity;
+  if (config.security.enabled) add_security(config.security, role, pq);
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pq);
-  if (participant_ == nullptr) throw std::runtime_error("cannot create DDS participant");
+  const std::string errors = errors_logged_during([&] {
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pq);
+  });
+  if (participant_ == nullptr) throw std::runtime_error(creation_error(config, role, errors));
   entities_->publisher = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   entities_->subscriber = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }

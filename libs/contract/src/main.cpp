@@ -1,5 +1,8 @@
 // helmsman-contract: inspect and check the topic contract (idl/topics.yaml).
+#include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +13,7 @@
 #include "helmsman/cli/cli.hpp"
 #include "helmsman/config/reader.hpp"
 #include "helmsman/contract/contract.hpp"
+#include "helmsman/contract/security.hpp"
 
 namespace {
 
@@ -92,6 +96,49 @@ int topics(const Contract& c, bool json) {
   return 0;
 }
 
+std::string iso_utc(std::chrono::system_clock::time_point t) {
+  const std::time_t s = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  return buf;
+}
+
+bool write_text(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+// The unsigned governance (DIR/governance.xml) and one permissions document per role
+// (DIR/roles/ROLE/permissions.xml); stdout: one line per role, "ROLE SUBJECT" (openssl -subj),
+// for the script that issues the certificates and signs the documents.
+int security_documents(const Contract& c, const std::string& dir, int days) {
+  using namespace std::chrono;
+  const auto now = system_clock::now();
+  helmsman::contract::SecurityScope scope;
+  scope.not_before = iso_utc(now - hours(1));  // tolerates a small clock skew between hosts
+  scope.not_after = iso_utc(now + hours(24) * days);
+  const std::filesystem::path root(dir);
+  if (!write_text(root / "governance.xml", helmsman::contract::governance_xml(scope))) {
+    std::cerr << "helmsman-contract: cannot write " << (root / "governance.xml") << "\n";
+    return 2;
+  }
+  for (const auto& role : c.services) {
+    const auto path = root / "roles" / role / "permissions.xml";
+    if (!write_text(path, helmsman::contract::permissions_xml(c, role, scope))) {
+      std::cerr << "helmsman-contract: cannot write " << path << "\n";
+      return 2;
+    }
+    std::cout << role << " " << helmsman::contract::identity_subject_openssl(role) << "\n";
+  }
+  std::cerr << "helmsman-contract: governance and " << c.services.size()
+            << " permissions documents in " << dir << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +157,15 @@ int main(int argc, char** argv) {
                      "validate the contract and the QoS compatibility of every "
                      "publisher/subscriber pair; exit 1 when a pair would not match");
   app.add_subcommand("topics", "list topics with type and QoS");
+  std::string security_dir;
+  int days = 365;
+  auto* security = app.add_subcommand(
+      "security",
+      "write the DDS Security governance and one permissions document per role (unsigned "
+      "XML; ./helmsman security init signs them); prints \"ROLE SUBJECT\" per role");
+  security->add_option("--out", security_dir, "output directory")->required()->type_name("DIR");
+  security->add_option("--days", days, "validity of the permissions [days] (default 365)")
+      ->check(cli::integer(1, 36500));
   app.require_subcommand(1);
   app.add_option("--file", file, "read this contract file instead of the embedded one")
       ->type_name("PATH");
@@ -126,7 +182,11 @@ int main(int argc, char** argv) {
     }
     if (command == "check") return check(c, json);
     if (command == "topics") return topics(c, json);
+    if (command == "security") return security_documents(c, security_dir, days);
   } catch (const helmsman::config::ConfigError& e) {
+    std::cerr << "helmsman-contract: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {  // a role name unfit for a file, an unwritable DIR
     std::cerr << "helmsman-contract: " << e.what() << "\n";
     return 2;
   }

@@ -36,6 +36,18 @@ struct CommonConfig {
   double heartbeat_period_s = 0.5;  // [s]
 };
 
+// dds.security: enable, dir (made by ./helmsman security init), identity (a role; default
+// the service's own). The files are checked when the participant is made.
+bus::SecurityConfig read_security(config::Reader& r) {
+  bus::SecurityConfig s;
+  s.enabled = r.boolean_or("enable", false);
+  s.dir = r.text_or("dir", "");
+  s.identity = r.text_or("identity", "");
+  if (s.enabled && s.dir.empty()) r.fail("dir", "is required when security is enabled");
+  r.finish();
+  return s;
+}
+
 CommonConfig read_common(config::Reader& r, const Options& o) {
   CommonConfig c;
   if (auto d = r.child_if("dds")) {
@@ -45,6 +57,7 @@ CommonConfig read_common(config::Reader& r, const Options& o) {
     c.dds.shared_memory = d->boolean_or("shared_memory", true);
     c.dds.max_participants_per_host =
         static_cast<int>(d->integer_or("max_participants_per_host", 32, 1, 120));
+    if (auto s = d->child_if("security")) c.dds.security = read_security(*s);
     d->finish();
   }
   c.heartbeat_period_s = r.number_or("heartbeat_period_s", 0.5, {0.05, 10.0});
@@ -225,7 +238,8 @@ int run(int argc, char** argv, Service& service, std::string_view summary) {
     heartbeat.publish("inactive");
     Context context{participant, diagnostics, host_clock(), common.dds};
     service.activate(context);
-    spdlog::info("active on DDS domain {}", common.dds.domain);
+    spdlog::info("active on DDS domain {}{}", common.dds.domain,
+                 common.dds.security.enabled ? " with DDS Security" : "");
     loop(service, heartbeat, diagnostics, signals, common.heartbeat_period_s, options.run_for_s);
     service.deactivate();
     heartbeat.publish("finalized");

@@ -23,6 +23,17 @@ class TopicDataType;
 
 namespace helmsman::bus {
 
+// DDS Security (Fast DDS's builtin PKI-DH authentication, Access-Permissions and AES-GCM-GMAC
+// crypto) from a directory made by `./helmsman security init DIR`: DIR/identity_ca.cert.pem,
+// DIR/permissions_ca.cert.pem, DIR/governance.p7s and per role DIR/roles/ROLE/cert.pem,
+// key.pem, permissions.p7s. A participant takes its role's credentials (`identity`, or
+// else its own service name), so sibling participants in other roles use theirs.
+struct SecurityConfig {
+  bool enabled = false;
+  std::string dir;
+  std::string identity;  // empty: the participant's service name
+};
+
 // Discovery and transport. Defaults: this host only (loopback UDP + shared memory).
 // Across hosts: list the other hosts in `peers` and the local interface addresses in
 // `interfaces`.
@@ -32,7 +43,16 @@ struct ParticipantConfig {
   std::vector<std::string> interfaces;  // local IPv4 addresses to use; empty: 127.0.0.1 only
   bool shared_memory = true;            // same-host shared-memory transport
   int max_participants_per_host = 32;   // discovery probes this many participant ids per peer
+  SecurityConfig security;
 };
+
+// The credential files of `role` under a security directory, in the order Fast DDS takes
+// them. Throws std::runtime_error naming the first missing or unreadable file.
+struct SecurityFiles {
+  std::string identity_ca, identity_certificate, private_key;
+  std::string permissions_ca, governance, permissions;
+};
+SecurityFiles security_files(const std::string& dir, const std::string& role);
 
 // What the sample's writer put in the header plus what DDS knows.
 struct SampleMeta {
@@ -72,7 +92,9 @@ class Reader {
 
 class Participant {
  public:
-  // Throws std::runtime_error when DDS cannot create the participant.
+  // Throws std::runtime_error when DDS cannot create the participant; with security, its
+  // message names the role, the directory and what Fast DDS's security plugins reported
+  // (a missing file, a document whose signature does not verify, an expired grant...).
   Participant(const ParticipantConfig& config, const contract::Contract& contract,
               std::string service_name, EventHandler on_event);
   ~Participant();
