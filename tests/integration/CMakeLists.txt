@@ -129,3 +129,10 @@ target_link_libraries(bridge_integration_test PRIVATE helmsman_test_samples
   nlohmann_json::nlohmann_json)
 target_compile_definitions(bridge_integration_test PRIVATE
   HELMSMAN_NODE="${HELMSMAN_NODE_PROGRAM}")
+
+# DDS Security: the simulator with its role's credentials (./helmsman security init) against
+# an intruder without credentials, an impostor with another role's, tampered files.
+service_test(security_integration_test SOURCE security_test.cpp TIMEOUT 120
+  SERVICES simulator contract)
+target_compile_definitions(security_integration_test PRIVATE
+  HELMSMAN_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -27,6 +27,7 @@ struct Options {
   std::string file, goal, scenario, vessel_id = "own", id;
   std::optional<double> margin, speed;
   int domain = 0;
+  std::string security_dir;  // empty: no DDS Security
   double wait_s = 10.0;
   bool check_only = false, json = false;
 };
@@ -86,6 +87,8 @@ helmsman::msg::Mission to_message(const mission::Mission& m, const std::string& 
 int publish(const helmsman::msg::Mission& m, const Options& o, int& matched) {
   helmsman::bus::ParticipantConfig pc;
   pc.domain = o.domain;
+  pc.security.enabled = !o.security_dir.empty();
+  pc.security.dir = o.security_dir;
   helmsman::bus::Participant p(pc, helmsman::contract::embedded(), "operator", nullptr);
   auto writer = p.writer<helmsman::msg::Mission>("helmsman/mission");
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.wait_s);
@@ -167,6 +170,10 @@ int main(int argc, char** argv) {
   send_cmd->add_option("--id", o.id, "mission id (default operator-<UTC seconds>)");
   send_cmd->add_option("--vessel-id", o.vessel_id, "whose mission (default own)");
   send_cmd->add_option("--domain", o.domain, "DDS domain (default 0)")->check(cli::integer(0, 232));
+  send_cmd
+      ->add_option("--security", o.security_dir,
+                   "send with DDS Security as the operator, credentials from DIR")
+      ->type_name("DIR");
   send_cmd
       ->add_option("--wait", o.wait_s,
                    "wait for a subscriber / acknowledgement [s] "

@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -30,8 +31,9 @@ struct Seen {
 
 class StatusBoard {
  public:
-  explicit StatusBoard(int domain)
-      : participant_(config(domain), helmsman::contract::embedded(), "supervisor", nullptr),
+  StatusBoard(int domain, const std::string& security_dir)
+      : participant_(config(domain, security_dir), helmsman::contract::embedded(), "supervisor",
+                     nullptr),
         reader_(participant_.reader<helmsman::msg::ServiceStatus>(
             "helmsman/service_status",
             [this](const helmsman::msg::ServiceStatus& s, const auto&) { on_status(s); })) {}
@@ -41,9 +43,11 @@ class StatusBoard {
   }
 
  private:
-  static helmsman::bus::ParticipantConfig config(int domain) {
+  static helmsman::bus::ParticipantConfig config(int domain, const std::string& security_dir) {
     helmsman::bus::ParticipantConfig c;
     c.domain = domain;
+    c.security.enabled = !security_dir.empty();
+    c.security.dir = security_dir;
     return c;
   }
   void on_status(const helmsman::msg::ServiceStatus& s) {
@@ -212,6 +216,11 @@ int main(int argc, char** argv) {
         ->check(cli::number(std::nextafter(0.0, 1.0)));
   }
   app.add_option("--domain", domain, "DDS domain (default 0)")->check(cli::integer(0, 232));
+  std::string security_dir;
+  app.add_option("--security", security_dir,
+                 "join with DDS Security as the supervisor, credentials from DIR (./helmsman "
+                 "security init)")
+      ->type_name("DIR");
   cli::add_json(app, json);
   if (const auto code = app.parse_args(argc, argv)) return *code;
   const std::string command = app.command();
@@ -222,7 +231,14 @@ int main(int argc, char** argv) {
               << " needs at least one name\n";
     return cli::kExitUsage;
   }
-  StatusBoard board(domain);
+  std::optional<StatusBoard> board_storage;
+  try {
+    board_storage.emplace(domain, security_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "helmsman-status: " << e.what() << "\n";
+    return 1;
+  }
+  StatusBoard& board = *board_storage;
   if (command == "wait") return wait_active(board, split(services), timeout, json);
   if (command == "wait-diagnostic") return wait_diagnostic(board, diag, timeout, json);
   std::this_thread::sleep_for(std::chrono::duration<double>(duration));
