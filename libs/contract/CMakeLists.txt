@@ -15,7 +15,8 @@ helmsman_executable(helmsman-contract SOURCES src/main.cpp
   CLI PREFIX table VALUE --update)
 
 if(HELMSMAN_TESTS)
-  helmsman_test(contract_model_test SOURCES test/contract_test.cpp LIBS helmsman::contract
+  helmsman_test(contract_model_test SOURCES test/contract_test.cpp test/security_test.cpp
+    LIBS helmsman::contract
     LABEL contract)
   target_compile_definitions(contract_model_test PRIVATE
     HELMSMAN_README="${PROJECT_SOURCE_DIR}/README.md")
