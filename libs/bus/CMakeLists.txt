@@ -16,7 +16,7 @@ configure_file(src/idl_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/idl_text.cpp @ONL
 
 find_package(OpenSSL REQUIRED)  # checks refused DDS Security credentials (src/security.cpp)
 helmsman_library(bus
-  SOURCES src/participant.cpp src/qos.cpp src/security.cpp src/serialized.cpp
+  SOURCES src/bounds.cpp src/participant.cpp src/qos.cpp src/security.cpp src/serialized.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/idl_text.cpp
   PUBLIC helmsman::contract helmsman::msgs_fastdds
   PRIVATE OpenSSL::Crypto)

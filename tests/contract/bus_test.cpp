@@ -11,6 +11,7 @@
 #include "helmsman/bus/participant.hpp"
 #include "process.hpp"
 #include "samples.hpp"
+#include "support.hpp"
 
 namespace helmsman::test {
 namespace {
@@ -39,6 +40,11 @@ topics:
   - name: test/frames
     type: helmsman::msg::CameraFrame
     qos: {reliability: best_effort, durability: volatile, history_depth: 1}
+    publishers: [writer_svc]
+    subscribers: [reader_svc]
+  - name: test/obstacles
+    type: helmsman::msg::ObstacleList
+    qos: {reliability: reliable, durability: volatile, history_depth: 1}
     publishers: [writer_svc]
     subscribers: [reader_svc]
 )";
@@ -190,6 +196,87 @@ TEST_F(Bus, FullSizeCameraFrameArrivesIntact) {
   ASSERT_TRUE(got.has_value()) << "no 848x480 frame arrived";
   EXPECT_EQ(got->depth_mm().size(), 848u * 480u);
   EXPECT_TRUE(*got == sent);
+}
+
+}  // namespace
+}  // namespace helmsman::test
+
+namespace helmsman::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+msg::ObstacleList obstacles(std::size_t count, std::size_t id_length = 4) {
+  msg::ObstacleList list;
+  list.source_id("perception");
+  for (std::size_t i = 0; i < count; ++i) {
+    msg::Obstacle o;
+    o.id(std::string(id_length, 'a'));
+    list.obstacles().push_back(o);
+  }
+  return list;
+}
+
+// What the reader's handler received, by obstacle count.
+struct Received {
+  std::mutex m;
+  std::vector<std::size_t> counts;
+  std::size_t last() {
+    std::lock_guard lock(m);
+    return counts.empty() ? 0 : counts.back();
+  }
+};
+
+TEST_F(Bus, OversizedSampleIsRefusedByTheWriter) {
+  bus::Participant w(cfg_, contract_, "writer_svc", writer_events_.handler());
+  bus::Participant r(cfg_, contract_, "reader_svc", nullptr);
+  auto writer = w.writer<msg::ObstacleList>("test/obstacles");
+  Received got;
+  auto reader = r.reader<msg::ObstacleList>("test/obstacles", [&](const auto& l, const auto&) {
+    std::lock_guard lock(got.m);
+    got.counts.push_back(l.obstacles().size());
+  });
+  ASSERT_TRUE(wait_matched(writer, reader));
+  EXPECT_FALSE(writer.write(obstacles(msg::MAX_OBSTACLES + 1)));
+  std::string detail;
+  EXPECT_TRUE(
+      writer_events_.wait_for(bus::Event::Kind::kOversized, "test/obstacles", true, 2s, &detail));
+  EXPECT_EQ(detail, "obstacles: 65 > 64");
+  EXPECT_FALSE(writer.write(obstacles(1, msg::MAX_STRING_LENGTH + 1)));  // one id too long
+  // At the bound it is written and arrives (so the refusals above are the bounds').
+  EXPECT_TRUE(writer.write(obstacles(msg::MAX_OBSTACLES, msg::MAX_STRING_LENGTH)));
+  ASSERT_TRUE(eventually([&] { return got.last() == msg::MAX_OBSTACLES; }, 5s));
+  std::lock_guard lock(got.m);
+  EXPECT_EQ(got.counts.size(), 1u) << "an oversized sample reached the reader";
+}
+
+TEST_F(Bus, OversizedSampleFromAnotherWriterIsDroppedByTheReader) {
+  // A writer that does not check (the bytes of 65 obstacles through a serialized endpoint,
+  // as any other DDS implementation could send them).
+  bus::Participant w(cfg_, contract_, "writer_svc", nullptr);
+  bus::Participant r(cfg_, contract_, "reader_svc", reader_events_.handler());
+  auto writer = w.serialized_writer("test/obstacles");
+  Received got;
+  auto reader = r.reader<msg::ObstacleList>("test/obstacles", [&](const auto& l, const auto&) {
+    std::lock_guard lock(got.m);
+    got.counts.push_back(l.obstacles().size());
+  });
+  ASSERT_TRUE(wait_matched(writer, reader));
+  auto bytes_of = [](msg::ObstacleList list) {
+    msg::ObstacleListPubSubType type;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&list)());
+    EXPECT_TRUE(type.serialize(&list, &payload));
+    return bus::SerializedSample{{payload.data, payload.data + payload.length}};
+  };
+  EXPECT_TRUE(writer.write(bytes_of(obstacles(msg::MAX_OBSTACLES + 1))));
+  std::string detail;
+  EXPECT_TRUE(
+      reader_events_.wait_for(bus::Event::Kind::kOversized, "test/obstacles", false, 5s, &detail));
+  EXPECT_EQ(detail, "obstacles: 65 > 64");
+  EXPECT_TRUE(writer.write(bytes_of(obstacles(3))));
+  ASSERT_TRUE(eventually([&] { return got.last() == 3; }, 5s));
+  std::lock_guard lock(got.m);
+  EXPECT_EQ(got.counts.size(), 1u) << "the oversized sample reached the handler";
 }
 
 }  // namespace

@@ -99,6 +99,9 @@ class WriterImpl final : public WriterCore, public dds::DataWriterListener {
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
                static_cast<long double>(timeout_s))) == ReturnCode_t::RETCODE_OK;
   }
+  void refuse(const std::string& why) override {
+    emit(Event::Kind::kOversized, ++oversized_, 0, why);
+  }
 
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
     matched_ = s.current_count;
@@ -127,6 +130,7 @@ class WriterImpl final : public WriterCore, public dds::DataWriterListener {
   EventHandler on_event_;
   dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
+  std::atomic<std::int32_t> oversized_{0};
 };
 
 class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
@@ -191,6 +195,8 @@ class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
   void deliver(const SampleMeta& meta) {
     try {
       handler_(sample_, meta);
+    } catch (const OversizedSample& e) {
+      emit(Event::Kind::kOversized, ++oversized_, 0, e.what());
     } catch (const std::exception& e) {
       emit(Event::Kind::kHandlerError, 0, 0, e.what());
     } catch (...) {
@@ -209,6 +215,7 @@ class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
   dds::DataReader* reader_ = nullptr;
   std::mutex take_mutex_;
   std::atomic<int> matched_{0};
+  std::int32_t oversized_ = 0;  // under take_mutex_
 };
 
 }  // namespace
@@ -359,10 +366,10 @@ Reader<SerializedSample> Participant::serialized_reader(std::string_view topic,
 }
 
 const char* to_string(Event::Kind k) {
-  constexpr std::array kNames{"matched",         "unmatched",          "deadline_missed",
-                              "liveliness_lost", "liveliness_changed", "incompatible_qos",
-                              "sample_lost",     "sample_rejected",    "handler_error"};
-  static_assert(support::covers<Event::Kind::kHandlerError>(kNames));
+  constexpr std::array kNames{
+      "matched",          "unmatched",   "deadline_missed", "liveliness_lost", "liveliness_changed",
+      "incompatible_qos", "sample_lost", "sample_rejected", "handler_error",   "oversized"};
+  static_assert(support::covers<Event::Kind::kOversized>(kNames));
   return support::lookup(kNames, k, "unknown");
 }
 

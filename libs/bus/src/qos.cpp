@@ -11,6 +11,8 @@ using eprosima::fastrtps::Duration_t;
 
 namespace {
 
+constexpr int kMaxInstances = 64;
+
 // 0 in the contract means infinite.
 Duration_t duration(double seconds) {
   return seconds == 0.0 ? eprosima::fastrtps::c_TimeInfinite
@@ -47,6 +49,13 @@ EndpointQos endpoint_qos(const contract::Qos& q, EndpointQos out) {
   out.lifespan().duration = duration(q.lifespan_s);
   out.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Bounded history: the keep-last depth per instance, at most kMaxInstances instances (the
+  // keys are vessel, service, camera and source ids), and only `depth` samples allocated up
+  // front, since each reserves the bounded type's maximum size (a camera frame's 3.7 MB).
+  out.resource_limits().max_samples_per_instance = q.history_depth;
+  out.resource_limits().max_instances = kMaxInstances;
+  out.resource_limits().max_samples = q.history_depth * kMaxInstances;
+  out.resource_limits().allocated_samples = q.history_depth;
   return out;
 }
 

@@ -98,23 +98,41 @@ class Heartbeat {
     s.service_name(service_);
     s.header().stamp_ns(system_now_ns());
     s.header().seq(seq_++);
-    s.host(host_);
+    s.host(bus::fit_string(host_));
     s.pid(static_cast<std::int32_t>(getpid()));
     s.state(to_msg(state));
     s.uptime(std::chrono::duration<double>(Clock::now() - started_).count());
-    for (const auto& [name, e] : diagnostics_.snapshot()) {
-      msg::Diagnostic d;
-      d.level(to_msg(e.level));
-      d.name(name);
-      d.message(e.message);
-      d.count(e.count);
-      s.diagnostics().push_back(d);
-    }
+    add_diagnostics(s);
     writer_.write(s);
   }
   void flush() { writer_.flush(0.5); }
 
  private:
+  // Within the message bounds: names and messages cut to MAX_STRING_LENGTH, and beyond
+  // MAX_DIAGNOSTICS - 1 entries one "diagnostics_truncated" counting the rest, so a service
+  // with many distinct events still sends its heartbeat.
+  void add_diagnostics(msg::ServiceStatus& s) const {
+    const auto all = diagnostics_.snapshot();
+    const std::size_t room = msg::MAX_DIAGNOSTICS - 1;
+    for (const auto& [name, e] : all) {
+      if (s.diagnostics().size() == room && all.size() > msg::MAX_DIAGNOSTICS) break;
+      msg::Diagnostic d;
+      d.level(to_msg(e.level));
+      d.name(bus::fit_string(name));
+      d.message(bus::fit_string(e.message));
+      d.count(e.count);
+      s.diagnostics().push_back(d);
+    }
+    if (s.diagnostics().size() < all.size()) {
+      msg::Diagnostic d;
+      d.level(msg::DIAG_WARN);
+      d.name("diagnostics_truncated");
+      d.message("more diagnostics than MAX_DIAGNOSTICS");
+      d.count(all.size() - s.diagnostics().size());
+      s.diagnostics().push_back(d);
+    }
+  }
+
   bus::Writer<msg::ServiceStatus> writer_;
   std::string service_;
   const Diagnostics& diagnostics_;

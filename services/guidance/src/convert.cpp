@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "helmsman/bus/bounds.hpp"
 #include "helmsman/bus/header.hpp"
 #include "helmsman/support/enum_table.hpp"
 
@@ -110,8 +111,8 @@ msg::PlanStatus to_status(const planner::Plan& plan, const std::string& vessel_i
                   plan.status == planner::PlanStatus::kHold ||
                   plan.status == planner::PlanStatus::kEvasive);
   s.verified(plan.verified);
-  s.message(std::string(planner::to_string(plan.status)) +
-            (plan.reason.empty() ? "" : ": " + plan.reason));
+  s.message(bus::fit_string(std::string(planner::to_string(plan.status)) +
+                            (plan.reason.empty() ? "" : ": " + plan.reason)));
   return s;
 }
 

@@ -18,6 +18,7 @@ struct Event {
     kSampleLost,         // samples known to be lost
     kSampleRejected,     // samples rejected by resource limits
     kHandlerError,       // a sample handler threw; the sample was dropped
+    kOversized,          // a sample broke the message bounds (bounds.hpp): not written / dropped
   };
   Kind kind;
   std::string topic;

@@ -5,10 +5,12 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "helmsman/bus/bounds.hpp"
 #include "helmsman/bus/event.hpp"
 #include "helmsman/bus/serialized.hpp"
 #include "helmsman/bus/types.hpp"
@@ -63,11 +65,18 @@ struct SampleMeta {
 class WriterCore;
 class ReaderCore;
 
+// Thrown by a typed reader's handler wrapper for a sample out of bounds; the reader reports
+// it as kOversized and drops the sample.
+struct OversizedSample : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 template <class T>
 class Writer {
  public:
   explicit Writer(std::unique_ptr<WriterCore> core) : core_(std::move(core)) {}
-  // False when DDS refused the sample (the reason is reported as an event).
+  // False when DDS refused the sample, or it breaks the message bounds (bounds.hpp; not
+  // written, event kOversized).
   bool write(const T& sample);
   int matched() const;
   // Waits up to timeout_s for reliable readers to acknowledge what was written.
@@ -119,8 +128,11 @@ class Participant {
   }
   template <class T>
   Reader<T> reader(std::string_view topic, std::string_view dds_name, SampleHandler<T> handler) {
+    // A sample out of bounds (bounds.hpp) is dropped before the handler sees it.
     auto raw = [h = std::move(handler)](const void* s, const SampleMeta& m) {
-      h(*static_cast<const T*>(s), m);
+      const T& sample = *static_cast<const T*>(s);
+      if (auto why = bound_violation(sample); !why.empty()) throw OversizedSample(why);
+      h(sample, m);
     };
     return Reader<T>(make_reader(topic, dds_name, MessageTraits<T>::make_type(), std::move(raw)));
   }
@@ -162,6 +174,8 @@ class WriterCore {
   virtual bool write(const void* sample) = 0;
   virtual int matched() const = 0;
   virtual bool flush(double timeout_s) = 0;
+  // Reports a sample refused before DDS saw it (kOversized, `why`).
+  virtual void refuse(const std::string& why) = 0;
 };
 
 class ReaderCore {
@@ -172,6 +186,10 @@ class ReaderCore {
 
 template <class T>
 bool Writer<T>::write(const T& sample) {
+  if (auto why = bound_violation(sample); !why.empty()) {
+    core_->refuse(why);
+    return false;
+  }
   return core_->write(&sample);
 }
 template <class T>
