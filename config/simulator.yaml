@@ -72,3 +72,5 @@ heartbeat_period_s: 0.5  # helmsman/service_status period [s], 0.05..10
 dds:
   domain: 0              # DDS domain id, 0..232 (--domain overrides)
   shared_memory: true    # same-host shared-memory transport (camera frames use it)
+  # DDS Security (docs/security.md), off by default; ./helmsman up --secure sets it:
+  # security: {enable: true, dir: DIR, identity: simulator}  # identity: default own role
