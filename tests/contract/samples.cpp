@@ -10,7 +10,10 @@ namespace {
 
 constexpr std::int64_t kMaxI64 = std::numeric_limits<std::int64_t>::max();
 constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
-const std::string kLongText = std::string(300, 'x') + " \xc3\xa9\xc3\xa5 \xe2\x9a\x93 end";
+// As long as the string bound allows (MAX_STRING_LENGTH bytes), ending in multi-byte UTF-8.
+const std::string kTextTail = " \xc3\xa9\xc3\xa5 \xe2\x9a\x93 end";
+const std::string kLongText =
+    std::string(msg::MAX_STRING_LENGTH - kTextTail.size(), 'x') + kTextTail;
 
 msg::MessageHeader header(const char* frame) {
   msg::MessageHeader h;
