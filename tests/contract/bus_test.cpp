@@ -281,3 +281,21 @@ TEST_F(Bus, OversizedSampleFromAnotherWriterIsDroppedByTheReader) {
 
 }  // namespace
 }  // namespace helmsman::test
+
+namespace helmsman::test {
+namespace {
+
+TEST(Bounds, FitStringCutsFreeTextToTheStringBound) {
+  EXPECT_EQ(bus::fit_string("short"), "short");
+  const std::string cut = bus::fit_string(std::string(600, 'y'));
+  EXPECT_EQ(cut.size(), msg::MAX_STRING_LENGTH);
+  EXPECT_TRUE(cut.ends_with("..."));
+  msg::PlanStatus p;
+  p.message(cut);
+  EXPECT_EQ(bus::bound_violation(p), "");
+  p.message(std::string(msg::MAX_STRING_LENGTH + 1, 'y'));
+  EXPECT_EQ(bus::bound_violation(p), "message: 257 > 256");
+}
+
+}  // namespace
+}  // namespace helmsman::test

@@ -203,5 +203,15 @@ TEST(Security, MissingOrMismatchedCredentialsAreRefusedAtStart) {
       << read_file(log2);
 }
 
+TEST(Security, EnabledWithoutADirectoryIsAConfigurationError) {
+  const std::string log = temp_path("sim_nodir.txt");
+  const std::string config = write_file("sim_nodir.yaml", "camera: {enabled: false}\n");
+  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", std::to_string(test_domain(0)), "--config",
+                    config, "--set", "dds.security.enable=true"},
+                   log);
+  EXPECT_EQ(sim.wait_for_exit(20s), 2);
+  EXPECT_NE(read_file(log).find("dds.security.dir"), std::string::npos) << read_file(log);
+}
+
 }  // namespace
 }  // namespace helmsman::test
