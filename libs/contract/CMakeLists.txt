@@ -6,7 +6,7 @@ file(READ ${_contract} HELMSMAN_CONTRACT_TEXT)
 configure_file(src/embedded.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp @ONLY)
 
 helmsman_library(contract
-  SOURCES src/contract.cpp src/qos.cpp src/table.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp
+  SOURCES src/contract.cpp src/qos.cpp src/security.cpp src/table.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded.cpp
   PUBLIC helmsman::config helmsman::support)
 
 # No number or choice among its flags: the bad value is a missing one.
@@ -15,7 +15,8 @@ helmsman_executable(helmsman-contract SOURCES src/main.cpp
   CLI PREFIX table VALUE --update)
 
 if(HELMSMAN_TESTS)
-  helmsman_test(contract_model_test SOURCES test/contract_test.cpp LIBS helmsman::contract
+  helmsman_test(contract_model_test SOURCES test/contract_test.cpp test/security_test.cpp
+    LIBS helmsman::contract
     LABEL contract)
   target_compile_definitions(contract_model_test PRIVATE
     HELMSMAN_README="${PROJECT_SOURCE_DIR}/README.md")

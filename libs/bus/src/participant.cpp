@@ -21,6 +21,7 @@
 
 #include "helmsman/support/enum_table.hpp"
 #include "qos.hpp"
+#include "security.hpp"
 
 namespace helmsman::bus {
 namespace dds = eprosima::fastdds::dds;
@@ -62,6 +63,18 @@ void add_peers(const ParticipantConfig& c, dds::DomainParticipantQos& pq) {
   }
 }
 
+// Why create_participant failed, with what Fast DDS logged meanwhile.
+// Fast DDS logs no reason when its security plugins refuse credentials, so they are checked
+// again here to name the file at fault.
+std::string creation_error(const ParticipantConfig& c, const std::string& role,
+                           const std::string& errors) {
+  const std::string logged = errors.empty() ? "no reason logged" : errors;
+  if (!c.security.enabled) return "cannot create DDS participant: " + logged;
+  const std::string problem = security_problem(security_files(c.security.dir, role));
+  return "DDS Security refused the participant of role '" + role + "' with the credentials in " +
+         c.security.dir + ": " + (problem.empty() ? logged : problem);
+}
+
 std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
   return static_cast<std::int64_t>(t.seconds()) * 1'000'000'000LL + t.nanosec();
 }
@@ -85,6 +98,9 @@ class WriterImpl final : public WriterCore, public dds::DataWriterListener {
   bool flush(double timeout_s) override {
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
                static_cast<long double>(timeout_s))) == ReturnCode_t::RETCODE_OK;
+  }
+  void refuse(const std::string& why) override {
+    emit(Event::Kind::kOversized, ++oversized_, 0, why);
   }
 
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
@@ -114,6 +130,7 @@ class WriterImpl final : public WriterCore, public dds::DataWriterListener {
   EventHandler on_event_;
   dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
+  std::atomic<std::int32_t> oversized_{0};
 };
 
 class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
@@ -178,6 +195,8 @@ class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
   void deliver(const SampleMeta& meta) {
     try {
       handler_(sample_, meta);
+    } catch (const OversizedSample& e) {
+      emit(Event::Kind::kOversized, ++oversized_, 0, e.what());
     } catch (const std::exception& e) {
       emit(Event::Kind::kHandlerError, 0, 0, e.what());
     } catch (...) {
@@ -196,6 +215,7 @@ class ReaderImpl final : public ReaderCore, public dds::DataReaderListener {
   dds::DataReader* reader_ = nullptr;
   std::mutex take_mutex_;
   std::atomic<int> matched_{0};
+  std::int32_t oversized_ = 0;  // under take_mutex_
 };
 
 }  // namespace
@@ -222,9 +242,13 @@ Participant::Participant(const ParticipantConfig& config, const contract::Contra
   pq.name("helmsman/" + service_);
   add_transports(config, pq);
   add_peers(config, pq);
+  const std::string role = config.security.identity.empty() ? service_ : config.security.identity;
+  if (config.security.enabled) add_security(config.security, role, pq);
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pq);
-  if (participant_ == nullptr) throw std::runtime_error("cannot create DDS participant");
+  const std::string errors = errors_logged_during([&] {
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain), pq);
+  });
+  if (participant_ == nullptr) throw std::runtime_error(creation_error(config, role, errors));
   entities_->publisher = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   entities_->subscriber = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
 }
@@ -342,10 +366,10 @@ Reader<SerializedSample> Participant::serialized_reader(std::string_view topic,
 }
 
 const char* to_string(Event::Kind k) {
-  constexpr std::array kNames{"matched",         "unmatched",          "deadline_missed",
-                              "liveliness_lost", "liveliness_changed", "incompatible_qos",
-                              "sample_lost",     "sample_rejected",    "handler_error"};
-  static_assert(support::covers<Event::Kind::kHandlerError>(kNames));
+  constexpr std::array kNames{
+      "matched",          "unmatched",   "deadline_missed", "liveliness_lost", "liveliness_changed",
+      "incompatible_qos", "sample_lost", "sample_rejected", "handler_error",   "oversized"};
+  static_assert(support::covers<Event::Kind::kOversized>(kNames));
   return support::lookup(kNames, k, "unknown");
 }
 

@@ -36,6 +36,18 @@ struct CommonConfig {
   double heartbeat_period_s = 0.5;  // [s]
 };
 
+// dds.security: enable, dir (made by ./helmsman security init), identity (a role; default
+// the service's own). The files are checked when the participant is made.
+bus::SecurityConfig read_security(config::Reader& r) {
+  bus::SecurityConfig s;
+  s.enabled = r.boolean_or("enable", false);
+  s.dir = r.text_or("dir", "");
+  s.identity = r.text_or("identity", "");
+  if (s.enabled && s.dir.empty()) r.fail("dir", "is required when security is enabled");
+  r.finish();
+  return s;
+}
+
 CommonConfig read_common(config::Reader& r, const Options& o) {
   CommonConfig c;
   if (auto d = r.child_if("dds")) {
@@ -45,6 +57,7 @@ CommonConfig read_common(config::Reader& r, const Options& o) {
     c.dds.shared_memory = d->boolean_or("shared_memory", true);
     c.dds.max_participants_per_host =
         static_cast<int>(d->integer_or("max_participants_per_host", 32, 1, 120));
+    if (auto s = d->child_if("security")) c.dds.security = read_security(*s);
     d->finish();
   }
   c.heartbeat_period_s = r.number_or("heartbeat_period_s", 0.5, {0.05, 10.0});
@@ -85,23 +98,41 @@ class Heartbeat {
     s.service_name(service_);
     s.header().stamp_ns(system_now_ns());
     s.header().seq(seq_++);
-    s.host(host_);
+    s.host(bus::fit_string(host_));
     s.pid(static_cast<std::int32_t>(getpid()));
     s.state(to_msg(state));
     s.uptime(std::chrono::duration<double>(Clock::now() - started_).count());
-    for (const auto& [name, e] : diagnostics_.snapshot()) {
-      msg::Diagnostic d;
-      d.level(to_msg(e.level));
-      d.name(name);
-      d.message(e.message);
-      d.count(e.count);
-      s.diagnostics().push_back(d);
-    }
+    add_diagnostics(s);
     writer_.write(s);
   }
   void flush() { writer_.flush(0.5); }
 
  private:
+  // Within the message bounds: names and messages cut to MAX_STRING_LENGTH, and beyond
+  // MAX_DIAGNOSTICS - 1 entries one "diagnostics_truncated" counting the rest, so a service
+  // with many distinct events still sends its heartbeat.
+  void add_diagnostics(msg::ServiceStatus& s) const {
+    const auto all = diagnostics_.snapshot();
+    const std::size_t room = msg::MAX_DIAGNOSTICS - 1;
+    for (const auto& [name, e] : all) {
+      if (s.diagnostics().size() == room && all.size() > msg::MAX_DIAGNOSTICS) break;
+      msg::Diagnostic d;
+      d.level(to_msg(e.level));
+      d.name(bus::fit_string(name));
+      d.message(bus::fit_string(e.message));
+      d.count(e.count);
+      s.diagnostics().push_back(d);
+    }
+    if (s.diagnostics().size() < all.size()) {
+      msg::Diagnostic d;
+      d.level(msg::DIAG_WARN);
+      d.name("diagnostics_truncated");
+      d.message("more diagnostics than MAX_DIAGNOSTICS");
+      d.count(all.size() - s.diagnostics().size());
+      s.diagnostics().push_back(d);
+    }
+  }
+
   bus::Writer<msg::ServiceStatus> writer_;
   std::string service_;
   const Diagnostics& diagnostics_;
@@ -230,7 +261,8 @@ int run(int argc, char** argv, Service& service, std::string_view summary) {
     heartbeat.publish("inactive");
     Context context{participant, diagnostics, host_clock(), common.dds};
     service.activate(context);
-    spdlog::info("active on DDS domain {}", common.dds.domain);
+    spdlog::info("active on DDS domain {}{}", common.dds.domain,
+                 common.dds.security.enabled ? " with DDS Security" : "");
     loop(service, heartbeat, diagnostics, signals, common.heartbeat_period_s, options.run_for_s);
     service.deactivate();
     heartbeat.publish("finalized");

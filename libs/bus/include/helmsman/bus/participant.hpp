@@ -5,10 +5,12 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "helmsman/bus/bounds.hpp"
 #include "helmsman/bus/event.hpp"
 #include "helmsman/bus/serialized.hpp"
 #include "helmsman/bus/types.hpp"
@@ -23,6 +25,17 @@ class TopicDataType;
 
 namespace helmsman::bus {
 
+// DDS Security (Fast DDS's builtin PKI-DH authentication, Access-Permissions and AES-GCM-GMAC
+// crypto) from a directory made by `./helmsman security init DIR`: DIR/identity_ca.cert.pem,
+// DIR/permissions_ca.cert.pem, DIR/governance.p7s and per role DIR/roles/ROLE/cert.pem,
+// key.pem, permissions.p7s. A participant takes its role's credentials (`identity`, or
+// else its own service name), so sibling participants in other roles use theirs.
+struct SecurityConfig {
+  bool enabled = false;
+  std::string dir;
+  std::string identity;  // empty: the participant's service name
+};
+
 // Discovery and transport. Defaults: this host only (loopback UDP + shared memory).
 // Across hosts: list the other hosts in `peers` and the local interface addresses in
 // `interfaces`.
@@ -32,7 +45,16 @@ struct ParticipantConfig {
   std::vector<std::string> interfaces;  // local IPv4 addresses to use; empty: 127.0.0.1 only
   bool shared_memory = true;            // same-host shared-memory transport
   int max_participants_per_host = 32;   // discovery probes this many participant ids per peer
+  SecurityConfig security;
 };
+
+// The credential files of `role` under a security directory, in the order Fast DDS takes
+// them. Throws std::runtime_error naming the first missing or unreadable file.
+struct SecurityFiles {
+  std::string identity_ca, identity_certificate, private_key;
+  std::string permissions_ca, governance, permissions;
+};
+SecurityFiles security_files(const std::string& dir, const std::string& role);
 
 // What the sample's writer put in the header plus what DDS knows.
 struct SampleMeta {
@@ -43,11 +65,18 @@ struct SampleMeta {
 class WriterCore;
 class ReaderCore;
 
+// Thrown by a typed reader's handler wrapper for a sample out of bounds; the reader reports
+// it as kOversized and drops the sample.
+struct OversizedSample : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 template <class T>
 class Writer {
  public:
   explicit Writer(std::unique_ptr<WriterCore> core) : core_(std::move(core)) {}
-  // False when DDS refused the sample (the reason is reported as an event).
+  // False when DDS refused the sample, or it breaks the message bounds (bounds.hpp; not
+  // written, event kOversized).
   bool write(const T& sample);
   int matched() const;
   // Waits up to timeout_s for reliable readers to acknowledge what was written.
@@ -72,7 +101,9 @@ class Reader {
 
 class Participant {
  public:
-  // Throws std::runtime_error when DDS cannot create the participant.
+  // Throws std::runtime_error when DDS cannot create the participant; with security, its
+  // message names the role, the directory and what Fast DDS's security plugins reported
+  // (a missing file, a document whose signature does not verify, an expired grant...).
   Participant(const ParticipantConfig& config, const contract::Contract& contract,
               std::string service_name, EventHandler on_event);
   ~Participant();
@@ -97,8 +128,11 @@ class Participant {
   }
   template <class T>
   Reader<T> reader(std::string_view topic, std::string_view dds_name, SampleHandler<T> handler) {
+    // A sample out of bounds (bounds.hpp) is dropped before the handler sees it.
     auto raw = [h = std::move(handler)](const void* s, const SampleMeta& m) {
-      h(*static_cast<const T*>(s), m);
+      const T& sample = *static_cast<const T*>(s);
+      if (auto why = bound_violation(sample); !why.empty()) throw OversizedSample(why);
+      h(sample, m);
     };
     return Reader<T>(make_reader(topic, dds_name, MessageTraits<T>::make_type(), std::move(raw)));
   }
@@ -140,6 +174,8 @@ class WriterCore {
   virtual bool write(const void* sample) = 0;
   virtual int matched() const = 0;
   virtual bool flush(double timeout_s) = 0;
+  // Reports a sample refused before DDS saw it (kOversized, `why`).
+  virtual void refuse(const std::string& why) = 0;
 };
 
 class ReaderCore {
@@ -150,6 +186,10 @@ class ReaderCore {
 
 template <class T>
 bool Writer<T>::write(const T& sample) {
+  if (auto why = bound_violation(sample); !why.empty()) {
+    core_->refuse(why);
+    return false;
+  }
   return core_->write(&sample);
 }
 template <class T>
