@@ -21,6 +21,7 @@ camera_mount:                 # optical centre on the own ship (camera_pose: ves
   pitch_rad: 0.0              # about the camera's right axis, positive looks up [rad]
 
 max_frame_age_s: 1.0          # frames older than this (stamp vs this host's clock) are dropped [s]
+max_frame_lead_s: 0.5         # frames stamped further ahead of this host's clock are dropped [s]
 publish_tentative: false      # also publish tracks not yet confirmed (tracker.confirm_hits)
 
 # Pipeline stages (libs/perception PerceptionParams; field names as keys). Every key is

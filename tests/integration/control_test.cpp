@@ -106,7 +106,8 @@ TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
   LoopWatcher watch(domain);
   const std::string d = std::to_string(domain);
   ChildProcess sim(paper_simulator(domain, "control_sim.yaml"));
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set",
+                         "plan_without_obstacle_source=true"});  // no perception here
   ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
   ASSERT_TRUE(eventually(
       [&] {
@@ -167,8 +168,8 @@ TEST(Control, HoldsWhenGuidanceDiesUnderAGlobalPlan) {
   LoopWatcher watch(domain);
   const std::string d = std::to_string(domain);
   ChildProcess sim(paper_simulator(domain, "control_global_sim.yaml"));
-  ChildProcess guidance(
-      {HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set", "mode=global"});
+  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set",
+                         "mode=global", "--set", "plan_without_obstacle_source=true"});
   ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
   const auto tracking = [&] {
     return watch.with(

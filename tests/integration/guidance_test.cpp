@@ -66,8 +66,14 @@ class PlanWatcher {
 };
 
 std::vector<std::string> guidance_command(int domain, const std::vector<std::string>& more) {
-  std::vector<std::string> argv{HELMSMAN_GUIDANCE, "--domain", std::to_string(domain),
-                                "--log-level", "warn"};
+  // The rigs play perception only where a test needs obstacles.
+  std::vector<std::string> argv{HELMSMAN_GUIDANCE,
+                                "--domain",
+                                std::to_string(domain),
+                                "--log-level",
+                                "warn",
+                                "--set",
+                                "plan_without_obstacle_source=true"};
   argv.insert(argv.end(), more.begin(), more.end());
   return argv;
 }
@@ -287,7 +293,9 @@ TEST(Guidance, WithoutMissionNothingIsPlanned) {
   EXPECT_EQ(guidance.stop(), 0);
 }
 
-TEST(Guidance, NonFiniteObstaclesAreRejectedAndPlanningGoesOn) {
+// Fail closed: while an obstacle list holds a non-finite obstacle guidance publishes hold
+// plans (where the obstacle is cannot be known), and it survives.
+TEST(Guidance, NonFiniteObstaclesHoldTheVessel) {
   GuidanceWithSimulator rig;
   msg::ObstacleList bad;
   bad.source_id("perception");
@@ -302,13 +310,9 @@ TEST(Guidance, NonFiniteObstaclesAreRejectedAndPlanningGoesOn) {
   }
   ASSERT_TRUE(rig.watch.status().has_value()) << "guidance stopped planning";
   const auto s = *rig.watch.status();
-  EXPECT_TRUE(s.status() == msg::SOLVER_OPTIMAL || s.status() == msg::SOLVER_FEASIBLE_TIME_LIMIT)
-      << s.message();
+  EXPECT_EQ(s.status(), msg::SOLVER_INVALID_INPUT) << s.message();
   ASSERT_TRUE(rig.watch.trajectory().has_value());
-  const planner::CheckResult check =
-      check_received(*rig.watch.trajectory(), scenario::load(kPaperScenario));
-  EXPECT_GT(check.max_speed_mps, 0.0);
-  EXPECT_LE(check.max_speed_mps, 0.5 + 1e-6);
+  EXPECT_EQ(rig.watch.trajectory()->mode(), msg::PLAN_HOLD);
   EXPECT_EQ(rig.guidance.stop(), 0) << "guidance did not survive NaN obstacles";
 }
 

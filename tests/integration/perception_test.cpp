@@ -289,15 +289,19 @@ TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
   // so a bad frame may be overwritten before it is processed (an ASan build processes a
   // few frames a second): send them for at least 3 s and until both kinds were counted.
   const auto start = std::chrono::steady_clock::now();
+  // And a good frame stamped an hour ahead: dropped, and the later frames still count.
+  msg::CameraFrame future = bad[1];
+  future.position({0, 0, -0.2});
   for (std::int64_t i = 0; std::chrono::steady_clock::now() < start + 30s; ++i) {
-    auto& f = bad[std::size_t(i % 2)];
+    auto& f = i % 3 == 2 ? future : bad[std::size_t(i % 3)];
     f.header().stamp_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::system_clock::now().time_since_epoch())
-                            .count());
+                            .count() +
+                        (i % 3 == 2 ? 3'600'000'000'000 : 0));
     frames.write(f);
     std::this_thread::sleep_for(70ms);
     if (std::chrono::steady_clock::now() > start + 3s && counted("camera_frame_invalid") &&
-        counted("camera_frame_bad_pose")) {
+        counted("camera_frame_bad_pose") && counted("camera_frame_from_the_future")) {
       break;
     }
   }
@@ -306,11 +310,19 @@ TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
   EXPECT_GE(watch.obstacles.count() - lists_before, 3) << "publishing stopped";
   EXPECT_TRUE(watch.sees_an_obstacle()) << "the tug was lost among bad frames";
   std::this_thread::sleep_for(1s);  // a heartbeat with the counts
+  const auto processed = [&] {
+    std::lock_guard lock(m);
+    return diagnostic_count(*status, "frames_processed");
+  };
+  const std::uint64_t processed_before = processed();
+  EXPECT_TRUE(eventually([&] { return processed() > processed_before; }, 5s))
+      << "a frame from the future stopped the later ones";
   {
     std::lock_guard lock(m);
     ASSERT_TRUE(status.has_value());
     EXPECT_GT(diagnostic_count(*status, "camera_frame_invalid"), 0u);
     EXPECT_GT(diagnostic_count(*status, "camera_frame_bad_pose"), 0u);
+    EXPECT_GT(diagnostic_count(*status, "camera_frame_from_the_future"), 0u);
     EXPECT_GT(diagnostic_count(*status, "frames_processed"), 0u);
     EXPECT_EQ(diagnostic_count(*status, "pipeline_error"), 0u);
   }

@@ -90,7 +90,13 @@ std::optional<planner::ReplanInput> GuidanceLoop::replan_input(std::int64_t now_
   r.position_m = own->position_m;
   r.velocity_mps = own->velocity_mps;
   r.goal_m = in.mission->goal_m;
-  if (!in.obstacles) return r;
+  if (!in.obstacles) {
+    if (params_.plan_without_obstacle_source) return r;
+    out.diagnostics.push_back({"no_obstacle_source", Severity::kWarn,
+                               "no obstacle list yet: the mission waits for perception "
+                               "(plan_without_obstacle_source allows planning without)"});
+    return std::nullopt;
+  }
   const double age_s = seconds(now_ns - in.obstacles_received_ns);
   if (age_s > params_.obstacle_timeout_s) {
     out.diagnostics.push_back({"obstacles_stale", Severity::kWarn,
@@ -98,11 +104,18 @@ std::optional<planner::ReplanInput> GuidanceLoop::replan_input(std::int64_t now_
   }
   auto conv = obstacles_now(*in.obstacles, age_s, params_.margin_growth_mps,
                             params_.static_speed_mps, &track_ids_);
-  if (conv.rejected > 0) {
-    out.diagnostics.push_back({"obstacle_rejected", Severity::kWarn,
-                               std::to_string(conv.rejected) + " non-finite or degenerate"});
-  }
   r.obstacles = std::move(conv.obstacles);
+  if (conv.rejected > 0) {
+    // Where an invalid obstacle is cannot be known: fail closed, hold until lists are valid.
+    const std::string why = std::to_string(conv.rejected) + " non-finite or degenerate";
+    out.diagnostics.push_back({"obstacle_rejected", Severity::kWarn, why});
+    global_abandoned_ = true;  // a held global plan is not resumed: receding from here
+    emit(planner::hold_plan(receding_->problem_for(r), r.position_m,
+                            planner::PlanStatus::kInvalidInput,
+                            "invalid obstacle reported (" + why + "): holding"),
+         false, out);
+    return std::nullopt;
+  }
   return r;
 }
 

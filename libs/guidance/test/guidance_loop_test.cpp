@@ -129,13 +129,39 @@ TEST(GuidanceLoop, StaleObstaclesArePredictedForwardAndReported) {
   EXPECT_TRUE(checker.check(out.plan->plan.points, {now}).ok);
 }
 
-TEST(GuidanceLoop, BadObstaclesAreCountedNotPlannedWith) {
-  GuidanceLoop loop(shipped(true), steady_seconds);
-  auto bad = box("bad", 6.0, 0.0);
-  bad.width_m = NAN;
-  const auto out = loop.step(kT0, fresh(kT0, {bad}));
-  EXPECT_TRUE(has(out, "obstacle_rejected"));
+// Where an invalid obstacle is cannot be known: the vessel holds (fail closed) while one is
+// reported, and plans again once the lists are valid.
+TEST(GuidanceLoop, BadObstaclesAreCountedAndHoldTheVessel) {
+  for (const bool receding : {true, false}) {
+    SCOPED_TRACE(receding ? "receding" : "global");
+    GuidanceLoop loop(shipped(receding), steady_seconds);
+    auto bad = box("bad", 6.0, 0.0);
+    bad.width_m = NAN;
+    auto out = loop.step(kT0, fresh(kT0, {bad, box("tug", 10.0, 3.0)}));
+    EXPECT_TRUE(has(out, "obstacle_rejected"));
+    ASSERT_TRUE(out.plan);
+    EXPECT_EQ(out.plan->plan.status, planner::PlanStatus::kInvalidInput);
+    EXPECT_FALSE(planner::is_usable(out.plan->plan.status));
+    out = loop.step(kT0 + 1_s, fresh(kT0 + 1_s, {box("tug", 10.0, 3.0)}));
+    ASSERT_TRUE(out.plan);
+    EXPECT_TRUE(planner::is_usable(out.plan->plan.status));
+  }
+}
+
+// No obstacle list ever (no perception): the mission waits, unless the setting allows it.
+TEST(GuidanceLoop, NoObstacleSourceMeansNoPlanUnlessAllowed) {
+  GuidanceInputs in = fresh(kT0);
+  in.obstacles.reset();
+  GuidanceLoop strict(shipped(true), steady_seconds);
+  auto out = strict.step(kT0, in);
+  EXPECT_FALSE(out.plan);
+  EXPECT_TRUE(has(out, "no_obstacle_source"));
+  GuidanceParams p = shipped(true);
+  p.plan_without_obstacle_source = true;
+  GuidanceLoop allowed(p, steady_seconds);
+  out = allowed.step(kT0, in);
   ASSERT_TRUE(out.plan);
+  EXPECT_TRUE(planner::is_usable(out.plan->plan.status));
 }
 
 TEST(GuidanceLoop, AnUnusablePlanIsPublishedAsAHoldAndDiagnosed) {

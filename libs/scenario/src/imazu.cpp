@@ -10,6 +10,7 @@
 // speed (speed_ratio 1).
 #include "helmsman/scenario/imazu.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -69,6 +70,19 @@ TrafficVessel imazu_target(const ImazuTarget& t, const ImazuParams& p, geometry:
   return v;
 }
 
+// When a constant-velocity target last leaves the circle of `radius_m` about `p` (0 when its
+// track never enters it).
+double leaves_circle_s(const TrafficVessel& v, geometry::Vec2 p, double radius_m) {
+  const double vx = v.velocity_north_mps, vy = v.velocity_east_mps;
+  const double speed2 = vx * vx + vy * vy;
+  if (speed2 <= 0.0) return 0.0;
+  const double rx = p.x - v.start.x, ry = p.y - v.start.y;
+  const double t_closest = (rx * vx + ry * vy) / speed2;
+  const double miss2 = rx * rx + ry * ry - t_closest * t_closest * speed2;
+  if (miss2 >= radius_m * radius_m) return 0.0;
+  return std::max(0.0, t_closest + std::sqrt((radius_m * radius_m - miss2) / speed2));
+}
+
 ImazuEncounter imazu_encounter(int situation, const ImazuParams& p) {
   const auto& targets = imazu_situations().at(static_cast<std::size_t>(situation - 1));
   const double own_heading = p.heading_deg * kDeg;
@@ -80,11 +94,16 @@ ImazuEncounter imazu_encounter(int situation, const ImazuParams& p) {
   e.start = {0.0, 0.0, own_heading};
   e.meeting_m = along(run_m, own_heading);
   e.goal_m = along(2.0 * run_m, own_heading);
-  e.duration_s = std::ceil((2.0 * run_m / p.own_speed_mps + 60.0) / 10.0) * 10.0;
+  double duration_s = 2.0 * run_m / p.own_speed_mps + 60.0;
   for (const auto& t : targets) {
     e.traffic.push_back(
         imazu_target(t, p, e.meeting_m, "target" + std::to_string(e.traffic.size() + 1)));
+    // A target crossing the goal (an overtaken one on the own ship's track) holds it until
+    // it has passed: time to arrive after it clears the margin and both hulls.
+    const double clear_s = leaves_circle_s(e.traffic.back(), e.goal_m, p.margin_m + 2.0);
+    duration_s = std::max(duration_s, clear_s + 30.0);
   }
+  e.duration_s = std::ceil(duration_s / 10.0) * 10.0;
   return e;
 }
 

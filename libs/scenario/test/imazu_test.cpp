@@ -48,3 +48,20 @@ TEST(Imazu, SituationOutOfRangeThrows) {
   EXPECT_THROW(sc::imazu_encounter(0, {}), std::out_of_range);
   EXPECT_THROW(sc::imazu_encounter(23, {}), std::out_of_range);
 }
+
+// An overtaken target sails along the own ship's track through its goal: the duration leaves
+// 30 s after it has passed the goal by the margin and 2 m of hulls. Situations without one
+// keep the nominal passage plus 60 s.
+TEST(Imazu, DurationWaitsForATargetCrossingTheGoal) {
+  const sc::ImazuParams p;
+  const sc::ImazuEncounter crossing = sc::imazu_encounter(17, p);  // target1 overtaken
+  const auto& slow = crossing.traffic.front();
+  double t_clear = 0.0;
+  for (double t = 0.0; t < 1000.0; t += 0.1) {
+    if (norm(position_at(slow, t) - crossing.goal_m) <= p.margin_m + 2.0) t_clear = t;
+  }
+  EXPECT_GT(t_clear, 2.0 * p.own_speed_mps * p.meet_s / p.own_speed_mps);
+  EXPECT_GE(crossing.duration_s, t_clear + 30.0);
+  EXPECT_LT(crossing.duration_s, t_clear + 40.1);
+  EXPECT_DOUBLE_EQ(sc::imazu_encounter(1, p).duration_s, 140.0);
+}

@@ -75,6 +75,10 @@ bool PerceptionService::is_fresh(const msg::CameraFrame& m) {
   }
   // The stamp is another process's system time, so the age is on the system clock too.
   const double age_s = double(clock_->system_ns() - stamp) * 1e-9;
+  if (-age_s > settings_.max_frame_lead_s) {
+    drop("camera_frame_from_the_future", "frame stamped " + std::to_string(-age_s) + " s ahead");
+    return false;
+  }
   if (age_s > settings_.max_frame_age_s) {
     drop("camera_frame_too_old", "frame " + std::to_string(age_s) + " s old");
     return false;

@@ -32,6 +32,7 @@ PerceptionSettings read_settings(Reader& r, const std::string& fallback_root) {
   if (auto m = r.child_if("camera_mount")) s.mount = read_mount(*m);
   s.state_timeout_s = r.number_or("state_timeout_s", s.state_timeout_s, {0.01, 60.0});
   s.max_frame_age_s = r.number_or("max_frame_age_s", s.max_frame_age_s, {0.01, 3600.0});
+  s.max_frame_lead_s = r.number_or("max_frame_lead_s", s.max_frame_lead_s, {0.0, 60.0});
   s.publish_tentative = r.boolean_or("publish_tentative", s.publish_tentative);
   return s;
 }

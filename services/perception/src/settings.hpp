@@ -24,8 +24,11 @@ struct PerceptionSettings {
   PoseSource pose_source = PoseSource::kFrame;
   std::string vessel_id = "own";       // own ship's VesselState.vessel_id
   perception::CameraExtrinsics mount;  // used with PoseSource::kVesselState
-  double state_timeout_s = 0.5;    // a state further than this from the frame stamp is missing [s]
-  double max_frame_age_s = 1.0;    // older frames (stamp vs this host's clock) are dropped [s]
+  double state_timeout_s = 0.5;  // a state further than this from the frame stamp is missing [s]
+  double max_frame_age_s = 1.0;  // older frames (stamp vs this host's clock) are dropped [s]
+  // Frames stamped further ahead of this host's clock are dropped without entering the
+  // per-camera order (one such stamp would otherwise make every later frame "older") [s].
+  double max_frame_lead_s = 0.5;
   bool publish_tentative = false;  // also publish tracks not yet confirmed
 };
 

@@ -33,6 +33,9 @@ struct GuidanceParams {
   // Global mode gives way to receding horizon once its plan comes nearer than the margin
   // less this to an obstacle known now (perception sees the far ones late) [m].
   double global_replan_tolerance_m = 0.2;
+  // A mission waits for the first obstacle list (an obstacle source alive) unless this is
+  // set: planning with no obstacle source would plan through whatever is there.
+  bool plan_without_obstacle_source = false;
 };
 
 // The loop's keys of config/guidance.yaml (planner_file, mode, the timeouts, ...); the

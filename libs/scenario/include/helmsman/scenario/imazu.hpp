@@ -39,7 +39,9 @@ struct ImazuEncounter {
   geometry::Pose2 start;
   geometry::Vec2 meeting_m;
   geometry::Vec2 goal_m;
-  double duration_s = 0.0;  // the own ship's nominal passage plus 60 s, in whole tens
+  // The own ship's nominal passage plus 60 s, or 30 s after the last target crossing the
+  // goal has left it (margin plus 2 m of hulls), in whole tens.
+  double duration_s = 0.0;
   std::vector<TrafficVessel> traffic;
 };
 
