@@ -15,6 +15,7 @@ milp:
   use_geometric_seed: true    # initial incumbent from a visibility-graph path
   homotopy_seeds: false       # also seed from every side assignment (<= 4 static obstacles)
   switch_descent: true        # static rectangles passed once: move the seed's switch samples while the LP improves
+  multi_seed_descent: true    # global plans: descend seeds of several homotopies, keep the best (false: one seed)
   cut_generators: true        # CBC default cut generators
   min_round_share: 0.3        # no new lazy round with less of the time limit left [-]
   paper_semantics: false      # continuous, diagnostics: the paper's constraint set with all speed-ups

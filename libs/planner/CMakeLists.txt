@@ -13,6 +13,7 @@ helmsman_library(planner
     src/cbc_solve.cpp
     src/colregs.cpp
     src/evasive.cpp
+    src/face_descent.cpp
     src/formulation.cpp
     src/geometric_seed.cpp
     src/linear_model.cpp
@@ -21,6 +22,7 @@ helmsman_library(planner
     src/pass_search.cpp
     src/path_checker.cpp
     src/problem.cpp
+    src/random_layouts.cpp
     src/reference_problems.cpp
     src/receding_planner.cpp
     src/refine.cpp
@@ -36,6 +38,7 @@ if(HELMSMAN_TESTS)
     SOURCES test/path_checker_test.cpp test/milp_planner_test.cpp
             test/receding_planner_test.cpp test/params_yaml_test.cpp
             test/refine_test.cpp test/colregs_test.cpp test/evasive_test.cpp
+            test/random_layouts_test.cpp
     LIBS helmsman::planner
     LABEL unit SOURCE_DIR)
   # White-box: the COLREGs test checks the lazy rounds' violation test on the model.

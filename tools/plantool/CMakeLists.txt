@@ -1,6 +1,8 @@
 # helmsman-plantool: offline planning and the planner benchmark (no DDS).
 add_executable(helmsman-plantool src/main.cpp src/bench.cpp src/receding_bench.cpp
-  src/plan_command.cpp src/support.cpp)
+  src/plan_command.cpp src/support.cpp src/layout_bench.cpp)
+# The layout benchmark finds config/bench/planner_layouts.json in the checkout.
+target_compile_definitions(helmsman-plantool PRIVATE HELMSMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(helmsman-plantool PRIVATE helmsman::cli helmsman::planner helmsman::scenario
   helmsman::lockstep helmsman::guidance helmsman::machine helmsman::support nlohmann_json::nlohmann_json)
 helmsman_warnings(helmsman-plantool)

@@ -5,6 +5,7 @@
 #include <thread>
 #include <utility>
 
+#include "face_descent.hpp"
 #include "formulation.hpp"
 #include "geometric_seed.hpp"
 #include "helmsman/planner/path_checker.hpp"
@@ -53,19 +54,28 @@ std::optional<Seeded> descend(const Formulated& base, const std::vector<Vec2>& s
   return s;
 }
 
-// Every side assignment of the static obstacles (homotopy class), while there are few.
-std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p) {
-  constexpr int kMaxEnumerated = 4;  // 16 classes
-  std::vector<int> fixed;
+// Side assignments (homotopy classes) of the static obstacles nearest the straight route,
+// all 2^k of them while k <= max_enumerated; the rest stay free.
+std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p,
+                                                      int max_enumerated) {
+  std::vector<std::pair<double, int>> near;
   for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
-    if (!p.obstacles[i].is_moving()) fixed.push_back(i);
+    const Obstacle& o = p.obstacles[i];
+    if (o.is_moving()) continue;
+    double d = geometry::segment_crosses(o.shape, p.start_m, p.goal_m) ? 0.0 : INFINITY;
+    for (const Vec2& v : o.shape.vertices) {
+      d = std::min(d, geometry::distance_to_segment(v, p.start_m, p.goal_m));
+    }
+    near.emplace_back(d, i);
   }
+  std::sort(near.begin(), near.end());
+  if (static_cast<int>(near.size()) > max_enumerated) near.resize(max_enumerated);
   std::vector<std::vector<detail::PassSide>> out;
-  if (fixed.empty() || static_cast<int>(fixed.size()) > kMaxEnumerated) return out;
-  for (int mask = 0; mask < (1 << fixed.size()); ++mask) {
+  if (near.empty()) return out;
+  for (int mask = 0; mask < (1 << near.size()); ++mask) {
     std::vector<detail::PassSide> sides(p.obstacles.size(), detail::PassSide::kAny);
-    for (std::size_t j = 0; j < fixed.size(); ++j) {
-      sides[fixed[j]] = (mask >> j) & 1 ? detail::PassSide::kRight : detail::PassSide::kLeft;
+    for (std::size_t j = 0; j < near.size(); ++j) {
+      sides[near[j].second] = (mask >> j) & 1 ? detail::PassSide::kRight : detail::PassSide::kLeft;
     }
     out.push_back(std::move(sides));
   }
@@ -125,7 +135,8 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
   }
   if (!params.homotopy_seeds) return seeds;
   std::vector<std::pair<double, std::vector<Vec2>>> ranked;
-  for (const auto& sides : homotopies(p)) {
+  constexpr int kMaxEnumerated = 4;  // 16 classes
+  for (const auto& sides : homotopies(p, kMaxEnumerated)) {
     if (auto path = detail::geometric_seed(p, extra, sides)) {
       ranked.emplace_back(deviation_cost(p, params, *path), std::move(*path));
     }
@@ -136,6 +147,47 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
     seeds.push_back(std::move(ranked[i].second));
   }
   return seeds;
+}
+
+// The path walked faster or slower (factor > 1: ahead of its schedule, then held at its
+// end): with traffic, the timing decides which side of a crossing vessel is free.
+std::vector<Vec2> time_warped(const std::vector<Vec2>& path, double factor) {
+  std::vector<Vec2> out;
+  const double last = static_cast<double>(path.size() - 1);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double at = std::min(last, factor * static_cast<double>(k));
+    const auto i = static_cast<std::size_t>(std::floor(at));
+    const std::size_t j = std::min(path.size() - 1, i + 1);
+    const double w = at - static_cast<double>(i);
+    out.push_back((1.0 - w) * path[i] + w * path[j]);
+  }
+  return out;
+}
+
+// Multi-seed candidates: the seed paths, the visibility-graph path of every side
+// assignment of the (up to 5) static obstacles nearest the route and, with traffic, the
+// free path walked at other speeds.
+std::vector<std::vector<Vec2>> candidate_paths(const PlanningProblem& p,
+                                               const PlannerParams& params,
+                                               const std::optional<std::vector<Vec2>>& warm) {
+  constexpr int kMaxEnumerated = 5;  // 32 classes
+  PlannerParams plain = params;
+  plain.homotopy_seeds = false;
+  std::vector<std::vector<Vec2>> paths = seed_paths(p, plain, warm);
+  if (!params.use_geometric_seed) return paths;
+  const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
+  for (const auto& sides : homotopies(p, kMaxEnumerated)) {
+    auto path = detail::geometric_seed(p, extra, sides);
+    if (!path) path = detail::geometric_seed(p, 2.0 * params.clearance_buffer_m, sides);
+    if (path) paths.push_back(std::move(*path));
+  }
+  if (has_traffic(p) && paths.size() > (warm ? 1u : 0u)) {
+    const std::vector<Vec2> free_path = paths[warm ? 1 : 0];
+    for (const double factor : {0.6, 0.8, 1.25, 1.6}) {
+      paths.push_back(time_warped(free_path, factor));
+    }
+  }
+  return paths;
 }
 
 std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p,
@@ -235,9 +287,16 @@ class PlanRun {
       return finish(base, detail::solve_milp(base.model, settings_of(params_), std::nullopt),
                     std::nullopt);
     }
-    std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
-    if (seed && params_.switch_descent && detail::pass_search_applies(p_, options)) {
-      seed = descended(options, std::move(*seed));
+    const bool switches = params_.switch_descent && detail::pass_search_applies(p_, options);
+    std::optional<Seeded> seed = params_.multi_seed_descent
+                                     ? multi_seed(base, options, switches, warm_start)
+                                     : best_seed(base, p_, params_, warm_start);
+    if (seed && switches && !params_.multi_seed_descent) {
+      constexpr double kDescentShare = 0.9;
+      const auto late = [this] {
+        return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
+      };
+      seed = descended(options, std::move(*seed), late);
     }
     // Every plan better than the incumbent lies in the boxes this bound implies; the slack
     // keeps the incumbent itself feasible despite round-off.
@@ -285,13 +344,56 @@ class PlanRun {
     }
   }
 
+  // Every candidate path's faces as an LP (the cheapest few by the walked path's own cost),
+  // then descents from the best of them, within a share of the time limit (at most
+  // 0.75 s) when there is a clock: the switch descent where every obstacle is a static
+  // rectangle passed once (its LPs are smaller), else the face descent.
+  std::optional<Seeded> multi_seed(const Formulated& base, const detail::ModelOptions& options,
+                                   bool switches,
+                                   const std::optional<std::vector<Vec2>>& warm_start) const {
+    constexpr double kShare = 0.75, kMaxSeedingS = 0.75;
+    constexpr std::size_t kEvaluated = 4, kDescents = 3;
+    constexpr int kLpsPerDescent = 600, kMoveIterations = 300;
+    const double budget_s = std::min(kShare * params_.time_limit_s, kMaxSeedingS);
+    const auto late = [this, budget_s] { return clock_ && clock_() - started_s_ > budget_s; };
+    const auto paths = candidate_paths(p_, params_, warm_start);
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      order.emplace_back(deviation_cost(p_, params_, fit_to_horizon(paths[i], p_)), i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    detail::FaceDescent search(p_, base);
+    std::vector<detail::FacePlan> starts;
+    for (const auto& [cost, i] : order) {
+      if (starts.size() == kEvaluated || (!starts.empty() && late())) break;
+      if (auto s = search.evaluate(fit_to_horizon(paths[i], p_))) starts.push_back(std::move(*s));
+    }
+    std::stable_sort(starts.begin(), starts.end(),
+                     [](const auto& a, const auto& b) { return a.objective < b.objective; });
+    std::optional<Seeded> best;
+    std::vector<const std::vector<double>*> descended_from;
+    for (const detail::FacePlan& start : starts) {
+      if (descended_from.size() == kDescents || (best && late())) break;
+      const bool repeat = std::any_of(descended_from.begin(), descended_from.end(),
+                                      [&](const auto* b) { return *b == start.binaries; });
+      if (repeat) continue;
+      descended_from.push_back(&start.binaries);
+      Seeded d = switches ? descended(options, Seeded{start.positions, start.objective}, late)
+                          : as_seeded(search.descend(start, late, kLpsPerDescent, kMoveIterations));
+      if (!best || d.objective < best->objective) best = std::move(d);
+    }
+    return best;
+  }
+
+  static Seeded as_seeded(detail::FacePlan plan) {
+    return Seeded{std::move(plan.positions), plan.objective};
+  }
+
   // The seed's switch samples moved to a local optimum, within a share of the time limit
   // (CBC keeps the rest to improve on it or prove it).
-  Seeded descended(const detail::ModelOptions& options, Seeded seed) const {
-    constexpr double kDescentShare = 0.9;
-    const auto late = [this] {
-      return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
-    };
+  Seeded descended(const detail::ModelOptions& options, Seeded seed,
+                   const std::function<bool()>& late) const {
     auto d = detail::switch_descent(p_, params_, options, seed.positions, seed.objective, late);
     if (!d || d->objective >= seed.objective) return seed;
     return Seeded{std::move(d->positions), d->objective};

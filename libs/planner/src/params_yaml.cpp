@@ -29,6 +29,7 @@ void milp_fields(Fields& f, PlannerParams& p) {
   f.boolean("use_geometric_seed", p.use_geometric_seed);
   f.boolean("homotopy_seeds", p.homotopy_seeds);
   f.boolean("switch_descent", p.switch_descent);
+  f.boolean("multi_seed_descent", p.multi_seed_descent);
   f.boolean("cut_generators", p.cut_generators);
   f.number("min_round_share", p.min_round_share, Range{0.0, 1.0});
   f.boolean("paper_semantics", p.paper_semantics);

@@ -18,8 +18,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 PlannerParams for_receding(PlannerParams p, const RecedingParams& receding) {
   p.time_limit_s = receding.solver_time_limit_s;
   p.terminal_weight = receding.terminal_weight;
-  // The warm start is already near a local optimum; CBC keeps the short limit to itself.
+  // The warm start is already near a local optimum; CBC keeps the short limit to itself
+  // (no switch or face descent).
   p.switch_descent = false;
+  p.multi_seed_descent = false;
   return p;
 }
 

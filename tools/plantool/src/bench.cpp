@@ -8,6 +8,7 @@
 #include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
 #include "helmsman/planner/reference_problems.hpp"
+#include "layout_bench.hpp"
 #include "receding_bench.hpp"
 #include "support.hpp"
 
@@ -209,6 +210,11 @@ int run_bench(const BenchArgs& args) {
   std::fprintf(stderr, "machine: %s, %d cores; CBC threads %d\n",
                out["machine"]["cpu"].get<std::string>().c_str(), out["machine"]["cores"].get<int>(),
                threads);
+  if (args.layouts > 0) {
+    out["layouts"] = bench_layouts(args);
+    if (args.json) std::cout << out.dump() << std::endl;
+    return out["layouts"]["failed"] == 0 ? kExitOk : kExitFailed;
+  }
   if (!args.receding_only) out["global"] = bench_global(runs, threads);
   out["receding"] = bench_receding(args);
   if (args.scaling) out["scaling"] = bench_scaling(threads);

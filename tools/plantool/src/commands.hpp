@@ -12,6 +12,12 @@ struct BenchArgs {
   std::uint64_t seed = 1;  // receding: the encounters' variation
   std::string config;      // receding: planner config; empty as for `plan`
   bool scaling = false, colregs = false, receding_only = false, json = false;
+  int layouts = 0;               // > 0: the layout benchmark on seeds 1..layouts, alone
+  bool recompute = false;        // layouts: prove every optimum again (else the cache's)
+  double proof_limit_s = 120.0;  // layouts: limit of a proof [s]
+  int proof_jobs = 2;            // layouts: proofs run side by side
+  bool cpu_clock = false;        // layouts: the 0.25 s on the thread's CPU time, not wall
+  std::string layouts_cache;     // layouts: empty = config/bench/planner_layouts.json
 };
 
 struct PlanArgs {

@@ -32,6 +32,24 @@ int dispatch(int argc, char** argv) {
   b->add_flag("--receding-only", bench.receding_only, "only the receding-horizon figures");
   b->add_flag("--scaling", bench.scaling, "also the scaling table (steps x obstacles)");
   b->add_flag("--colregs", bench.colregs, "receding horizon with the COLREGs mode");
+  b->add_option("--layouts", bench.layouts,
+                "only the layout benchmark: the 0.25 s global plan on seeded random layouts 1..N "
+                "against their proven optima (the optima of 1..20 are cached)")
+      ->check(cli::integer(1, 10'000));
+  b->add_flag("--recompute", bench.recompute,
+              "layouts: prove every optimum again and rewrite the cache (minutes)");
+  b->add_option("--proof-limit", bench.proof_limit_s,
+                "layouts: time limit of a proof, with --recompute or a layout not cached "
+                "(default 120 s)")
+      ->check(cli::number(1.0, 86'400.0));
+  b->add_option("--proof-jobs", bench.proof_jobs, "layouts: proofs side by side (default 2)")
+      ->check(cli::integer(1, 64));
+  b->add_flag("--cpu-clock", bench.cpu_clock,
+              "layouts: the 0.25 s limit on the planning thread's CPU time (what other load on "
+              "a shared machine does not take away); default wall time");
+  b->add_option("--layouts-cache", bench.layouts_cache,
+                "layouts: the optima's file (default config/bench/planner_layouts.json)")
+      ->type_name("FILE");
   cli::add_json(*b, bench.json);
   PlanArgs plan;
   auto* p = app.add_subcommand("plan",

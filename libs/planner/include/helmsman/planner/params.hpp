@@ -37,6 +37,10 @@ struct PlannerParams {
   // sample at a time while the exact LP of the move improves, before CBC. On the paper
   // scenario this reaches the proven optimum from the visibility-graph seed in ~50 LPs.
   bool switch_descent = true;
+  // continuous, global plans: seeds of several homotopies (side assignments) descended,
+  // the best kept for CBC. Off: the single visibility-graph seed (the layout benchmark's
+  // baseline).
+  bool multi_seed_descent = true;
   bool cut_generators = true;  // CBC's default cut generators
   // Do not start another lazy round with less than this share of the time limit left when
   // an incumbent exists: CBC's preprocessing and root overrun tiny limits.
