@@ -103,6 +103,7 @@ FaceDescent::FaceDescent(const PlanningProblem& p, const Formulated& f) : f_(f) 
   }
   build_face_lp(p);
   lp_ = std::make_unique<LpSession>(lp_model_);
+  obstacles_ = p.obstacles.size();
 }
 
 // Same columns (the binaries fixed at 0, unused); the rows without a binary; the faces.
@@ -176,12 +177,13 @@ void FaceDescent::switch_rows(const std::vector<FaceRow>& rows, bool on,
 
 FaceDescent::~FaceDescent() = default;
 
-std::optional<FacePlan> FaceDescent::solve(const std::vector<double>& binaries) {
+std::optional<FacePlan> FaceDescent::solve(const std::vector<double>& binaries, int ignored) {
   std::vector<char> wanted = row_on_;
   for (std::size_t i = 0; i < f_.units.size(); ++i) {
     const ObstacleUnit& u = f_.units[i];
     for (std::size_t face = 0; face < u.faces.size(); ++face) {
-      const bool on = u.binaries[face] < 0 || binaries[u.binaries[face]] > 0.5;
+      const bool on =
+          u.obstacle != ignored && (u.binaries[face] < 0 || binaries[u.binaries[face]] > 0.5);
       switch_rows(unit_rows_[i][face], on, wanted);
     }
   }
@@ -191,7 +193,11 @@ std::optional<FacePlan> FaceDescent::solve(const std::vector<double>& binaries) 
     for (std::size_t u = 0; u < pass.endpoints.size(); ++u) {
       const long state =
           std::lround(binaries[pass.past_front[u]]) + std::lround(binaries[pass.past_back[u]]);
-      const int group = state == 0 ? 0 : state == 2 ? 3 : left ? 1 : 2;
+      const int group = pass.obstacle == ignored ? -1
+                        : state == 0             ? 0
+                        : state == 2             ? 3
+                        : left                   ? 1
+                                                 : 2;
       for (int g = 0; g < 4; ++g) switch_rows(pass_rows_[i][g][u], g == group, wanted);
     }
   }
@@ -204,6 +210,29 @@ std::optional<FacePlan> FaceDescent::solve(const std::vector<double>& binaries) 
   const SolveOutcome out = lp_->resolve();
   if (out.result != SolveResult::kOptimal) return std::nullopt;
   return FacePlan{binaries, positions_of(f_, out.values), out.objective};
+}
+
+// Ruin and recreate: the LP without one obstacle, whose faces are then picked again from
+// where that path runs (the faces it clears best), the others kept.
+std::optional<FacePlan> FaceDescent::recreated(const FacePlan& from, int obstacle) {
+  const auto relaxed = solve(from.binaries, obstacle);
+  if (!relaxed) return std::nullopt;
+  const std::vector<double> picked = assignment_for(f_, relaxed->positions);
+  std::vector<double> binaries = from.binaries;
+  for (const ObstacleUnit& u : f_.units) {
+    if (u.obstacle != obstacle) continue;
+    for (const int b : u.binaries) {
+      if (b >= 0) binaries[b] = picked[b];
+    }
+  }
+  for (const PassOnce& pass : f_.passes) {
+    if (pass.obstacle != obstacle) continue;
+    binaries[pass.left] = picked[pass.left];
+    for (const int c : pass.past_front) binaries[c] = picked[c];
+    for (const int c : pass.past_back) binaries[c] = picked[c];
+  }
+  if (binaries == from.binaries) return std::nullopt;
+  return solve(binaries);
 }
 
 std::optional<FacePlan> FaceDescent::evaluate(const std::vector<Vec2>& path) {
@@ -242,10 +271,22 @@ std::vector<std::vector<double>> FaceDescent::moves(const std::vector<double>& v
   return out;
 }
 
+// The first obstacle whose faces picked afresh pay (ruin and recreate), if any.
+std::optional<FacePlan> FaceDescent::recreate_round(const FacePlan& best,
+                                                    const std::function<bool()>& late) {
+  const double gain = 1e-9 * std::max(1.0, std::abs(best.objective));
+  for (std::size_t o = 0; o < obstacles_ && !(late && late()); ++o) {
+    auto again = recreated(best, static_cast<int>(o));
+    if (again && again->objective < best.objective - gain) return again;
+  }
+  return std::nullopt;
+}
+
 FacePlan FaceDescent::descend(FacePlan best, const std::function<bool()>& late, int max_lps,
                               int move_iterations) {
   lp_->set_iteration_limit(move_iterations);
-  solve(best.binaries);  // back to the start's basis
+  // Recreating obstacles first: its big steps are where a seed's faces are far off.
+  for (auto r = recreate_round(best, late); r; r = recreate_round(best, late)) best = std::move(*r);
   std::size_t next = 0, unimproved = 0;
   const int budget = lps_ + max_lps;
   for (auto candidates = moves(best.binaries); !candidates.empty();) {
@@ -261,8 +302,10 @@ FacePlan FaceDescent::descend(FacePlan best, const std::function<bool()>& late, 
     }
     ++unimproved;
     if (unimproved < candidates.size()) continue;
-    // A local optimum of the moves: the faces its own path clears best may differ.
-    auto repicked = solve(assignment_for(f_, best.positions));
+    // A local optimum of the moves: one obstacle's faces picked afresh, or the faces its
+    // own path clears best, may differ.
+    auto repicked = recreate_round(best, late);
+    if (!repicked) repicked = solve(assignment_for(f_, best.positions));
     if (repicked && repicked->objective < best.objective - gain) {
       best = std::move(*repicked);
       candidates = moves(best.binaries);

@@ -4,9 +4,10 @@
 // LP, so a face assignment is a plan with an exact cost. Per obstacle the units (segments
 // k -> k+1) form a sequence of face choices; a move shifts where the sequence switches
 // faces by one step (one switch, one obstacle's whole schedule, or every obstacle's at
-// once), or flips the side a rectangle is passed on. Each move is one warm-started dual
-// simplex on one loaded LP without the binaries: the model's rows free of them (speed,
-// acceleration, costs, cuts) and every face as a plain half-plane row, switched on and
+// once), or flips the side a rectangle is passed on; at a local optimum of these, one
+// obstacle's faces are picked afresh from the LP path without it (ruin and recreate). Each move is
+// one warm-started dual simplex on one loaded LP without the binaries: the model's rows free of
+// them (speed, acceleration, costs, cuts) and every face as a plain half-plane row, switched on and
 // off through its lower bound (the big-M rows would keep the LP 6x larger and slower).
 
 #include <array>
@@ -48,7 +49,10 @@ class FaceDescent {
     int row = 0;
     double offset = 0.0;
   };
-  std::optional<FacePlan> solve(const std::vector<double>& binaries);
+  // The LP of the faces the binaries enforce, none of obstacle `ignored`'s.
+  std::optional<FacePlan> solve(const std::vector<double>& binaries, int ignored = -1);
+  std::optional<FacePlan> recreated(const FacePlan& from, int obstacle);
+  std::optional<FacePlan> recreate_round(const FacePlan& best, const std::function<bool()>& late);
   std::vector<std::vector<double>> moves(const std::vector<double>& binaries) const;
   void build_face_lp(const PlanningProblem& problem);
   std::vector<FaceRow> face_rows(const std::vector<geometry::HalfPlane>& per_endpoint,
@@ -64,6 +68,7 @@ class FaceDescent {
   std::vector<double> row_offset_;
   std::vector<char> row_on_;  // rows currently enforced in the session
   std::unique_ptr<LpSession> lp_;
+  std::size_t obstacles_ = 0;
   int lps_ = 0;
 };
 

@@ -164,30 +164,31 @@ std::vector<Vec2> time_warped(const std::vector<Vec2>& path, double factor) {
   return out;
 }
 
-// Multi-seed candidates: the seed paths, the visibility-graph path of every side
-// assignment of the (up to 5) static obstacles nearest the route and, with traffic, the
-// free path walked at other speeds.
-std::vector<std::vector<Vec2>> candidate_paths(const PlanningProblem& p,
-                                               const PlannerParams& params,
-                                               const std::optional<std::vector<Vec2>>& warm) {
+// Multi-seed candidates beyond the seed paths: the visibility-graph path of every side
+// assignment of the (up to 5) static obstacles nearest the route, cheapest walked path
+// first, and with traffic the free path walked at other speeds.
+std::vector<std::vector<Vec2>> extra_candidates(const PlanningProblem& p,
+                                                const PlannerParams& params,
+                                                const std::vector<Vec2>* free_path) {
   constexpr int kMaxEnumerated = 5;  // 32 classes
-  PlannerParams plain = params;
-  plain.homotopy_seeds = false;
-  std::vector<std::vector<Vec2>> paths = seed_paths(p, plain, warm);
-  if (!params.use_geometric_seed) return paths;
+  std::vector<std::pair<double, std::vector<Vec2>>> ranked;
   const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
   for (const auto& sides : homotopies(p, kMaxEnumerated)) {
     auto path = detail::geometric_seed(p, extra, sides);
     if (!path) path = detail::geometric_seed(p, 2.0 * params.clearance_buffer_m, sides);
-    if (path) paths.push_back(std::move(*path));
+    if (path) ranked.emplace_back(deviation_cost(p, params, *path), std::move(*path));
   }
-  if (has_traffic(p) && paths.size() > (warm ? 1u : 0u)) {
-    const std::vector<Vec2> free_path = paths[warm ? 1 : 0];
+  if (free_path && has_traffic(p)) {
     for (const double factor : {0.6, 0.8, 1.25, 1.6}) {
-      paths.push_back(time_warped(free_path, factor));
+      auto path = time_warped(*free_path, factor);
+      ranked.emplace_back(deviation_cost(p, params, path), std::move(path));
     }
   }
-  return paths;
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<Vec2>> out;
+  for (auto& r : ranked) out.push_back(std::move(r.second));
+  return out;
 }
 
 std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p,
@@ -344,30 +345,32 @@ class PlanRun {
     }
   }
 
-  // Every candidate path's faces as an LP (the cheapest few by the walked path's own cost),
-  // then descents from the best of them, within a share of the time limit (at most
-  // 0.75 s) when there is a clock: the switch descent where every obstacle is a static
-  // rectangle passed once (its LPs are smaller), else the face descent.
+  // Every seed path's faces as an LP, then the extra candidates' (cheapest walked path
+  // first) while the evaluation share of the time lasts; then descents from the best
+  // distinct starts, within a share of the time limit (at most 0.75 s) when there is a
+  // clock: the switch descent where every obstacle is a static rectangle passed once (its
+  // LPs are smaller), else the face descent.
   std::optional<Seeded> multi_seed(const Formulated& base, const detail::ModelOptions& options,
                                    bool switches,
                                    const std::optional<std::vector<Vec2>>& warm_start) const {
-    constexpr double kShare = 0.75, kMaxSeedingS = 0.75;
-    constexpr std::size_t kEvaluated = 4, kDescents = 3;
-    constexpr int kLpsPerDescent = 600, kMoveIterations = 300;
+    constexpr double kShare = 0.75, kMaxSeedingS = 0.75, kEvaluationShare = 0.4;
+    constexpr std::size_t kDescents = 3;
+    constexpr int kLpsPerDescent = 600, kMoveIterations = 80;
     const double budget_s = std::min(kShare * params_.time_limit_s, kMaxSeedingS);
-    const auto late = [this, budget_s] { return clock_ && clock_() - started_s_ > budget_s; };
-    const auto paths = candidate_paths(p_, params_, warm_start);
-    std::vector<std::pair<double, std::size_t>> order;
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      order.emplace_back(deviation_cost(p_, params_, fit_to_horizon(paths[i], p_)), i);
-    }
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto after = [this](double s) { return clock_ && clock_() - started_s_ > s; };
+    const auto late = [&] { return after(budget_s); };
+    PlannerParams plain = params_;
+    plain.homotopy_seeds = false;
+    const auto seeds = seed_paths(p_, plain, warm_start);
+    const std::size_t free_index = warm_start && !warm_start->empty() ? 1 : 0;
+    const auto extra =
+        extra_candidates(p_, params_, seeds.size() > free_index ? &seeds[free_index] : nullptr);
     detail::FaceDescent search(p_, base);
     std::vector<detail::FacePlan> starts;
-    for (const auto& [cost, i] : order) {
-      if (starts.size() == kEvaluated || (!starts.empty() && late())) break;
-      if (auto s = search.evaluate(fit_to_horizon(paths[i], p_))) starts.push_back(std::move(*s));
+    for (std::size_t i = 0; i < seeds.size() + extra.size(); ++i) {
+      if (i >= seeds.size() && !starts.empty() && after(kEvaluationShare * budget_s)) break;
+      const auto& path = i < seeds.size() ? seeds[i] : extra[i - seeds.size()];
+      if (auto s = search.evaluate(fit_to_horizon(path, p_))) starts.push_back(std::move(*s));
     }
     std::stable_sort(starts.begin(), starts.end(),
                      [](const auto& a, const auto& b) { return a.objective < b.objective; });

@@ -16,6 +16,7 @@ struct BenchArgs {
   bool recompute = false;        // layouts: prove every optimum again (else the cache's)
   double proof_limit_s = 120.0;  // layouts: limit of a proof [s]
   int proof_jobs = 2;            // layouts: proofs run side by side
+  double layout_limit_s = 0.25;  // layouts: the limit of the plan judged [s]
   bool cpu_clock = false;        // layouts: the 0.25 s on the thread's CPU time, not wall
   std::string layouts_cache;     // layouts: empty = config/bench/planner_layouts.json
 };

@@ -1,5 +1,5 @@
 // The layout benchmark: on seeded random layouts, how far the global plan found within
-// 0.25 s lies above the proven optimum, for the planner as configured and for its
+// 0.25 s (--layout-limit) lies above the proven optimum, for the planner as configured and for its
 // single-seed baseline (one visibility-graph seed and its descents) in the same run.
 #include "layout_bench.hpp"
 
@@ -22,8 +22,7 @@ namespace {
 using nlohmann::json;
 using namespace helmsman::planner;
 
-constexpr double kFastLimitS = 0.25;  // the target for a global plan [s]
-constexpr double kNearShare = 0.02;   // "near-optimal": within 2 % of the optimum
+constexpr double kNearShare = 0.02;  // "near-optimal": within 2 % of the optimum
 
 // FNV-1a over the layout's numbers as printed: a cached optimum belongs to this layout
 // only if the generator still makes exactly it.
@@ -193,15 +192,15 @@ bool prove_missing(const BenchArgs& args, const PlannerParams& params,
 json bench_layouts(const BenchArgs& args) {
   const PlannerParams configured = planner_config(args.config).milp;
   const PlannerParams proof = limited(configured, args.proof_limit_s, args.threads);
-  const PlannerParams fast = limited(configured, kFastLimitS, args.threads);
+  const PlannerParams fast = limited(configured, args.layout_limit_s, args.threads);
   PlannerParams baseline = fast;
   baseline.multi_seed_descent = false;
   const std::string path = cache_path(args);
   std::map<std::uint64_t, json> cache = read_cache(path);
   std::fprintf(stderr,
                "layouts: %d seeded layouts, optima cached in %s (proof limit %.0f s); the "
-               "0.25 s limit on the %s clock\n",
-               args.layouts, path.c_str(), args.proof_limit_s,
+               "%.2f s limit on the %s clock\n",
+               args.layouts, path.c_str(), args.proof_limit_s, args.layout_limit_s,
                args.cpu_clock ? "planning thread's CPU" : "wall");
   if (prove_missing(args, proof, cache)) {
     write_cache(path, cache, args.proof_limit_s);
@@ -230,7 +229,7 @@ json bench_layouts(const BenchArgs& args) {
       // No plan even with the long limit: infeasible (proven) or nothing found.
       ++infeasible;
       ours.failed += a.usable ? 1 : 0;  // a plan where the proof says none: a defect
-      std::fprintf(stderr, "  layout %2d: %s, 0.25 s: %s\n", i, status.c_str(),
+      std::fprintf(stderr, "  layout %2d: %s, limited: %s\n", i, status.c_str(),
                    to_string(a.plan.status));
       rows.push_back(row);
       continue;
@@ -253,7 +252,7 @@ json bench_layouts(const BenchArgs& args) {
       }
     }
     std::fprintf(stderr,
-                 "  layout %2d: optimum %8.3f (%s, %.1f s)  0.25 s: ours %8.3f (+%.1f %%, %.2f s) "
+                 "  layout %2d: optimum %8.3f (%s, %.1f s)  limited: ours %8.3f (+%.1f %%, %.2f s) "
                  " single seed %8.3f (+%.1f %%)\n",
                  i, best, status.c_str(), opt.at("proof_s").get<double>(),
                  a.usable ? a.plan.objective : NAN, 100.0 * (a.plan.objective / best - 1.0),
@@ -262,18 +261,19 @@ json bench_layouts(const BenchArgs& args) {
     rows.push_back(row);
   }
   const json o = ours.summary(), s = single.summary();
-  std::fprintf(stderr,
-               "  excess at 0.25 s over the optimum: ours median %.2f %%, p90 %.2f %%, max %.2f "
-               "%%, within 2 %%: %.0f %% (single seed: median %.2f %%, p90 %.2f %%, max %.2f %%, "
-               "within 2 %%: %.0f %%); proof median %.1f s, p90 %.1f s; infeasible %d, failed "
-               "%d, unproven %d\n",
-               100.0 * o["excess_median"].get<double>(), 100.0 * o["excess_p90"].get<double>(),
-               100.0 * o["excess_max"].get<double>(), 100.0 * o["within_2pct_share"].get<double>(),
-               100.0 * s["excess_median"].get<double>(), 100.0 * s["excess_p90"].get<double>(),
-               100.0 * s["excess_max"].get<double>(), 100.0 * s["within_2pct_share"].get<double>(),
-               quantile(proof_s, 0.5), quantile(proof_s, 0.9), infeasible, ours.failed, unproven);
+  std::fprintf(
+      stderr,
+      "  excess of the limited plan over the optimum: ours median %.2f %%, p90 %.2f %%, max %.2f "
+      "%%, within 2 %%: %.0f %% (single seed: median %.2f %%, p90 %.2f %%, max %.2f %%, "
+      "within 2 %%: %.0f %%); proof median %.1f s, p90 %.1f s; infeasible %d, failed "
+      "%d, unproven %d\n",
+      100.0 * o["excess_median"].get<double>(), 100.0 * o["excess_p90"].get<double>(),
+      100.0 * o["excess_max"].get<double>(), 100.0 * o["within_2pct_share"].get<double>(),
+      100.0 * s["excess_median"].get<double>(), 100.0 * s["excess_p90"].get<double>(),
+      100.0 * s["excess_max"].get<double>(), 100.0 * s["within_2pct_share"].get<double>(),
+      quantile(proof_s, 0.5), quantile(proof_s, 0.9), infeasible, ours.failed, unproven);
   json out{{"count", args.layouts},
-           {"time_limit_s", kFastLimitS},
+           {"time_limit_s", args.layout_limit_s},
            {"clock", args.cpu_clock ? "thread_cpu" : "wall"},
            {"proof_limit_s", args.proof_limit_s},
            {"cache", path},

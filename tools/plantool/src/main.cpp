@@ -44,6 +44,9 @@ int dispatch(int argc, char** argv) {
       ->check(cli::number(1.0, 86'400.0));
   b->add_option("--proof-jobs", bench.proof_jobs, "layouts: proofs side by side (default 2)")
       ->check(cli::integer(1, 64));
+  b->add_option("--layout-limit", bench.layout_limit_s,
+                "layouts: time limit of the plan judged against the optimum (default 0.25 s)")
+      ->check(cli::number(0.01, 3600.0));
   b->add_flag("--cpu-clock", bench.cpu_clock,
               "layouts: the 0.25 s limit on the planning thread's CPU time (what other load on "
               "a shared machine does not take away); default wall time");
