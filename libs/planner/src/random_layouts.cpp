@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
+
+#include "helmsman/support/seeded_draw.hpp"
 
 namespace helmsman::planner {
 
@@ -18,21 +19,7 @@ constexpr int kAttemptsPerObstacle = 200;
 constexpr double kEndClearance = 0.5;  // start and goal this far beyond every margin [m]
 constexpr int kFirstVesselId = 100;    // vessels' ids, so reports tell them apart
 
-// mt19937_64 is specified bit for bit; the std:: distributions are not, so map by hand.
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-  }
-  int integer(int lo, int hi) {  // [lo, hi]
-    return lo + static_cast<int>(rng_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return uniform(0.0, 1.0) < p; }
-
- private:
-  std::mt19937_64 rng_;
-};
+using Draw = support::SeededDraw;
 
 struct Route {
   Vec2 start, goal, along, left;

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
-#include <random>
 #include <stdexcept>
 
 #include "helmsman/config/reader.hpp"
@@ -17,6 +16,7 @@
 #include "helmsman/planner/milp_planner.hpp"
 #include "helmsman/planner/path_checker.hpp"
 #include "helmsman/scenario/imazu.hpp"
+#include "helmsman/support/seeded_draw.hpp"
 #include "support.hpp"
 
 namespace helmsman::plantool {
@@ -35,18 +35,7 @@ constexpr double kMinCourseSeparationDeg = 20.0;  // extra targets vs those pres
 constexpr double kArrivedM = 0.5;
 constexpr int kFirstObstacleId = 10;
 
-// Deterministic on every standard library (std:: distributions are not).
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-  }
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(rng_() % n); }
-
- private:
-  std::mt19937_64 rng_;
-};
+using Draw = support::SeededDraw;
 
 // Every course of a target the own ship does not overtake in the Imazu table.
 std::vector<double> crossing_courses() {
