@@ -293,11 +293,7 @@ class PlanRun {
                                      ? multi_seed(base, options, switches, warm_start)
                                      : best_seed(base, p_, params_, warm_start);
     if (seed && switches && !params_.multi_seed_descent) {
-      constexpr double kDescentShare = 0.9;
-      const auto late = [this] {
-        return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
-      };
-      seed = descended(options, std::move(*seed), late);
+      seed = descended(options, std::move(*seed), single_seed_late());
     }
     // Every plan better than the incumbent lies in the boxes this bound implies; the slack
     // keeps the incumbent itself feasible despite round-off.
@@ -347,7 +343,7 @@ class PlanRun {
 
   // Every seed path's faces as an LP, then the extra candidates' (cheapest walked path
   // first) while the evaluation share of the time lasts; then descents from the best
-  // distinct starts, within a share of the time limit (at most 0.75 s) when there is a
+  // distinct starts (static rectangles: after the single-seed path's result), within a share of the time limit (at most 0.75 s) when there is a
   // clock: the switch descent where every obstacle is a static rectangle passed once (its
   // LPs are smaller), else the face descent.
   std::optional<Seeded> multi_seed(const Formulated& base, const detail::ModelOptions& options,
@@ -359,6 +355,15 @@ class PlanRun {
     const double budget_s = std::min(kShare * params_.time_limit_s, kMaxSeedingS);
     const auto after = [this](double s) { return clock_ && clock_() - started_s_ > s; };
     const auto late = [&] { return after(budget_s); };
+    // Static rectangles only: the single-seed path first (its seeds, re-picked faces and
+    // switch descent), so the other starts can only improve on it (the paper scenario
+    // keeps its plan: nothing beats that optimum). It keeps its own time share, so the
+    // other starts get what it leaves.
+    std::optional<Seeded> best;
+    if (switches) {
+      best = best_seed(base, p_, params_, warm_start);
+      if (best) best = descended(options, std::move(*best), single_seed_late());
+    }
     PlannerParams plain = params_;
     plain.homotopy_seeds = false;
     const auto seeds = seed_paths(p_, plain, warm_start);
@@ -374,7 +379,6 @@ class PlanRun {
     }
     std::stable_sort(starts.begin(), starts.end(),
                      [](const auto& a, const auto& b) { return a.objective < b.objective; });
-    std::optional<Seeded> best;
     std::vector<const std::vector<double>*> descended_from;
     for (const detail::FacePlan& start : starts) {
       if (descended_from.size() == kDescents || (best && late())) break;
@@ -387,6 +391,14 @@ class PlanRun {
       if (!best || d.objective < best->objective) best = std::move(d);
     }
     return best;
+  }
+
+  // The single seed's switch descent may take 90 % of the time limit.
+  std::function<bool()> single_seed_late() const {
+    constexpr double kDescentShare = 0.9;
+    return [this] {
+      return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
+    };
   }
 
   static Seeded as_seeded(detail::FacePlan plan) {
