@@ -343,9 +343,10 @@ class PlanRun {
 
   // Every seed path's faces as an LP, then the extra candidates' (cheapest walked path
   // first) while the evaluation share of the time lasts; then descents from the best
-  // distinct starts (static rectangles: after the single-seed path's result), within a share of the time limit (at most 0.75 s) when there is a
-  // clock: the switch descent where every obstacle is a static rectangle passed once (its
-  // LPs are smaller), else the face descent.
+  // distinct starts (static rectangles: after the single-seed path's result), within a
+  // share of the time limit (at most 0.75 s) when there is a clock: the switch descent
+  // where every obstacle is a static rectangle passed once (its LPs are smaller), else the
+  // face descent.
   std::optional<Seeded> multi_seed(const Formulated& base, const detail::ModelOptions& options,
                                    bool switches,
                                    const std::optional<std::vector<Vec2>>& warm_start) const {
@@ -396,9 +397,8 @@ class PlanRun {
   // The single seed's switch descent may take 90 % of the time limit.
   std::function<bool()> single_seed_late() const {
     constexpr double kDescentShare = 0.9;
-    return [this] {
-      return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
-    };
+    return
+        [this] { return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s; };
   }
 
   static Seeded as_seeded(detail::FacePlan plan) {
