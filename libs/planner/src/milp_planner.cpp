@@ -5,6 +5,7 @@
 #include <thread>
 #include <utility>
 
+#include "face_descent.hpp"
 #include "formulation.hpp"
 #include "geometric_seed.hpp"
 #include "helmsman/planner/path_checker.hpp"
@@ -53,19 +54,28 @@ std::optional<Seeded> descend(const Formulated& base, const std::vector<Vec2>& s
   return s;
 }
 
-// Every side assignment of the static obstacles (homotopy class), while there are few.
-std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p) {
-  constexpr int kMaxEnumerated = 4;  // 16 classes
-  std::vector<int> fixed;
+// Side assignments (homotopy classes) of the static obstacles nearest the straight route,
+// all 2^k of them while k <= max_enumerated; the rest stay free.
+std::vector<std::vector<detail::PassSide>> homotopies(const PlanningProblem& p,
+                                                      int max_enumerated) {
+  std::vector<std::pair<double, int>> near;
   for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
-    if (!p.obstacles[i].is_moving()) fixed.push_back(i);
+    const Obstacle& o = p.obstacles[i];
+    if (o.is_moving()) continue;
+    double d = geometry::segment_crosses(o.shape, p.start_m, p.goal_m) ? 0.0 : INFINITY;
+    for (const Vec2& v : o.shape.vertices) {
+      d = std::min(d, geometry::distance_to_segment(v, p.start_m, p.goal_m));
+    }
+    near.emplace_back(d, i);
   }
+  std::sort(near.begin(), near.end());
+  if (static_cast<int>(near.size()) > max_enumerated) near.resize(max_enumerated);
   std::vector<std::vector<detail::PassSide>> out;
-  if (fixed.empty() || static_cast<int>(fixed.size()) > kMaxEnumerated) return out;
-  for (int mask = 0; mask < (1 << fixed.size()); ++mask) {
+  if (near.empty()) return out;
+  for (int mask = 0; mask < (1 << near.size()); ++mask) {
     std::vector<detail::PassSide> sides(p.obstacles.size(), detail::PassSide::kAny);
-    for (std::size_t j = 0; j < fixed.size(); ++j) {
-      sides[fixed[j]] = (mask >> j) & 1 ? detail::PassSide::kRight : detail::PassSide::kLeft;
+    for (std::size_t j = 0; j < near.size(); ++j) {
+      sides[near[j].second] = (mask >> j) & 1 ? detail::PassSide::kRight : detail::PassSide::kLeft;
     }
     out.push_back(std::move(sides));
   }
@@ -125,7 +135,8 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
   }
   if (!params.homotopy_seeds) return seeds;
   std::vector<std::pair<double, std::vector<Vec2>>> ranked;
-  for (const auto& sides : homotopies(p)) {
+  constexpr int kMaxEnumerated = 4;  // 16 classes
+  for (const auto& sides : homotopies(p, kMaxEnumerated)) {
     if (auto path = detail::geometric_seed(p, extra, sides)) {
       ranked.emplace_back(deviation_cost(p, params, *path), std::move(*path));
     }
@@ -136,6 +147,48 @@ std::vector<std::vector<Vec2>> seed_paths(const PlanningProblem& p, const Planne
     seeds.push_back(std::move(ranked[i].second));
   }
   return seeds;
+}
+
+// The path walked faster or slower (factor > 1: ahead of its schedule, then held at its
+// end): with traffic, the timing decides which side of a crossing vessel is free.
+std::vector<Vec2> time_warped(const std::vector<Vec2>& path, double factor) {
+  std::vector<Vec2> out;
+  const double last = static_cast<double>(path.size() - 1);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double at = std::min(last, factor * static_cast<double>(k));
+    const auto i = static_cast<std::size_t>(std::floor(at));
+    const std::size_t j = std::min(path.size() - 1, i + 1);
+    const double w = at - static_cast<double>(i);
+    out.push_back((1.0 - w) * path[i] + w * path[j]);
+  }
+  return out;
+}
+
+// Multi-seed candidates beyond the seed paths: the visibility-graph path of every side
+// assignment of the (up to 5) static obstacles nearest the route, cheapest walked path
+// first, and with traffic the free path walked at other speeds.
+std::vector<std::vector<Vec2>> extra_candidates(const PlanningProblem& p,
+                                                const PlannerParams& params,
+                                                const std::vector<Vec2>* free_path) {
+  constexpr int kMaxEnumerated = 5;  // 32 classes
+  std::vector<std::pair<double, std::vector<Vec2>>> ranked;
+  const double extra = 0.5 * p.max_speed_mps * p.dt_s + 2.0 * params.clearance_buffer_m;
+  for (const auto& sides : homotopies(p, kMaxEnumerated)) {
+    auto path = detail::geometric_seed(p, extra, sides);
+    if (!path) path = detail::geometric_seed(p, 2.0 * params.clearance_buffer_m, sides);
+    if (path) ranked.emplace_back(deviation_cost(p, params, *path), std::move(*path));
+  }
+  if (free_path && has_traffic(p)) {
+    for (const double factor : {0.6, 0.8, 1.25, 1.6}) {
+      auto path = time_warped(*free_path, factor);
+      ranked.emplace_back(deviation_cost(p, params, path), std::move(path));
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<Vec2>> out;
+  for (auto& r : ranked) out.push_back(std::move(r.second));
+  return out;
 }
 
 std::optional<Seeded> best_seed(const Formulated& base, const PlanningProblem& p,
@@ -235,9 +288,12 @@ class PlanRun {
       return finish(base, detail::solve_milp(base.model, settings_of(params_), std::nullopt),
                     std::nullopt);
     }
-    std::optional<Seeded> seed = best_seed(base, p_, params_, warm_start);
-    if (seed && params_.switch_descent && detail::pass_search_applies(p_, options)) {
-      seed = descended(options, std::move(*seed));
+    const bool switches = params_.switch_descent && detail::pass_search_applies(p_, options);
+    std::optional<Seeded> seed = params_.multi_seed_descent
+                                     ? multi_seed(base, options, switches, warm_start)
+                                     : best_seed(base, p_, params_, warm_start);
+    if (seed && switches && !params_.multi_seed_descent) {
+      seed = descended(options, std::move(*seed), single_seed_late());
     }
     // Every plan better than the incumbent lies in the boxes this bound implies; the slack
     // keeps the incumbent itself feasible despite round-off.
@@ -285,13 +341,74 @@ class PlanRun {
     }
   }
 
+  // Every seed path's faces as an LP, then the extra candidates' (cheapest walked path
+  // first) while the evaluation share of the time lasts; then descents from the best
+  // distinct starts (static rectangles: after the single-seed path's result), within a
+  // share of the time limit (at most 0.75 s) when there is a clock: the switch descent
+  // where every obstacle is a static rectangle passed once (its LPs are smaller), else the
+  // face descent.
+  std::optional<Seeded> multi_seed(const Formulated& base, const detail::ModelOptions& options,
+                                   bool switches,
+                                   const std::optional<std::vector<Vec2>>& warm_start) const {
+    constexpr double kShare = 0.75, kMaxSeedingS = 0.75, kEvaluationShare = 0.4;
+    constexpr std::size_t kDescents = 3;
+    constexpr int kLpsPerDescent = 600, kMoveIterations = 80;
+    const double budget_s = std::min(kShare * params_.time_limit_s, kMaxSeedingS);
+    const auto after = [this](double s) { return clock_ && clock_() - started_s_ > s; };
+    const auto late = [&] { return after(budget_s); };
+    // Static rectangles only: the single-seed path first (its seeds, re-picked faces and
+    // switch descent), so the other starts can only improve on it (the paper scenario
+    // keeps its plan: nothing beats that optimum). It keeps its own time share, so the
+    // other starts get what it leaves.
+    std::optional<Seeded> best;
+    if (switches) {
+      best = best_seed(base, p_, params_, warm_start);
+      if (best) best = descended(options, std::move(*best), single_seed_late());
+    }
+    PlannerParams plain = params_;
+    plain.homotopy_seeds = false;
+    const auto seeds = seed_paths(p_, plain, warm_start);
+    const std::size_t free_index = warm_start && !warm_start->empty() ? 1 : 0;
+    const auto extra =
+        extra_candidates(p_, params_, seeds.size() > free_index ? &seeds[free_index] : nullptr);
+    detail::FaceDescent search(p_, base);
+    std::vector<detail::FacePlan> starts;
+    for (std::size_t i = 0; i < seeds.size() + extra.size(); ++i) {
+      if (i >= seeds.size() && !starts.empty() && after(kEvaluationShare * budget_s)) break;
+      const auto& path = i < seeds.size() ? seeds[i] : extra[i - seeds.size()];
+      if (auto s = search.evaluate(fit_to_horizon(path, p_))) starts.push_back(std::move(*s));
+    }
+    std::stable_sort(starts.begin(), starts.end(),
+                     [](const auto& a, const auto& b) { return a.objective < b.objective; });
+    std::vector<const std::vector<double>*> descended_from;
+    for (const detail::FacePlan& start : starts) {
+      if (descended_from.size() == kDescents || (best && late())) break;
+      const bool repeat = std::any_of(descended_from.begin(), descended_from.end(),
+                                      [&](const auto* b) { return *b == start.binaries; });
+      if (repeat) continue;
+      descended_from.push_back(&start.binaries);
+      Seeded d = switches ? descended(options, Seeded{start.positions, start.objective}, late)
+                          : as_seeded(search.descend(start, late, kLpsPerDescent, kMoveIterations));
+      if (!best || d.objective < best->objective) best = std::move(d);
+    }
+    return best;
+  }
+
+  // The single seed's switch descent may take 90 % of the time limit.
+  std::function<bool()> single_seed_late() const {
+    constexpr double kDescentShare = 0.9;
+    return
+        [this] { return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s; };
+  }
+
+  static Seeded as_seeded(detail::FacePlan plan) {
+    return Seeded{std::move(plan.positions), plan.objective};
+  }
+
   // The seed's switch samples moved to a local optimum, within a share of the time limit
   // (CBC keeps the rest to improve on it or prove it).
-  Seeded descended(const detail::ModelOptions& options, Seeded seed) const {
-    constexpr double kDescentShare = 0.9;
-    const auto late = [this] {
-      return clock_ && clock_() - started_s_ > kDescentShare * params_.time_limit_s;
-    };
+  Seeded descended(const detail::ModelOptions& options, Seeded seed,
+                   const std::function<bool()>& late) const {
     auto d = detail::switch_descent(p_, params_, options, seed.positions, seed.objective, late);
     if (!d || d->objective >= seed.objective) return seed;
     return Seeded{std::move(d->positions), d->objective};
