@@ -7,7 +7,7 @@ start: {x_m: 0.0, y_m: 0.0, psi_rad: 0.0000}
 goal: {x_m: 16.000, y_m: 0.000}
 nominal_speed_mps: 0.20
 safety_margin_m: 1.00
-duration_s: 140
+duration_s: 190
 seed: 22
 traffic:
   - id: target1
