@@ -99,8 +99,12 @@ std::optional<planner::ReplanInput> GuidanceLoop::replan_input(std::int64_t now_
   }
   const double age_s = seconds(now_ns - in.obstacles_received_ns);
   if (age_s > params_.obstacle_timeout_s) {
-    out.diagnostics.push_back({"obstacles_stale", Severity::kWarn,
-                               "obstacle list older than obstacle_timeout_s, predicted forward"});
+    // The obstacle source is gone: predictions that old are guesses, so hold (fail closed).
+    char why[96];
+    std::snprintf(why, sizeof why, "obstacle list %.1f s old (obstacle_timeout_s): holding", age_s);
+    out.diagnostics.push_back({"obstacles_stale", Severity::kWarn, why});
+    hold(r, why, out);
+    return std::nullopt;
   }
   auto conv = obstacles_now(*in.obstacles, age_s, params_.margin_growth_mps,
                             params_.static_speed_mps, &track_ids_);
@@ -109,11 +113,7 @@ std::optional<planner::ReplanInput> GuidanceLoop::replan_input(std::int64_t now_
     // Where an invalid obstacle is cannot be known: fail closed, hold until lists are valid.
     const std::string why = std::to_string(conv.rejected) + " non-finite or degenerate";
     out.diagnostics.push_back({"obstacle_rejected", Severity::kWarn, why});
-    global_abandoned_ = true;  // a held global plan is not resumed: receding from here
-    emit(planner::hold_plan(receding_->problem_for(r), r.position_m,
-                            planner::PlanStatus::kInvalidInput,
-                            "invalid obstacle reported (" + why + "): holding"),
-         false, out);
+    hold(r, "invalid obstacle reported (" + why + "): holding", out);
     return std::nullopt;
   }
   return r;
@@ -182,6 +182,15 @@ std::optional<std::string> GuidanceLoop::global_plan_unsafe(
   const planner::CheckResult check = clearance.check(rest, input.obstacles);
   if (check.ok) return std::nullopt;
   return "unsafe against the obstacles known now (" + check.violation + ")";
+}
+
+// A hold plan where the vessel is; a held global plan is not resumed (receding from here).
+void GuidanceLoop::hold(const planner::ReplanInput& at, const std::string& why,
+                        GuidanceOutput& out) {
+  global_abandoned_ = true;
+  emit(planner::hold_plan(receding_->problem_for(at), at.position_m,
+                          planner::PlanStatus::kInvalidInput, why),
+       false, out);
 }
 
 void GuidanceLoop::emit(planner::Plan plan, bool starts_at_publication, GuidanceOutput& out) {

@@ -114,19 +114,30 @@ TEST(GuidanceLoop, PlansOnlyFromAFreshValidState) {
   EXPECT_TRUE(out.diagnostics.empty());
 }
 
-TEST(GuidanceLoop, StaleObstaclesArePredictedForwardAndReported) {
+TEST(GuidanceLoop, OldObstaclesArePredictedForward) {
   GuidanceLoop loop(shipped(true), steady_seconds);
-  // Seen 4 s ago at (6, 1) heading west at 0.25 m/s: now at (6, 0), across the route.
-  GuidanceInputs in = fresh(kT0 + 4_s, {box("tug", 6.0, 1.0, 0.0, -0.25)});
+  // Seen 2.5 s ago at (6, 1) heading west at 0.4 m/s: now at (6, 0), across the route.
+  GuidanceInputs in = fresh(kT0 + 2500_ms, {box("tug", 6.0, 1.0, 0.0, -0.4)});
   in.obstacles_received_ns = kT0;
-  const auto out = loop.step(kT0 + 4_s, in);
-  EXPECT_TRUE(has(out, "obstacles_stale"));
+  const auto out = loop.step(kT0 + 2500_ms, in);
+  EXPECT_FALSE(has(out, "obstacles_stale"));
   ASSERT_TRUE(out.plan);
   ASSERT_TRUE(planner::is_usable(out.plan->plan.status));
   // Checked against where the vessel is now: the plan keeps the margin to it.
-  planner::Obstacle now = planner::Obstacle::rectangle(0, {6.0, 0.0}, 0.0, 2.0, 2.0, {0.0, -0.25});
+  planner::Obstacle now = planner::Obstacle::rectangle(0, {6.0, 0.0}, 0.0, 2.0, 2.0, {0.0, -0.4});
   const planner::PathChecker checker({0.6, std::nullopt, 0.95});
   EXPECT_TRUE(checker.check(out.plan->plan.points, {now}).ok);
+}
+
+// Perception gone for good: past obstacle_timeout_s (3 s) the vessel holds.
+TEST(GuidanceLoop, ObstaclesOlderThanTheTimeoutHoldTheVessel) {
+  GuidanceLoop loop(shipped(true), steady_seconds);
+  GuidanceInputs in = fresh(kT0 + 3500_ms, {box("tug", 10.0, 3.0)});
+  in.obstacles_received_ns = kT0;
+  const auto out = loop.step(kT0 + 3500_ms, in);
+  EXPECT_TRUE(has(out, "obstacles_stale"));
+  ASSERT_TRUE(out.plan);
+  EXPECT_EQ(out.plan->plan.status, planner::PlanStatus::kInvalidInput);
 }
 
 // Where an invalid obstacle is cannot be known: the vessel holds (fail closed) while one is

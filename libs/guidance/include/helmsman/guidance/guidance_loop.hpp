@@ -26,7 +26,7 @@ struct GuidanceParams {
   planner::PlannerConfig planner;
   bool receding = true;             // mode: receding (replan every step) | global
   double state_timeout_s = 1.0;     // older vessel state is not planned from [s]
-  double obstacle_timeout_s = 3.0;  // older obstacle lists are reported stale [s]
+  double obstacle_timeout_s = 3.0;  // older obstacle lists: hold (the source is gone) [s]
   double margin_growth_mps = 0.05;  // prediction uncertainty growth of moving obstacles [m/s]
   double static_speed_mps = 0.08;   // slower obstacles are planned as moored [m/s]
   int global_steps = 60;            // N of a global plan (over twice the route's duration) [-]
@@ -102,6 +102,7 @@ class GuidanceLoop {
                         GuidanceOutput& out);
   std::optional<std::string> global_plan_unsafe(const planner::ReplanInput& input) const;
   void emit(planner::Plan plan, bool starts_at_publication, GuidanceOutput& out);
+  void hold(const planner::ReplanInput& at, const std::string& why, GuidanceOutput& out);
 
   GuidanceParams params_;
   planner::SecondsClock solver_clock_;
