@@ -101,14 +101,22 @@ double distance(const msg::VesselState& a, const msg::VesselState& b) {
   return std::hypot(a.pose().x() - b.pose().x(), a.pose().y() - b.pose().y());
 }
 
+// The paper simulator, guidance (no perception here: it plans without obstacle lists, with
+// `guidance_mode`) and control (the default MPC) on one domain.
+struct ControlStack {
+  ControlStack(int domain, const std::string& guidance_mode)
+      : sim(paper_simulator(domain, "control_" + guidance_mode + "_sim.yaml")),
+        guidance({HELMSMAN_GUIDANCE, "--domain", std::to_string(domain), "--log-level", "warn",
+                  "--set", "mode=" + guidance_mode, "--set", "plan_without_obstacle_source=true"}),
+        control({HELMSMAN_CONTROL, "--domain", std::to_string(domain), "--log-level", "warn"}) {}
+  ChildProcess sim, guidance, control;
+};
+
 TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
   const int domain = test_domain(0);
   LoopWatcher watch(domain);
-  const std::string d = std::to_string(domain);
-  ChildProcess sim(paper_simulator(domain, "control_sim.yaml"));
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set",
-                         "plan_without_obstacle_source=true"});  // no perception here
-  ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
+  ControlStack stack(domain, "receding");
+  auto& [sim, guidance, control] = stack;
   ASSERT_TRUE(eventually(
       [&] {
         return watch.with([](auto& w) {
@@ -166,11 +174,8 @@ TEST(Control, FollowsThePlanAndHoldsWithZeroThrustWhenTheStateStops) {
 TEST(Control, HoldsWhenGuidanceDiesUnderAGlobalPlan) {
   const int domain = test_domain(1);
   LoopWatcher watch(domain);
-  const std::string d = std::to_string(domain);
-  ChildProcess sim(paper_simulator(domain, "control_global_sim.yaml"));
-  ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn", "--set",
-                         "mode=global", "--set", "plan_without_obstacle_source=true"});
-  ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
+  ControlStack stack(domain, "global");
+  auto& [sim, guidance, control] = stack;
   const auto tracking = [&] {
     return watch.with(
         [](auto& w) { return w.status_msg_ && w.status_msg_->mode() == msg::CONTROL_TRACKING; });
