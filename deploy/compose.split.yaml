@@ -62,6 +62,19 @@ services:
     network_mode: host
     ipc: host
 
+  # The verdict and KPIs on the vessel computer: run folder in ./runs/compose there.
+  evaluation:
+    image: localhost/helmsman-evaluation:${HELMSMAN_TAG:-latest}
+    command: [helmsman-evaluation, --config, config/evaluation.yaml,
+              --domain, "${HELMSMAN_DOMAIN:-0}",
+              --set, "scenario=${HELMSMAN_SCENARIO:-config/scenarios/paper.yaml}",
+              --set, run_dir=/runs/compose,
+              --set, "dds.peers=[${HELMSMAN_VESSEL_HOST:?vessel computer address}, ${HELMSMAN_PLANNER_HOST:?planner computer address}]",
+              --set, "dds.interfaces=[${HELMSMAN_VESSEL_HOST:?vessel computer address}]"]
+    volumes: ["./runs:/runs"]
+    network_mode: host
+    ipc: host
+
   guidance:
     image: localhost/helmsman-guidance:${HELMSMAN_TAG:-latest}
     command: [helmsman-guidance, --config, config/guidance.yaml,

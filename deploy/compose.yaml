@@ -1,4 +1,5 @@
-# The whole stack on one host: every service in its own container on one bridge network.
+# The whole stack on one host: every service in its own container on one bridge network,
+# the evaluation writing its run folder to ./runs/compose.
 #
 #   docker/build.sh                    # images localhost/helmsman-<service>:latest
 #   podman-compose -f deploy/compose.yaml up -d
@@ -25,7 +26,7 @@ services:
               --set, "scenario=${HELMSMAN_SCENARIO:-config/scenarios/paper.yaml}",
               --set, dds.shared_memory=false]
     environment:
-      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
     networks: [helmsman]
 
   perception:
@@ -34,7 +35,7 @@ services:
               --domain, "${HELMSMAN_DOMAIN:-0}",
               --set, dds.shared_memory=false]
     environment:
-      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
     networks: [helmsman]
 
   guidance:
@@ -43,7 +44,7 @@ services:
               --domain, "${HELMSMAN_DOMAIN:-0}",
               --set, dds.shared_memory=false]
     environment:
-      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
     networks: [helmsman]
 
   control:
@@ -53,7 +54,7 @@ services:
               --set, "controller=${HELMSMAN_CONTROLLER:-pid}",
               --set, dds.shared_memory=false]
     environment:
-      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
     networks: [helmsman]
 
   monitor:
@@ -61,7 +62,21 @@ services:
     command: [helmsman-monitor, --domain, "${HELMSMAN_DOMAIN:-0}",
               --set, dds.shared_memory=false]
     environment:
-      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
+    networks: [helmsman]
+
+  # The verdict and KPIs: the run folder (trace, plans, kpis.json, report) in ./runs/compose
+  # on the host, the evaluation's `mission` diagnostic in the monitor's log.
+  evaluation:
+    image: localhost/helmsman-evaluation:${HELMSMAN_TAG:-latest}
+    command: [helmsman-evaluation, --config, config/evaluation.yaml,
+              --domain, "${HELMSMAN_DOMAIN:-0}",
+              --set, "scenario=${HELMSMAN_SCENARIO:-config/scenarios/paper.yaml}",
+              --set, run_dir=/runs/compose,
+              --set, dds.shared_memory=false]
+    environment:
+      HELMSMAN_PEERS: simulator,perception,guidance,control,monitor,evaluation
+    volumes: ["./runs:/runs"]
     networks: [helmsman]
 
 networks:

@@ -60,7 +60,7 @@ for tool in podman podman-compose; do
 done
 [ -x /usr/lib/cni/dnsname ] || die "the CNI dnsname plugin is missing (service DNS); apt-get install golang-github-containernetworking-plugin-dnsname" 2
 
-SERVICES=(simulator perception guidance control monitor)
+SERVICES=(simulator perception guidance control monitor evaluation)
 COMPOSE=(podman-compose -p "$PROJECT" -f "$ROOT/deploy/compose.yaml")
 NET="10.202.$(($$ % 250))"
 NS_VESSEL="${PROJECT}-vessel" NS_PLANNER="${PROJECT}-planner"

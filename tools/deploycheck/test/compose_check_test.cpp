@@ -181,7 +181,7 @@ TEST(ComposeFile, MalformedInputIsAnInputError) {
 
 TEST(Launches, SplitFileGivesEachServiceItsMachineAndIpc) {
   const auto launches = dc::service_launches(read("deploy/compose.split.yaml"), "split", kSplitEnv);
-  ASSERT_EQ(launches.size(), 5u);
+  ASSERT_EQ(launches.size(), 6u);
   const auto& g = launches.at("guidance");
   EXPECT_EQ(g.image, "localhost/helmsman-guidance:latest");
   EXPECT_EQ(g.network_mode, "host");
