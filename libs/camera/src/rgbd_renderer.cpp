@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "body_mesh.hpp"
 #include "noise.hpp"
 #include "rasteriser.hpp"
+#include "sea.hpp"
 
 namespace helmsman::camera {
 namespace {
@@ -48,6 +50,48 @@ std::uint8_t saturate(int v) { return static_cast<std::uint8_t>(std::clamp(v, 0,
 std::uint16_t to_depth_units(float z_m) {
   const float mm = std::clamp(z_m * 1000.0f + 0.5f, 1.0f, 65535.0f);
   return static_cast<std::uint16_t>(mm);
+}
+
+void validate_sea(const SeaState& sea) {
+  for (const WaveTrain& w : sea.waves) {
+    require(finite_all({w.amplitude_m, w.wavelength_m, w.direction_rad, w.phase_rad}),
+            "sea.waves", "must be finite");
+    require(w.amplitude_m >= 0 && w.amplitude_m <= 0.5, "sea.waves.amplitude_m", "must be 0..0.5 m");
+    require(w.wavelength_m >= 0.05, "sea.waves.wavelength_m", "must be >= 0.05 m");
+  }
+  require(std::isfinite(sea.roll_pitch_gain) && sea.roll_pitch_gain >= 0 &&
+              sea.roll_pitch_gain <= 5,
+          "sea.roll_pitch_gain", "must be 0..5");
+  require(sea.glint_half_angle_rad >= 0 && sea.glint_half_angle_rad < 1.5,
+          "sea.glint_half_angle_rad", "must be 0..1.5 rad");
+  for (double share : {sea.glint_depth_dropout, sea.reflection_depth_probability}) {
+    require(share >= 0 && share <= 1, "sea.glint_depth_dropout/reflection_depth_probability",
+            "must be 0..1");
+  }
+  require(std::abs(sea.reflection_slope_px) <= 1000, "sea.reflection_slope_px",
+          "must be within +-1000 px");
+  require(sea.exposure_amplitude >= 0 && sea.exposure_amplitude <= 0.9, "sea.exposure_amplitude",
+          "must be 0..0.9");
+  require(sea.exposure_period_s > 0, "sea.exposure_period_s", "must be > 0");
+}
+
+// Auto-exposure hunting: a slow swing plus a per-frame jitter, both from the seed.
+double exposure_gain(const SeaState& sea, std::uint64_t seed, double time_s) {
+  const double phase = double(detail::splitmix64(seed ^ 0xe4905u) >> 11) / double(1ULL << 53);
+  const double jitter =
+      double(detail::splitmix64(seed ^ std::uint64_t(std::llround(time_s * 1e3))) >> 11) /
+          double(1ULL << 53) * 2 - 1;
+  const double a = sea.exposure_amplitude;
+  return 1 + a * std::sin(2 * std::numbers::pi * (time_s / sea.exposure_period_s + phase)) +
+         a / 3 * jitter;
+}
+
+// Mirror image of a face in the mean water plane (NED z -> -z).
+detail::MeshFace mirrored(const detail::MeshFace& f) {
+  detail::MeshFace m = f;
+  for (int i = 0; i < m.polygon.count; ++i) m.polygon.vertex[i].z() = -m.polygon.vertex[i].z();
+  m.outward_normal.z() = -m.outward_normal.z();
+  return m;
 }
 
 }  // namespace
@@ -91,6 +135,7 @@ void validate(const RgbdRendererParams& p) {
           "must not be the zero vector");
   require(p.near_clip_m > 0 && p.far_clip_m > p.near_clip_m, "near_clip_m/far_clip_m",
           "need 0 < near < far");
+  validate_sea(p.sea);
 }
 
 CameraPose camera_pose(const CameraMount& mount, const OwnShipPose& own_ship) {
@@ -116,14 +161,25 @@ struct RgbdRenderer::Impl {
   Impl(RgbdRendererParams p, std::uint64_t s)
       : params(std::move(p)), seed(s), colour_noise(params.colour.sigma_levels) {}
 
+  struct Layer {  // one z-buffered image of bodies (direct, or their mirror images)
+    std::vector<float> inverse_depth;
+    std::vector<std::uint32_t> face_index;
+    std::vector<std::uint8_t> row_has_face;
+    std::vector<FaceLook> looks;
+  };
   void draw_bodies(const Scene& scene, const CameraPose& pose);
-  void draw_body(const Body& body, const CameraPose& pose);
+  void draw_body(const Body& body, const CameraPose& pose, bool mirror_image, Layer& layer);
+  void draw_mirror_images(const Scene& scene, const CameraPose& pose);
+  void compose_sea(std::uint64_t frame_key, double exposure_gain, Frame& frame);
+  void compose_sea_row(int j, std::uint64_t frame_key, const std::uint8_t* hidden, float gain,
+                       Frame& frame) const;
+  std::array<int, 3> sea_colour(int i, int j, const detail::SeaPixel& w) const;
   bool maybe_visible(const Body& body, const CameraPose& pose) const;
   FaceLook face_look(const detail::MeshFace& face, const CameraPose& pose,
                      std::uint32_t body_id) const;
   void compose(std::uint64_t frame_key, Frame& frame);
   void compose_row(int j, std::uint64_t frame_key, const std::uint8_t* hidden, Frame& frame) const;
-  void mark_stereo_shadow(int j);
+  void mark_stereo_shadow(int j, const float* background_iz);
 
   RgbdRendererParams params;
   std::uint64_t seed;
@@ -131,13 +187,16 @@ struct RgbdRenderer::Impl {
   detail::ColourNoiseTable colour_noise;
   detail::WaterTexture water_texture;
   // Scratch, reused from frame to frame.
-  std::vector<float> inverse_depth;
-  std::vector<std::uint32_t> face_index;
-  std::vector<std::uint8_t> row_has_face;
+  Layer direct, mirror;
+  std::vector<float>& inverse_depth = direct.inverse_depth;
+  std::vector<std::uint32_t>& face_index = direct.face_index;
+  std::vector<std::uint8_t>& row_has_face = direct.row_has_face;
+  std::vector<FaceLook>& looks = direct.looks;
   std::vector<std::uint8_t> stereo_hidden;  // one row: 1 = the right imager cannot see it
+  std::vector<float> background_iz;         // one row of the sea's 1/z (stereo shadow)
   std::vector<detail::MeshFace> mesh;
-  std::vector<FaceLook> looks;
   std::vector<RowBackground> rows;
+  std::vector<detail::SeaPixel> sea;
 };
 
 bool RgbdRenderer::Impl::maybe_visible(const Body& body, const CameraPose& pose) const {
@@ -171,22 +230,25 @@ FaceLook RgbdRenderer::Impl::face_look(const detail::MeshFace& face, const Camer
   return {{int(std::lround(c.x())), int(std::lround(c.y())), int(std::lround(c.z()))}, body_id};
 }
 
-void RgbdRenderer::Impl::draw_body(const Body& body, const CameraPose& pose) {
+void RgbdRenderer::Impl::draw_body(const Body& body, const CameraPose& pose, bool mirror_image,
+                                   Layer& layer) {
   mesh.clear();
   detail::append_body_faces(body, mesh);
   const Eigen::Matrix3d optical_from_world = pose.world_from_optical.transpose();
   detail::InverseDepthTarget target{params.intrinsics.width_px, params.intrinsics.height_px,
-                                    inverse_depth.data(), face_index.data(), row_has_face.data()};
-  for (const detail::MeshFace& face : mesh) {
+                                    layer.inverse_depth.data(), layer.face_index.data(),
+                                    layer.row_has_face.data()};
+  for (const detail::MeshFace& lit : mesh) {
+    const detail::MeshFace face = mirror_image ? mirrored(lit) : lit;
     detail::Polygon3 optical;
     optical.count = face.polygon.count;
     for (int i = 0; i < face.polygon.count; ++i) {
       optical.vertex[i] = pose.to_optical(face.polygon.vertex[i]);
     }
-    const auto index = static_cast<std::uint32_t>(looks.size());
+    const auto index = static_cast<std::uint32_t>(layer.looks.size());
     if (detail::rasterise_face(optical, optical_from_world * face.outward_normal, params.intrinsics,
                                params.near_clip_m, index, target)) {
-      looks.push_back(face_look(face, pose, body.id));
+      layer.looks.push_back(face_look(lit, pose, body.id));  // the mirror shows the lit side
     }
   }
 }
@@ -198,22 +260,35 @@ void RgbdRenderer::Impl::draw_bodies(const Scene& scene, const CameraPose& pose)
   row_has_face.assign(std::size_t(params.intrinsics.height_px), 0);
   looks.clear();
   for (const Body& body : scene.bodies) {
-    if (maybe_visible(body, pose)) draw_body(body, pose);
+    if (maybe_visible(body, pose)) draw_body(body, pose, false, direct);
   }
+}
+
+void RgbdRenderer::Impl::draw_mirror_images(const Scene& scene, const CameraPose& pose) {
+  const std::size_t n = std::size_t(params.intrinsics.pixel_count());
+  mirror.inverse_depth.assign(n, 0.0f);
+  mirror.face_index.resize(n);
+  mirror.row_has_face.assign(std::size_t(params.intrinsics.height_px), 0);
+  mirror.looks.clear();
+  for (const Body& body : scene.bodies) draw_body(body, pose, true, mirror);
 }
 
 // Scanning right to left, a pixel is hidden from the right imager when a nearer pixel to
 // its right lands at or left of it in the right image (x_right = x - fx * b / z).
-void RgbdRenderer::Impl::mark_stereo_shadow(int j) {
+// background_iz: the row's background 1/z per pixel, or nullptr for the flat basin's row.
+void RgbdRenderer::Impl::mark_stereo_shadow(int j, const float* background) {
   const int width = params.intrinsics.width_px;
   const float* iz = inverse_depth.data() + std::size_t(j) * std::size_t(width);
-  const RowBackground& bg = rows[std::size_t(j)];
-  const float background_iz = bg.water ? 1.0f / bg.depth_m : 0.0f;
+  const RowBackground& bg = rows.empty() ? RowBackground{} : rows[std::size_t(j)];
+  const float row_iz = bg.water ? 1.0f / bg.depth_m : 0.0f;
   const auto fb = float(params.intrinsics.fx_px * params.depth.stereo_baseline_m);
   stereo_hidden.resize(std::size_t(width));
   float leftmost = 1e30f;
   for (int i = width - 1; i >= 0; --i) {
-    const float x_right = float(i) - fb * (iz[i] > 0.0f ? iz[i] : background_iz);
+    // On the sea a crest in front of a body hides it; in the basin a body is always in front.
+    const float seen = background != nullptr ? std::max(iz[i], background[i])
+                                             : (iz[i] > 0.0f ? iz[i] : row_iz);
+    const float x_right = float(i) - fb * seen;
     stereo_hidden[std::size_t(i)] = x_right >= leftmost;
     leftmost = std::min(leftmost, x_right);
   }
@@ -266,8 +341,97 @@ void RgbdRenderer::Impl::compose(std::uint64_t frame_key, Frame& frame) {
   const bool stereo = params.depth.stereo_baseline_m > 0;
   for (int j = 0; j < params.intrinsics.height_px; ++j) {
     const bool shadowed = stereo && row_has_face[std::size_t(j)] != 0;
-    if (shadowed) mark_stereo_shadow(j);
+    if (shadowed) mark_stereo_shadow(j, nullptr);
     compose_row(j, frame_key, shadowed ? stereo_hidden.data() : nullptr, frame);
+  }
+}
+
+std::array<int, 3> RgbdRenderer::Impl::sea_colour(int i, int j, const detail::SeaPixel& w) const {
+  if (w.depth_m <= 0.0f) {
+    return {int(w.mirrored_sky[0]), int(w.mirrored_sky[1]), int(w.mirrored_sky[2])};
+  }
+  const int width = params.intrinsics.width_px;
+  const int jr = std::clamp(j + w.reflect_dv, 0, params.intrinsics.height_px - 1);
+  const std::size_t m = std::size_t(jr) * std::size_t(width) + std::size_t(i);
+  std::array<float, 3> seen = w.mirrored_sky;
+  if (mirror.inverse_depth[m] > 0.0f) {
+    const auto& c = mirror.looks[mirror.face_index[m]].colour;
+    seen = {float(c[0]), float(c[1]), float(c[2])};
+  }
+  const Rgb8 h = params.appearance.sky_horizon;
+  const std::array<float, 3> horizon{float(h.r), float(h.g), float(h.b)};
+  std::array<int, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    const float water = w.body_colour[std::size_t(k)] + w.fresnel * seen[std::size_t(k)];
+    out[std::size_t(k)] =
+        int((1 - w.haze) * water + w.haze * horizon[std::size_t(k)] + 0.5f);
+  }
+  return out;
+}
+
+void RgbdRenderer::Impl::compose_sea_row(int j, std::uint64_t frame_key, const std::uint8_t* hidden,
+                                         float gain, Frame& frame) const {
+  const int width = params.intrinsics.width_px;
+  const std::size_t row = std::size_t(j) * std::size_t(width);
+  const detail::DepthResponse response(params.depth);
+  const SeaState& sea_state = params.sea;
+  const auto glint_dropout = std::uint32_t(sea_state.glint_depth_dropout * 256.0);
+  const auto mirror_depth = std::uint32_t(sea_state.reflection_depth_probability * 256.0);
+  std::uint8_t* rgb = frame.rgb.data() + 3 * row;
+  std::uint16_t* depth = frame.depth_mm.data() + row;
+  std::uint32_t* mask = frame.body_mask.empty() ? nullptr : frame.body_mask.data() + row;
+  for (int i = 0; i < width; ++i) {
+    const std::uint64_t bits =
+        detail::pixel_bits(frame_key, std::uint64_t(pixel_index(i, j, width)));
+    const std::uint32_t byte = std::uint32_t(bits >> 56);  // the 8 bits the basin leaves unused
+    const detail::SeaPixel& w = sea[row + std::size_t(i)];
+    const float iz = inverse_depth[row + std::size_t(i)];
+    std::array<int, 3> colour{};
+    float z = w.depth_m;
+    bool measurable = z > 0.0f;
+    std::uint32_t id = kNoBody;
+    if (iz > 0.0f && (w.depth_m <= 0.0f || 1.0f / iz < w.depth_m)) {
+      const FaceLook& look = looks[face_index[row + std::size_t(i)]];
+      colour = look.colour;
+      id = look.body_id;
+      z = 1.0f / iz;
+    } else if (w.glint && (detail::splitmix64(bits) & 1) != 0) {  // sparkle, not a sheet
+      colour = {255, 252, 240};
+      measurable = measurable && byte >= glint_dropout;
+    } else {
+      colour = sea_colour(i, j, w);
+      const int jr = std::clamp(j + w.reflect_dv, 0, params.intrinsics.height_px - 1);
+      const float mz = mirror.inverse_depth[std::size_t(jr) * std::size_t(width) + std::size_t(i)];
+      if (measurable && mz > 0.0f && byte < mirror_depth) z = 1.0f / mz;  // stereo sees the image
+    }
+    measurable = measurable && response.measurable(z) && (hidden == nullptr || hidden[i] == 0);
+    const auto draw = std::uint32_t(bits >> detail::kGaussianBits) & (detail::kDropoutScale - 1);
+    depth[i] = measurable && draw >= response.dropout_threshold(z)
+                   ? to_depth_units(z + response.sigma(z) * gaussian[bits])
+                   : 0;
+    for (int k = 0; k < 3; ++k) {
+      const int exposed = int(float(colour[std::size_t(k)]) * gain + 0.5f);
+      rgb[3 * i + k] = saturate(exposed + colour_noise[bits >> (32 + 8 * k)]);
+    }
+    if (mask != nullptr) mask[i] = id;
+  }
+}
+
+void RgbdRenderer::Impl::compose_sea(std::uint64_t frame_key, double exposure_gain, Frame& frame) {
+  const bool stereo = params.depth.stereo_baseline_m > 0;
+  const int width = params.intrinsics.width_px;
+  background_iz.resize(std::size_t(width));
+  for (int j = 0; j < params.intrinsics.height_px; ++j) {
+    const bool shadowed = stereo && row_has_face[std::size_t(j)] != 0;
+    if (shadowed) {
+      for (int i = 0; i < width; ++i) {
+        const float z = sea[std::size_t(j) * std::size_t(width) + std::size_t(i)].depth_m;
+        background_iz[std::size_t(i)] = z > 0.0f ? 1.0f / z : 0.0f;
+      }
+      mark_stereo_shadow(j, background_iz.data());
+    }
+    compose_sea_row(j, frame_key, shadowed ? stereo_hidden.data() : nullptr, float(exposure_gain),
+                    frame);
   }
 }
 
@@ -297,11 +461,22 @@ void RgbdRenderer::render(const Scene& scene, std::int64_t stamp_ns, Frame& fram
   } else {
     frame.body_mask.clear();
   }
-  m.draw_bodies(scene, frame.camera_pose);
-  detail::compute_row_backgrounds(frame.camera_pose, m.params, double(stamp_ns) * 1e-9, m.rows);
   const std::uint64_t key =
       detail::splitmix64(m.seed ^ detail::splitmix64(std::uint64_t(stamp_ns)));
-  m.compose(key, frame);
+  const double time_s = double(stamp_ns) * 1e-9;
+  if (!m.params.sea.enabled) {
+    m.draw_bodies(scene, frame.camera_pose);
+    detail::compute_row_backgrounds(frame.camera_pose, m.params, time_s, m.rows);
+    m.compose(key, frame);
+    return;
+  }
+  // The frame keeps the 3-DOF pose; the picture is taken from where the sea put the camera.
+  const CameraPose seen_from = sea_camera_pose(m.params.sea, frame.camera_pose, scene.own_ship, time_s);
+  m.rows.clear();
+  m.draw_bodies(scene, seen_from);
+  m.draw_mirror_images(scene, seen_from);
+  detail::compute_sea_background(seen_from, m.params, time_s, m.sea);
+  m.compose_sea(key, exposure_gain(m.params.sea, m.seed, time_s), frame);
 }
 
 Frame RgbdRenderer::render(const Scene& scene, std::int64_t stamp_ns) {

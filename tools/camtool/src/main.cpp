@@ -35,6 +35,7 @@ struct Options {
   std::string command;
   std::string out;
   std::string scene;
+  std::string world = "basin";
   std::uint64_t seed = 1;
   std::int64_t stamp_ns = 0;
   double pitch_rad = 0.0;
@@ -64,6 +65,10 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                  "harbour (default for render: 5 vessels, quay, buoy), five (default for bench: "
                  "5 vessels), empty")
       ->check(cli::one_of({"harbour", "five", "empty"}));
+  app.add_option("--world", o.world,
+                 "basin (default: flat water) or hard (waves, camera heave and roll, glints, "
+                 "reflections, exposure changes, depth to 16 m)")
+      ->check(cli::one_of({"basin", "hard"}));
   app.add_option("--seed", o.seed, "noise seed (default 1)")->check(cli::integer(0));
   app.add_option("--stamp-ns", o.stamp_ns, "frame time in ns (render; default 0)")
       ->check(cli::integer(0));
@@ -108,7 +113,7 @@ std::vector<std::uint8_t> mask_bytes(const cam::Frame& f) {
 }
 
 cam::RgbdRendererParams params_for(const Options& o, bool mask) {
-  cam::RgbdRendererParams p;
+  cam::RgbdRendererParams p = o.world == "hard" ? cam::hard_world_params() : cam::RgbdRendererParams{};
   p.mount.pitch_rad = o.pitch_rad;
   p.mount.z_m = -o.height_m;
   p.body_mask = mask;
@@ -142,7 +147,7 @@ int run_render(const Options& o) {
   for (const auto& [id, n] : pixels) bodies[std::to_string(id)] = n;
   if (o.json) {
     std::cout << json{{"files", files},       {"width", w},
-                      {"height", h},          {"scene", o.scene},
+                      {"height", h},          {"scene", o.scene}, {"world", o.world},
                       {"seed", o.seed},       {"valid_depth_fraction", valid_fraction},
                       {"body_pixels", bodies}}
                      .dump()
@@ -188,7 +193,7 @@ int run_bench(const Options& o) {
                       {"ms_per_frame_median", median},
                       {"ms_per_frame_p90", p90},
                       {"frames", o.frames},
-                      {"scene", o.scene},
+                      {"scene", o.scene}, {"world", o.world},
                       {"bodies", scene.bodies.size()},
                       {"width", frame.width()},
                       {"height", frame.height()},

@@ -20,16 +20,23 @@ using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
 
 // Range bands of the report, m (ground-truth range from the camera to the body centre).
-constexpr std::array<double, 6> kBandEdges = {1.0, 2.0, 4.0, 6.0, 8.0, 10.0001};
+const std::vector<double>& band_edges(World w) {
+  static const std::vector<double> kBasin = {1.0, 2.0, 4.0, 6.0, 8.0, 10.0001};
+  static const std::vector<double> kHard = {1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0001};
+  return w == World::kHard ? kHard : kBasin;
+}
 constexpr double kTargetRange = 8.0;    // position RMSE target holds within this range, m
 constexpr int kMinVisiblePixels = 100;  // fewer mask pixels: not counted as ground truth
+constexpr double kMinVisibleShare = 0.5;  // of an occluded vessel's unoccluded pixels
 constexpr double kMatchIou = 0.5;
+constexpr std::uint32_t kFirstBaitId = 100;  // bodies from here on are not vessels
 
 struct GroundTruth {
   cam::Body body;
   double range_m = 0.0;
   per::ImageBox box;
   int pixels = 0;
+  bool scored = true;  // false: too occluded to score; a detection of it is no error either
 };
 
 struct Tally {
@@ -55,11 +62,11 @@ struct Tally {
 
 double ratio(int a, int b) { return b > 0 ? double(a) / b : 0.0; }
 
-int band_of(double range_m) {
-  for (std::size_t i = 0; i + 1 < kBandEdges.size(); ++i) {
-    if (range_m < kBandEdges[i + 1]) return int(i);
+int band_of(const std::vector<double>& edges, double range_m) {
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (range_m < edges[i + 1]) return int(i);
   }
-  return int(kBandEdges.size()) - 2;
+  return int(edges.size()) - 2;
 }
 
 cam::BodyClass class_for(std::size_t k) {
@@ -67,62 +74,167 @@ cam::BodyClass class_for(std::size_t k) {
 }
 
 // Angular half-width of a body seen from range_m, rad.
-double angular_radius(cam::BodyClass c, double range_m) {
-  const cam::BodyDimensions d = cam::default_dimensions(c);
+double angular_radius(const cam::BodyDimensions& d, double range_m) {
   const double radius = 0.5 * std::hypot(d.length_m, d.beam_m);
   return std::asin(std::min(1.0, radius / range_m));
 }
 
-// One to three vessels per frame, both classes, ranges 1-10 m, all headings, placed so that
-// their angular extents do not overlap (an occluded vessel has no honest ground truth).
-cam::Scene make_scene(std::mt19937_64& rng, int index, std::size_t& class_counter,
-                      const cam::RgbdRendererParams& rp) {
+// Any hull paint: hue anywhere, from greyish to saturated, dark to light.
+cam::Rgb8 random_paint(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double h = 6 * unit(rng), s = 0.15 + 0.8 * unit(rng), v = 0.3 + 0.65 * unit(rng);
+  const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
+  const int sector = int(h) % 6;
+  const std::array<std::array<double, 3>, 6> rgb = {{{c, x, 0}, {x, c, 0}, {0, c, x},
+                                                     {0, x, c}, {x, 0, c}, {c, 0, x}}};
+  const auto level = [&](double t) { return std::uint8_t(std::lround(255 * (t + m))); };
+  const auto& p = rgb[std::size_t(sector)];
+  return {level(p[0]), level(p[1]), level(p[2])};
+}
+
+struct Placer {
+  std::mt19937_64& rng;
+  const cam::CameraPose& pose;
+  double axis_rad, half_fov_rad;
+  std::vector<std::pair<double, double>> taken{};  // azimuth intervals, rad
+  std::vector<double> taken_range{};               // their ranges, m
+
+  double unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
+  // Azimuth in view with the body's extent clear of every other's, or, when occlusion is
+  // allowed, behind or in front of one by at least min_range_gap_m. NaN: no place.
+  double azimuth(double range_m, double ar, bool allow_occlusion, double min_range_gap_m) {
+    const double limit = std::max(0.0, half_fov_rad - ar);
+    const double az = (2 * unit() - 1) * limit;
+    for (std::size_t k = 0; k < taken.size(); ++k) {
+      const bool apart = az + ar < taken[k].first || az - ar > taken[k].second;
+      if (apart) continue;
+      if (!allow_occlusion || std::abs(range_m - taken_range[k]) < min_range_gap_m) return NAN;
+    }
+    taken.emplace_back(az - ar, az + ar);
+    taken_range.push_back(range_m);
+    return az;
+  }
+  cam::Body body_at(std::uint32_t id, cam::BodyClass c, double range_m, double az, double psi) {
+    const double world_az = axis_rad + az;
+    return cam::default_body(id, c, pose.position_ned_m.x() + range_m * std::cos(world_az),
+                             pose.position_ned_m.y() + range_m * std::sin(world_az), psi);
+  }
+};
+
+// Non-vessel bait for the hard world: buoys, floating debris, sometimes a quay wall across
+// the far side. Ids from kFirstBaitId.
+void add_bait(Placer& at, cam::Scene& scene, double wall_range_m) {
+  std::uint32_t id = kFirstBaitId;
+  if (wall_range_m > 0) {
+    cam::Body wall = at.body_at(id++, cam::BodyClass::kStaticBox, wall_range_m,
+                                (2 * at.unit() - 1) * 0.2, 0.0);
+    wall.psi_rad = at.axis_rad + kPi / 2 + (2 * at.unit() - 1) * 0.3;
+    wall.dimensions = {4.0 + 6.0 * at.unit(), 0.6, 0.2 + 0.2 * at.unit()};
+    wall.colour = cam::Rgb8{128, 124, 118};
+    scene.bodies.push_back(wall);
+  }
+  const int count = int(at.unit() * 4);  // 0..3
+  for (int k = 0; k < count; ++k) {
+    const bool buoy = at.unit() < 0.5;
+    cam::BodyDimensions d = buoy ? cam::BodyDimensions{0.10 + 0.08 * at.unit(),
+                                                       0.10 + 0.08 * at.unit(),
+                                                       0.12 + 0.18 * at.unit()}
+                                 : cam::BodyDimensions{0.15 + 0.35 * at.unit(),
+                                                       0.04 + 0.15 * at.unit(),
+                                                       0.01 + 0.025 * at.unit()};
+    const double range = 1.0 + (wall_range_m > 0 ? wall_range_m - 3.0 : 13.0) * at.unit();
+    const double az = at.azimuth(range, angular_radius(d, range) + 0.02, false, 0.0);
+    if (std::isnan(az)) continue;
+    cam::Body b = at.body_at(id++, cam::BodyClass::kStaticBox, range, az, 2 * kPi * at.unit());
+    b.dimensions = d;
+    b.colour = buoy ? cam::Rgb8{240, 180, 20} : random_paint(at.rng);
+    scene.bodies.push_back(b);
+  }
+}
+
+// One to three vessels per frame, both classes, all headings. Basin: ranges 1-10 m, known
+// paints, azimuth extents apart (no occlusion). Hard: ranges 1-15 m, any paint, vessels may
+// hide each other if at least 2 m apart in range, plus bait.
+cam::Scene make_scene(std::mt19937_64& rng, int index, std::size_t& class_counter,
+                      const cam::RgbdRendererParams& rp, World world) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const bool hard = world == World::kHard;
   cam::Scene scene;
   scene.own_ship = {10 * unit(rng) - 5, 10 * unit(rng) - 5, 2 * kPi * unit(rng) - kPi};
   const cam::CameraPose pose = cam::camera_pose(rp.mount, scene.own_ship);
-  const double axis = scene.own_ship.psi_rad + rp.mount.yaw_rad;
-  const double half_fov = std::atan(rp.intrinsics.width_px / 2.0 / rp.intrinsics.fx_px);
+  Placer at{rng, pose, scene.own_ship.psi_rad + rp.mount.yaw_rad,
+            std::atan(rp.intrinsics.width_px / 2.0 / rp.intrinsics.fx_px)};
+  const double max_range = hard ? 15.0 : 10.0;
+  const double wall_range = hard && unit(rng) < 0.3 ? 9.0 + 6.0 * unit(rng) : 0.0;
+  const double vessel_range = wall_range > 0 ? wall_range - 2.5 : max_range;
   const int wanted = 1 + index % 3;
-  std::vector<std::pair<double, double>> taken;  // azimuth intervals, rad
   for (int attempt = 0; attempt < 60 && int(scene.bodies.size()) < wanted; ++attempt) {
     const cam::BodyClass c = class_for(class_counter);
-    const double range = 1.0 + 9.0 * unit(rng);
-    const double ar = angular_radius(c, range) + 0.03;
-    const double limit = std::max(0.0, half_fov - ar);
-    const double az = (2 * unit(rng) - 1) * limit;
-    const bool clear = std::all_of(taken.begin(), taken.end(), [&](const auto& t) {
-      return az + ar < t.first || az - ar > t.second;
-    });
-    if (!clear) continue;
-    taken.emplace_back(az - ar, az + ar);
-    const double world_az = axis + az;
-    scene.bodies.push_back(cam::default_body(std::uint32_t(scene.bodies.size() + 1), c,
-                                             pose.position_ned_m.x() + range * std::cos(world_az),
-                                             pose.position_ned_m.y() + range * std::sin(world_az),
-                                             2 * kPi * unit(rng) - kPi));
+    const double range = 1.0 + (vessel_range - 1.0) * unit(rng);
+    const double ar = angular_radius(cam::default_dimensions(c), range) + 0.03;
+    const double az = at.azimuth(range, ar, hard, 2.0);
+    if (std::isnan(az)) continue;
+    cam::Body b = at.body_at(std::uint32_t(scene.bodies.size() + 1), c, range, az,
+                             2 * kPi * unit(rng) - kPi);
+    if (hard) b.colour = random_paint(rng);
+    scene.bodies.push_back(b);
     ++class_counter;
   }
+  if (hard) add_bait(at, scene, wall_range);
   return scene;
 }
 
-std::vector<GroundTruth> ground_truth(const cam::Scene& scene, const cam::Frame& f) {
+int mask_pixels(const cam::Frame& f, std::uint32_t id, per::ImageBox* box) {
+  int pixels = 0;
+  for (int v = 0; v < f.height(); ++v) {
+    for (int u = 0; u < f.width(); ++u) {
+      if (f.body_mask[f.index(u, v)] != id) continue;
+      if (box != nullptr) {
+        *box = {std::min(box->u_min, u), std::min(box->v_min, v), std::max(box->u_max, u + 1),
+                std::max(box->v_max, v + 1)};
+      }
+      ++pixels;
+    }
+  }
+  return pixels;
+}
+
+// Whether another body shows within a pixel of box (it may hide part of this one).
+bool touched_by_other(const cam::Frame& f, const per::ImageBox& box, std::uint32_t id) {
+  for (int v = std::max(0, box.v_min - 2); v < std::min(f.height(), box.v_max + 2); ++v) {
+    for (int u = std::max(0, box.u_min - 2); u < std::min(f.width(), box.u_max + 2); ++u) {
+      const std::uint32_t m = f.body_mask[f.index(u, v)];
+      if (m != cam::kNoBody && m != id) return true;
+    }
+  }
+  return false;
+}
+
+// Vessels with enough visible pixels; an occluded one is scored only if at least half of
+// what it would show alone is visible (the solo render, same stamp and camera motion).
+std::vector<GroundTruth> ground_truth(const cam::Scene& scene, const cam::Frame& f,
+                                      cam::RgbdRenderer& renderer) {
   std::vector<GroundTruth> gts;
+  cam::Frame solo_frame;
   for (const cam::Body& b : scene.bodies) {
+    if (b.id >= kFirstBaitId) continue;
     GroundTruth g{b,
                   std::hypot(b.x_m - f.camera_pose.position_ned_m.x(),
                              b.y_m - f.camera_pose.position_ned_m.y()),
                   {f.width(), f.height(), 0, 0},
                   0};
-    for (int v = 0; v < f.height(); ++v) {
-      for (int u = 0; u < f.width(); ++u) {
-        if (f.body_mask[f.index(u, v)] != b.id) continue;
-        g.box = {std::min(g.box.u_min, u), std::min(g.box.v_min, v), std::max(g.box.u_max, u + 1),
-                 std::max(g.box.v_max, v + 1)};
-        ++g.pixels;
-      }
+    g.pixels = mask_pixels(f, b.id, &g.box);
+    if (g.pixels < kMinVisiblePixels) continue;
+    if (!touched_by_other(f, g.box, b.id)) {
+      gts.push_back(g);
+      continue;
     }
-    if (g.pixels >= kMinVisiblePixels) gts.push_back(g);
+    cam::Scene solo = scene;
+    solo.bodies = {b};
+    renderer.render(solo, f.stamp_ns, solo_frame);
+    const int alone = mask_pixels(solo_frame, b.id, nullptr);
+    g.scored = g.pixels >= kMinVisibleShare * alone;
+    gts.push_back(g);
   }
   return gts;
 }
@@ -132,12 +244,18 @@ per::VesselClass to_perception(cam::BodyClass c) {
                                        : per::VesselClass::kOffshoreVessel;
 }
 
-// Greedy one-to-one matching by image-box IoU; returns for each ground truth the estimate.
+bool vessel_report(const per::ObjectEstimate& e) {
+  return e.vessel_class != per::VesselClass::kUnknown;
+}
+
+// Greedy one-to-one matching by image-box IoU of the vessel reports (an estimate of class
+// unknown is an obstacle, not a vessel); returns for each ground truth the estimate.
 std::vector<int> match(const std::vector<GroundTruth>& gts,
                        const std::vector<per::ObjectEstimate>& est) {
   std::vector<std::tuple<double, int, int>> pairs;
   for (std::size_t g = 0; g < gts.size(); ++g) {
     for (std::size_t e = 0; e < est.size(); ++e) {
+      if (!vessel_report(est[e])) continue;
       const double iou = per::intersection_over_union(gts[g].box, est[e].detection.box);
       if (iou >= kMatchIou) pairs.emplace_back(iou, int(g), int(e));
     }
@@ -197,6 +315,7 @@ void report_frame(int index, const std::vector<GroundTruth>& gts,
   std::cerr << "frame " << index << ": " << gts.size() << " gt, " << est.size() << " est\n";
   for (std::size_t e = 0; e < est.size(); ++e) {
     if (std::find(of_gt.begin(), of_gt.end(), int(e)) != of_gt.end()) continue;
+    if (!vessel_report(est[e])) continue;
     const per::ImageBox& b = est[e].detection.box;
     double best_iou = 0.0;
     for (const GroundTruth& g : gts)
@@ -216,8 +335,47 @@ std::unique_ptr<per::BearingEstimator> make_bearing(const std::string& name,
 
 }  // namespace
 
+EvalTargets default_targets(World world) {
+  EvalTargets t;
+  if (world == World::kHard) {
+    t.recall = 0.95;
+    t.orientation_recall_pi8 = 0.85;
+  }
+  return t;
+}
+
+namespace {
+
+struct FrameCounts {
+  int vessel_reports = 0, false_positives = 0, non_vessel_reports = 0;
+};
+
+// Vessel reports matched to no scored ground truth and to no occluded vessel either.
+FrameCounts count_reports(const std::vector<GroundTruth>& gts,
+                          const std::vector<per::ObjectEstimate>& est,
+                          const std::vector<int>& of_gt) {
+  FrameCounts c;
+  for (std::size_t e = 0; e < est.size(); ++e) {
+    if (!vessel_report(est[e])) {
+      ++c.non_vessel_reports;
+      continue;
+    }
+    const auto g = std::find(of_gt.begin(), of_gt.end(), int(e));
+    if (g != of_gt.end()) {
+      c.vessel_reports += gts[std::size_t(g - of_gt.begin())].scored ? 1 : 0;
+      continue;
+    }
+    ++c.vessel_reports;
+    ++c.false_positives;
+  }
+  return c;
+}
+
+}  // namespace
+
 json run_eval(const EvalOptions& o, const EvalTargets& targets) {
-  cam::RgbdRendererParams rp;
+  const bool hard = o.world == World::kHard;
+  cam::RgbdRendererParams rp = hard ? cam::hard_world_params() : cam::RgbdRendererParams{};
   rp.body_mask = true;
   cam::RgbdRenderer renderer(rp, o.seed);
   const per::PerceptionParams params = per::load_perception_params(o.config_path);
@@ -225,30 +383,33 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
                                    std::make_unique<per::AboveWaterDetector>(params.detector),
                                    make_bearing(o.bearing, params));
   std::mt19937_64 rng(o.seed);
-  std::array<Tally, kBandEdges.size() - 1> bands{};
+  const std::vector<double>& edges = band_edges(o.world);
+  std::vector<Tally> bands(edges.size() - 1);
   Tally within_target;
-  int detections = 0, false_positives = 0;
+  FrameCounts totals;
   std::size_t class_counter = 0;
   cam::Frame frame;
   for (int i = 0; i < o.frames; ++i) {
-    const cam::Scene scene = make_scene(rng, i, class_counter, rp);
+    const cam::Scene scene = make_scene(rng, i, class_counter, rp, o.world);
     renderer.render(scene, std::int64_t(i) * 33'333'333, frame);
     pipeline.reset();  // independent frames: no temporal history
     const auto& est = pipeline.observe(frame);
-    const std::vector<GroundTruth> gts = ground_truth(scene, frame);
+    const std::vector<GroundTruth> gts = ground_truth(scene, frame, renderer);
     const std::vector<int> of_gt = match(gts, est);
-    detections += int(est.size());
-    false_positives += int(est.size()) -
-                       int(std::count_if(of_gt.begin(), of_gt.end(), [](int e) { return e >= 0; }));
+    const FrameCounts c = count_reports(gts, est, of_gt);
+    totals.vessel_reports += c.vessel_reports;
+    totals.false_positives += c.false_positives;
+    totals.non_vessel_reports += c.non_vessel_reports;
     if (o.verbose) report_frame(i, gts, est, of_gt);
     for (std::size_t g = 0; g < gts.size(); ++g) {
+      if (!gts[g].scored) continue;
       Tally t;
       t.gt = 1;
       if (of_gt[g] >= 0)
         score_match(gts[g], est[std::size_t(of_gt[g])], t, o.verbose);
       else if (o.verbose)
-        std::cerr << "  MISSED r=" << gts[g].range_m << "\n";
-      bands[std::size_t(band_of(gts[g].range_m))].add(t);
+        std::cerr << "  MISSED r=" << gts[g].range_m << " pixels=" << gts[g].pixels << "\n";
+      bands[std::size_t(band_of(edges, gts[g].range_m))].add(t);
       if (gts[g].range_m <= kTargetRange) within_target.add(t);
     }
   }
@@ -257,32 +418,36 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
   for (std::size_t b = 0; b < bands.size(); ++b) {
     all.add(bands[b]);
     json j = tally_json(bands[b]);
-    j["range_m"] = {kBandEdges[b], std::round(kBandEdges[b + 1])};
+    j["range_m"] = {edges[b], std::round(edges[b + 1])};
     by_range.push_back(j);
   }
-  all.detections = detections;
-  all.false_positives = false_positives;
+  all.false_positives = totals.false_positives;
   json out = tally_json(all);
+  out["world"] = hard ? "hard" : "basin";
   out["frames"] = o.frames;
   out["seed"] = o.seed;
   out["bearing_estimator"] = o.bearing;
   out["config"] = o.config_path;
-  out["detections"] = detections;
-  out["precision"] = ratio(detections - false_positives, detections);
+  out["detections"] = totals.vessel_reports;
+  out["non_vessel_reports"] = totals.non_vessel_reports;
+  out["precision"] =
+      ratio(totals.vessel_reports - totals.false_positives, totals.vessel_reports);
   out["position_rmse_all_m"] = out["position_rmse_m"];
   out["position_rmse_m"] =
       std::sqrt(within_target.position_se / std::max(1, within_target.matched));
   out["position_rmse_within_m"] = kTargetRange;
   out["by_range"] = by_range;
-  const bool recall_ok = out["recall"].get<double>() >= targets.recall;
-  const bool heading_ok =
-      out["orientation_recall_pi8"].get<double>() >= targets.orientation_recall_pi8;
-  const bool position_ok = out["position_rmse_m"].get<double>() <= targets.position_rmse_m;
-  out["targets"] = {
-      {"recall", {{"target", targets.recall}, {"met", recall_ok}}},
-      {"orientation_recall_pi8", {{"target", targets.orientation_recall_pi8}, {"met", heading_ok}}},
-      {"position_rmse_m", {{"target", targets.position_rmse_m}, {"met", position_ok}}}};
-  out["targets_met"] = recall_ok && heading_ok && position_ok;
+  const auto met = [&](const char* key, double target, bool at_least) {
+    const double v = out[key].get<double>();
+    const bool ok = at_least ? v >= target : v <= target;
+    out["targets"][key] = {{"target", target}, {"met", ok}};
+    return ok;
+  };
+  const bool ok = met("recall", targets.recall, true) &
+                  met("precision", targets.precision, true) &
+                  met("orientation_recall_pi8", targets.orientation_recall_pi8, true) &
+                  met("position_rmse_m", targets.position_rmse_m, false);
+  out["targets_met"] = ok;
   return out;
 }
 

@@ -10,6 +10,11 @@
 
 namespace helmsman::perctool {
 
+// The synthetic world scored: `basin` (flat water, two known paints, no clutter) or `hard`
+// (waves with camera heave and roll, glints, reflections, any paint, occlusions, bait
+// objects, ranges to 15 m, exposure changes).
+enum class World { kBasin, kHard };
+
 struct EvalOptions {
   int frames = 120;                 // rendered frames, count
   std::uint64_t seed = 7;           // scene and noise seed
@@ -17,13 +22,19 @@ struct EvalOptions {
   bool verbose = false;             // one line per ground-truth object on stderr
   // Perception service file whose pipeline and class table are scored (--config).
   std::string config_path = perception::shipped_perception_config();
+  World world = World::kBasin;
 };
 
 struct EvalTargets {
   double recall = 0.99;
+  double precision = 0.95;
   double orientation_recall_pi8 = 0.90;
   double position_rmse_m = 0.15;  // within 8 m
 };
+
+// The targets of issue 15 for a world (basin: as before; hard: recall and precision 0.95,
+// orientation 0.85).
+EvalTargets default_targets(World world);
 
 // Runs the evaluation; the JSON object has the figures, per range band, and the targets.
 nlohmann::json run_eval(const EvalOptions& options, const EvalTargets& targets = {});

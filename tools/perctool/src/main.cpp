@@ -30,6 +30,7 @@ struct Options {
   int frames = 0;
   std::uint64_t seed = 7;
   std::string bearing = "profile";
+  std::string world = "basin";
   std::string config;
   bool verbose = false;
   bool json = false;
@@ -42,11 +43,14 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                "frames of the synthetic D435i-like camera.",
                "0 ok, 1 eval missed a target (or a run failed), 2 bad usage or bad config");
   app.add_subcommand("eval",
-                     "render a validation set (both vessel classes, ranges 1-10 m, all headings, "
-                     "own ship anywhere, fixed seed) and score detection recall and precision, "
-                     "class accuracy, orientation recall at pi/8, position and size error, "
-                     "overall and by range band. Exits 1 if a target is missed (recall >= 0.99, "
-                     "orientation recall >= 0.90, position RMSE <= 0.15 m within 8 m).");
+                     "render a validation set (both vessel classes, all headings, own ship "
+                     "anywhere, fixed seed; --world basin: ranges 1-10 m on flat water, hard: "
+                     "1-15 m on waves with any paint, occlusions and bait objects) and score "
+                     "detection recall and precision, class accuracy, orientation recall at "
+                     "pi/8, position and size error, overall and by range band. Exits 1 if a "
+                     "target is missed (basin: recall >= 0.99, orientation recall >= 0.90; "
+                     "hard: recall >= 0.95, orientation recall >= 0.85; both: precision >= "
+                     "0.95, position RMSE <= 0.15 m within 8 m).");
   app.add_subcommand("bench",
                      "time every stage per 848x480 frame of the five-vessel scene on one thread; "
                      "fps from the median wall-clock frame time, fps_cpu_time from thread CPU "
@@ -60,6 +64,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       ->check(cli::integer(1, 100'000));
   app.add_option("--seed", o.seed, "scene and noise seed (eval; default 7)")
       ->check(cli::integer(0));
+  app.add_option("--world", o.world, "basin (default) or hard (eval)")
+      ->check(cli::one_of({"basin", "hard"}));
   app.add_option("--bearing", o.bearing, "profile (default) or pca (eval)")
       ->check(cli::one_of({"profile", "pca"}));
   app.add_flag("--verbose", o.verbose, "one line per ground-truth object on stderr (eval)");
@@ -85,10 +91,11 @@ std::string config_file(const std::string& given) {
 }
 
 void print_eval(const json& r) {
-  std::cerr << std::fixed << std::setprecision(3) << "perception eval: " << r["frames"]
-            << " frames, seed " << r["seed"] << ", bearing "
+  std::cerr << std::fixed << std::setprecision(3) << "perception eval: world "
+            << r["world"].get<std::string>() << ", " << r["frames"] << " frames, seed " << r["seed"] << ", bearing "
             << r["bearing_estimator"].get<std::string>() << ", " << r["ground_truths"]
-            << " ground truths, " << r["detections"] << " detections\n"
+            << " ground truths, " << r["detections"] << " vessel reports ("
+            << r["non_vessel_reports"] << " other obstacles)\n"
             << "  recall " << r["recall"].get<double>() << ", precision "
             << r["precision"].get<double>() << ", class accuracy "
             << r["class_accuracy"].get<double>() << "\n"
@@ -139,7 +146,9 @@ int main(int argc, char** argv) {
   return cli::run("helmsman-perctool", [&] {
     const std::string config = config_file(o.config);
     if (o.command == "eval") {
-      const json r = tool::run_eval({o.frames, o.seed, o.bearing, o.verbose, config});
+      const tool::World world = o.world == "hard" ? tool::World::kHard : tool::World::kBasin;
+      const json r = tool::run_eval({o.frames, o.seed, o.bearing, o.verbose, config, world},
+                                    tool::default_targets(world));
       print_eval(r);
       if (o.json) std::cout << r.dump() << "\n";
       return r["targets_met"].get<bool>() ? 0 : 1;

@@ -3,6 +3,7 @@
 // Scene into aligned colour and depth with a range-squared stereo noise model. Pure: no
 // clock reads (the stamp is passed in), no I/O, deterministic for a seed.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -59,12 +60,45 @@ struct Appearance {
   double max_haze = 0.5;       // cap on that fade, 0..1, so the water horizon stays visible
 };
 
+// A moving sea instead of the flat basin (the `hard` world; off by default). The surface
+// is a sum of long-crested deep-water wave trains; the own ship heaves with the surface at
+// the camera and rolls and pitches with its slope, which Frame::camera_pose does not know
+// (it stays the 3-DOF navigation pose, as the simulator publishes it).
+struct WaveTrain {
+  double amplitude_m = 0.0;   // crest height above the mean water, m
+  double wavelength_m = 1.0;  // m; the period follows from deep-water dispersion
+  double direction_rad = 0.0; // direction the crests travel, clockwise from north, rad
+  double phase_rad = 0.0;     // rad
+};
+
+struct SeaState {
+  bool enabled = false;
+  std::array<WaveTrain, 3> waves{{{0.008, 1.6, 0.4, 0.0}, {0.005, 0.9, -0.9, 1.3},
+                                  {0.0025, 0.45, 2.0, 2.1}}};
+  double roll_pitch_gain = 1.5;  // camera tilt / surface slope at the camera, count
+  // Specular glints: a water pixel whose mirrored ray comes within this angle of the sun
+  // sparkles (every other pixel, at random) and loses its depth (stereo cannot match a
+  // highlight) with this probability.
+  double glint_half_angle_rad = 0.08;
+  double glint_depth_dropout = 0.9;  // 0..1
+  // Mirror images of the bodies in the water (Fresnel-weighted, shifted by the wave slope);
+  // this share of such pixels gets the mirror image's depth (below the water), as a real
+  // stereo camera matches the reflection instead of the surface.
+  double reflection_depth_probability = 0.25;  // 0..1
+  double reflection_slope_px = 60.0;           // image shift per unit of surface slope, px
+  // Auto-exposure hunting: colour gain 1 + a sin(2 pi t / T + phase(seed)), plus a per-frame
+  // jitter of the same size / 3.
+  double exposure_amplitude = 0.3;  // 0..0.9
+  double exposure_period_s = 6.0;   // s, > 0
+};
+
 struct RgbdRendererParams {
   PinholeIntrinsics intrinsics;
   CameraMount mount;
   DepthNoiseModel depth;
   ColourNoiseModel colour;
   Appearance appearance;
+  SeaState sea;
   bool body_mask = true;      // fill Frame::body_mask (ground truth for evaluation)
   double near_clip_m = 0.05;  // geometry closer than this along the optical axis is cut, m
   double far_clip_m = 200.0;  // bodies entirely farther than this are not drawn, m
@@ -75,6 +109,17 @@ void validate(const RgbdRendererParams& params);
 
 // Camera pose for the own ship at own_ship: mount offset and angles applied.
 CameraPose camera_pose(const CameraMount& mount, const OwnShipPose& own_ship);
+
+// The hard world's camera: depth to 16 m with the D435i's k z^2 error, a
+// moving sea with glints, reflections and exposure changes, a low sun (glints in view).
+RgbdRendererParams hard_world_params();
+
+// Height of the sea surface above the mean water (m, up) at NED (x, y) and time t.
+double sea_surface_m(const SeaState& sea, double x_m, double y_m, double time_s);
+
+// Where the camera really is on a moving sea: pose heaved and tilted from the 3-DOF pose.
+CameraPose sea_camera_pose(const SeaState& sea, const CameraPose& nominal,
+                           const OwnShipPose& own_ship, double time_s);
 
 // Renders frames. Holds scratch buffers, so one instance must not render from two threads
 // at once. The noise of a frame depends only on (seed, stamp_ns, pixel): the same scene,
