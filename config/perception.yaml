@@ -30,7 +30,7 @@ pipeline:
     decimation:
       factor: 2               # block size per axis [px], 1..8
       min_depth_m: 0.28       # nearer depths dropped (D435i min-Z) [m]
-      max_depth_m: 10.0       # farther depths dropped [m]
+      max_depth_m: 16.0       # farther depths dropped (the D435i reports to ~16 m) [m]
     spatial:
       enabled: true
       alpha: 0.5              # weight of the new pixel in the recursion [0..1]
@@ -51,8 +51,10 @@ pipeline:
     max_range_m: 6.0          # farther points not used [m]
     stride_px: 3              # every n-th pixel per axis [px]
     min_inliers: 200          # fewer: keep the prior [count]
-    max_tilt_rad: 0.05        # larger tilt of the fit: rejected [rad]
-    max_height_change_m: 0.05 # larger move of the plane: rejected [m]
+    max_tilt_rad: 0.12        # larger tilt of the fit (and RANSAC's axis tolerance) [rad]
+    max_height_change_m: 0.08 # larger move of the plane: rejected [m]
+    ransac_distance_m: 0.02   # RANSAC inlier distance (PCL SACSegmentation) [m]
+    ransac_iterations: 100    # RANSAC hypotheses [count]
   detector:
     min_height_m: 0.03        # above the water = standing on it [m]
     max_height_m: 5.0         # higher: not a vessel [m]
@@ -73,6 +75,23 @@ pipeline:
   roi:
     min_height_m: 0.03        # lower cloud points are water [m]
     max_height_m: 5.0         # higher points are not a vessel [m]
+  cloud:                      # PCL filters on each detection's cloud
+    outlier_removal: true     # StatisticalOutlierRemoval
+    outlier_mean_k: 8         # neighbours [count]
+    outlier_stddev_mul: 2.5   # drop above mean + this many sigmas [sigmas]
+    euclidean_clustering: false # EuclideanClusterExtraction: keep the largest cluster (off: see README)
+    cluster_tolerance_m: 0.08   # at zero range [m]
+    cluster_tolerance_per_range2: 0.004  # extra per squared metre of range [1/m]
+    max_points: 3000          # larger clouds thinned evenly first [count]
+  shape:                      # class from shape and size, not paint
+    enabled: true             # false: the detector's hull-colour class
+    min_width_m: 0.18         # narrower across the view: buoy, post [m]
+    max_length_m: 2.4         # longer footprint: quay, pontoon [m]
+    min_top_m: 0.07           # lower top (95th percentile height): debris [m]
+    max_top_m: 0.55           # higher: not a vessel of the table [m]
+    top_sigma_m: 0.03         # spread of the measured top about the class's [m]
+    max_fit_cost: 60.0        # best fit worse than this: unknown [cost units]
+    fragment_pad_m: 0.3       # a smaller vessel report within a larger one's footprint + this: unknown [m]
   cluster:
     half_length_weight: 1.0   # radius term w_L * L/2 (paper 0) [count]
     half_beam_weight: 1.0     # radius term w_B * B/2 (paper 1) [count]

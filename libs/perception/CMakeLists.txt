@@ -1,10 +1,15 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Only the components the stages use: PCL's segmentation (RANSAC plane, Euclidean
+# clusters), filters (statistical outlier removal) and their search/kd-tree; PCL stays
+# private to src/cloud_stages.cpp.
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree filters segmentation)
 
 helmsman_library(perception
   SOURCES
     src/assignment.cpp
     src/bearing.cpp
     src/bev.cpp
+    src/cloud_stages.cpp
     src/depth_processing.cpp
     src/detector.cpp
     src/pipeline.cpp
@@ -13,7 +18,10 @@ helmsman_library(perception
     src/types.cpp
     src/water_plane.cpp
     src/world.cpp
-  PUBLIC helmsman::camera helmsman::support Eigen3::Eigen)
+  PUBLIC helmsman::camera helmsman::support Eigen3::Eigen
+  PRIVATE ${PCL_LIBRARIES})
+target_include_directories(helmsman_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(helmsman_perception PRIVATE ${PCL_DEFINITIONS})
 
 # The loader of PerceptionParams (YAML, class tables from libs/scenario), apart from the
 # pipeline so that the pipeline itself stays free of YAML.
@@ -28,7 +36,7 @@ if(HELMSMAN_TESTS)
     LIBS helmsman::perception_config SOURCE_DIR)
   helmsman_test(perception_test
     SOURCES test/depth_processing_test.cpp test/detector_test.cpp test/bearing_test.cpp
-            test/tracker_test.cpp test/world_test.cpp
+            test/tracker_test.cpp test/world_test.cpp test/hard_world_test.cpp
     LIBS helmsman::perception)
 endif()
 

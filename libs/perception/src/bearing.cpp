@@ -380,6 +380,7 @@ BearingEstimate ProfileFitBearingEstimator::estimate(const BearingInput& in) {
   out.length_m = in.vessel->length_m;
   out.beam_m = in.vessel->beam_m;
   out.flip_margin = std::isfinite(flipped_cost) ? flipped_cost - best.cost : kInfinity;
+  out.cost = best.cost;
   return out;
 }
 

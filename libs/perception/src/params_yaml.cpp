@@ -45,6 +45,29 @@ void water_fields(Fields& f, WaterPlaneParams& p) {
   f.integer("min_inliers", p.min_inliers, 3, 1000000);
   f.number("max_tilt_rad", p.max_tilt_rad, kNonNegative);
   f.number("max_height_change_m", p.max_height_change_m, kNonNegative);
+  f.number("ransac_distance_m", p.ransac_distance_m, kPositive);
+  f.integer("ransac_iterations", p.ransac_iterations, 1, 100000);
+}
+
+void cloud_fields(Fields& f, CloudFilterParams& p) {
+  f.boolean("outlier_removal", p.outlier_removal);
+  f.integer("outlier_mean_k", p.outlier_mean_k, 1, 1000);
+  f.number("outlier_stddev_mul", p.outlier_stddev_mul, kPositive);
+  f.boolean("euclidean_clustering", p.euclidean_clustering);
+  f.number("cluster_tolerance_m", p.cluster_tolerance_m, kPositive);
+  f.number("cluster_tolerance_per_range2", p.cluster_tolerance_per_range2, kNonNegative);
+  f.integer("max_points", p.max_points, 10, 1000000);
+}
+
+void shape_fields(Fields& f, ShapeClassifierParams& p) {
+  f.boolean("enabled", p.enabled);
+  f.number("min_width_m", p.min_width_m, kNonNegative);
+  f.number("max_length_m", p.max_length_m, kPositive);
+  f.number("min_top_m", p.min_top_m, kNonNegative);
+  f.number("max_top_m", p.max_top_m, kPositive);
+  f.number("top_sigma_m", p.top_sigma_m, kPositive);
+  f.number("max_fit_cost", p.max_fit_cost, kPositive);
+  f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
 }
 
 void detector_fields(Fields& f, AboveWaterDetectorParams& p) {
@@ -119,6 +142,8 @@ void fields(Fields& f, PerceptionParams& p) {
     c.number("min_height_m", p.roi.min_height_m, kNonNegative);
     c.number("max_height_m", p.roi.max_height_m, kPositive);
   });
+  f.section("cloud", [&](Fields& c) { cloud_fields(c, p.cloud); });
+  f.section("shape", [&](Fields& c) { shape_fields(c, p.shape); });
   f.section("cluster", [&](Fields& c) { cluster_fields(c, p.cluster); });
   f.section("bearing", [&](Fields& c) { bearing_fields(c, p.bearing); });
   f.section("measurement", [&](Fields& c) {

@@ -1,6 +1,8 @@
 #include "helmsman/perception/pipeline.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -11,13 +13,50 @@ void require(bool ok, const std::string& field, const std::string& why) {
   if (!ok) throw std::invalid_argument("perception parameter " + field + ": " + why);
 }
 
-double high_quantile_height(const std::vector<CloudPoint>& cloud) {
+double quantile_height(const std::vector<CloudPoint>& cloud, double q) {
   std::vector<double> h(cloud.size());
   std::transform(cloud.begin(), cloud.end(), h.begin(),
                  [](const CloudPoint& p) { return p.height_m; });
-  auto it = h.begin() + std::ptrdiff_t(0.98 * double(h.size() - 1));
+  auto it = h.begin() + std::ptrdiff_t(q * double(h.size() - 1));
   std::nth_element(h.begin(), it, h.end());
   return *it;
+}
+
+double high_quantile_height(const std::vector<CloudPoint>& cloud) {
+  return quantile_height(cloud, 0.98);
+}
+
+// Extent across the line of sight (azimuth spread times range) and the longest extent of
+// the footprint (along its principal axis), m.
+struct Footprint {
+  double width_m = 0.0, length_m = 0.0;
+};
+
+Footprint footprint_of(const std::vector<CloudPoint>& cloud, const Eigen::Vector2d& camera) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const CloudPoint& p : cloud) mean += p.ned_m.head<2>();
+  mean /= double(cloud.size());
+  const Eigen::Vector2d view = (mean - camera).normalized();
+  const double reference = std::atan2(view.y(), view.x());
+  double lo = 1e9, hi = -1e9;
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const CloudPoint& p : cloud) {
+    const Eigen::Vector2d q = p.ned_m.head<2>() - camera;
+    const double a = wrap_angle(std::atan2(q.y(), q.x()) - reference);
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+    const Eigen::Vector2d d = p.ned_m.head<2>() - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  double u_lo = 1e9, u_hi = -1e9;
+  for (const CloudPoint& p : cloud) {
+    const double u = (p.ned_m.head<2>() - mean).dot(axis);
+    u_lo = std::min(u_lo, u);
+    u_hi = std::max(u_hi, u);
+  }
+  return {(hi - lo) * (mean - camera).norm(), u_hi - u_lo};
 }
 
 }  // namespace
@@ -51,6 +90,7 @@ PerceptionPipeline::PerceptionPipeline(PerceptionParams params, std::unique_ptr<
     : params_(std::move(params)),
       detector_(std::move(detector)),
       bearing_(std::move(bearing)),
+      shape_fit_(params_.bearing),
       temporal_(params_.depth.temporal),
       tracker_(params_.tracker) {
   validate(params_);
@@ -72,7 +112,7 @@ const DepthImage& PerceptionPipeline::process_depth(const camera::Frame& frame) 
 }
 
 const WaterPlaneFit& PerceptionPipeline::fit_water(const camera::Frame& frame) {
-  water_ = refine_water_plane(depth_, water_plane_from_pose(frame.camera_pose), params_.water);
+  water_ = fit_water_plane_ransac(depth_, water_plane_from_pose(frame.camera_pose), params_.water);
   return water_;
 }
 
@@ -81,16 +121,47 @@ const DetectorOutput& PerceptionPipeline::detect(const camera::Frame& frame) {
   return detections_;
 }
 
+VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, const Detection& d,
+                                                  const std::vector<CloudPoint>& cloud) {
+  const ShapeClassifierParams& s = params_.shape;
+  if (int(cloud.size()) < params_.min_cluster_points) return VesselClass::kUnknown;
+  const Eigen::Vector2d camera = frame.camera_pose.position_ned_m.head<2>();
+  const double top = quantile_height(cloud, 0.95);
+  if (top < s.min_top_m || top > s.max_top_m) return VesselClass::kUnknown;
+  const int edge = depth_.scale;
+  const bool low_cut = d.box.u_min <= edge, high_cut = d.box.u_max >= frame.width() - edge;
+  const Footprint f = footprint_of(cloud, camera);
+  if ((!low_cut && !high_cut && f.width_m < s.min_width_m) || f.length_m > s.max_length_m) {
+    return VesselClass::kUnknown;
+  }
+  VesselClass best = VesselClass::kUnknown;
+  double best_cost = s.max_fit_cost;
+  for (VesselClass c : {VesselClass::kTugboat, VesselClass::kOffshoreVessel}) {
+    const VesselClassInfo& info = params_.classes[c];
+    const BearingInput in{cloud, camera, c, &info, 1.0 / depth_.intrinsics.fx_px, low_cut, high_cut};
+    const BearingEstimate b = shape_fit_.estimate(in);
+    if (!b.valid) continue;
+    const double z = (top - info.top_of_freeboard * info.freeboard_m) / s.top_sigma_m;
+    if (b.cost + z * z < best_cost) {
+      best_cost = b.cost + z * z;
+      best = c;
+    }
+  }
+  return best;
+}
+
 ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, const Detection& d,
                                                 std::vector<CloudPoint>& cloud) {
   ObjectEstimate e;
   e.detection = d;
-  e.vessel_class = d.vessel_class;
   const camera::CameraPose& pose = frame.camera_pose;
   extract_roi_cloud(depth_, d.box, detections_.labels, d.label, water_.plane, pose, params_.roi,
                     cloud);
-  const bool known = d.vessel_class != VesselClass::kUnknown;
-  const VesselClassInfo* vessel = known ? &params_.classes[d.vessel_class] : nullptr;
+  filter_object_cloud(cloud, pose.position_ned_m, params_.cloud);
+  e.vessel_class = params_.shape.enabled ? classify_by_shape(frame, d, cloud) : d.vessel_class;
+  e.detection.vessel_class = e.vessel_class;
+  const bool known = e.vessel_class != VesselClass::kUnknown;
+  const VesselClassInfo* vessel = known ? &params_.classes[e.vessel_class] : nullptr;
   // An unknown object (quay, buoy) has no size to cluster by: the detection is the cluster.
   if (known) median_cluster(cloud, pose.position_ned_m, *vessel, params_.cluster);
   e.points = int(cloud.size());
@@ -98,7 +169,7 @@ ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, cons
   const int edge = depth_.scale;  // the box touches the image side within one processed pixel
   BearingInput in{cloud,
                   pose.position_ned_m.head<2>(),
-                  d.vessel_class,
+                  e.vessel_class,
                   vessel,
                   1.0 / depth_.intrinsics.fx_px,
                   d.box.u_min <= edge,
@@ -123,6 +194,42 @@ ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, cons
   return e;
 }
 
+namespace {
+
+// Whether p lies inside the footprint of vessel estimate e (its class's length and beam
+// about its centre and heading) grown by pad_m.
+bool inside_footprint(const ObjectEstimate& e, const Eigen::Vector2d& p, double pad_m) {
+  const Eigen::Vector2d d = p - e.position_ne_m;
+  const double c = std::cos(e.heading_rad), s = std::sin(e.heading_rad);
+  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+  return std::abs(along) <= e.length_m / 2 + pad_m && std::abs(across) <= e.beam_m / 2 + pad_m;
+}
+
+// A vessel broken into two detections (a wave hiding its waterline amidships) gives a
+// second, smaller vessel report inside the first's footprint: that one is demoted to an
+// obstacle of unknown class (it is still there for the planner, it is not a vessel).
+void suppress_fragments(std::vector<ObjectEstimate>& estimates, double pad_m) {
+  std::vector<std::size_t> order(estimates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return estimates[a].points > estimates[b].points; });
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    ObjectEstimate& small = estimates[order[k]];
+    if (small.vessel_class == VesselClass::kUnknown) continue;
+    for (std::size_t j = 0; j < k; ++j) {
+      const ObjectEstimate& big = estimates[order[j]];
+      if (big.vessel_class != VesselClass::kUnknown &&
+          inside_footprint(big, small.position_ne_m, pad_m)) {
+        small.vessel_class = VesselClass::kUnknown;
+        small.detection.vessel_class = VesselClass::kUnknown;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 const std::vector<ObjectEstimate>& PerceptionPipeline::estimate_objects(
     const camera::Frame& frame) {
   estimates_.clear();
@@ -131,6 +238,7 @@ const std::vector<ObjectEstimate>& PerceptionPipeline::estimate_objects(
     ObjectEstimate e = estimate_one(frame, detections_.detections[i], clouds_[i]);
     if (e.points >= params_.min_cluster_points) estimates_.push_back(e);
   }
+  if (params_.shape.enabled) suppress_fragments(estimates_, params_.shape.fragment_pad_m);
   return estimates_;
 }
 

@@ -29,6 +29,23 @@ constexpr double kTargetRange = 8.0;    // position RMSE target holds within thi
 constexpr int kMinVisiblePixels = 100;  // fewer mask pixels: not counted as ground truth
 constexpr double kMinVisibleShare = 0.5;  // of an occluded vessel's unoccluded pixels
 constexpr double kMatchIou = 0.5;
+// Or: the detection box lies this much inside the ground truth's and covers this much of
+// it. A low hull's box loses its bottom rows (pixels within min_height_m of the water do
+// not stand on it) and the mast, which costs a 20 px tall box the IoU alone.
+constexpr double kMatchInside = 0.8, kMatchCover = 0.3;
+
+// Match quality of a detection box against a ground-truth box: the IoU, or kMatchIou when
+// the containment rule holds (0 when neither).
+double match_score(const per::ImageBox& gt, const per::ImageBox& det) {
+  const double iou = per::intersection_over_union(gt, det);
+  if (iou >= kMatchIou) return iou;
+  const per::ImageBox both{std::max(gt.u_min, det.u_min), std::max(gt.v_min, det.v_min),
+                           std::min(gt.u_max, det.u_max), std::min(gt.v_max, det.v_max)};
+  const double inter = double(both.area());
+  const bool inside = inter >= kMatchInside * double(det.area()) &&
+                      inter >= kMatchCover * double(gt.area()) && det.area() > 0;
+  return inside ? kMatchIou : 0.0;
+}
 constexpr std::uint32_t kFirstBaitId = 100;  // bodies from here on are not vessels
 
 struct GroundTruth {
@@ -256,8 +273,8 @@ std::vector<int> match(const std::vector<GroundTruth>& gts,
   for (std::size_t g = 0; g < gts.size(); ++g) {
     for (std::size_t e = 0; e < est.size(); ++e) {
       if (!vessel_report(est[e])) continue;
-      const double iou = per::intersection_over_union(gts[g].box, est[e].detection.box);
-      if (iou >= kMatchIou) pairs.emplace_back(iou, int(g), int(e));
+      const double score = match_score(gts[g].box, est[e].detection.box);
+      if (score >= kMatchIou) pairs.emplace_back(score, int(g), int(e));
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) { return a > b; });

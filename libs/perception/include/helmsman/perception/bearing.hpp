@@ -31,6 +31,9 @@ struct BearingEstimate {
   // Cost of the best pose with bow and stern swapped minus the best cost; near 0 means
   // the hull shape did not tell bow from stern (the tracker's course can).
   double flip_margin = 0.0;
+  // How badly the class's footprint fits (ProfileFit: the robust cost of the best pose,
+  // comparable between classes for the same cloud); 0 for the PCA estimator.
+  double cost = 0.0;
 };
 
 class BearingEstimator {

@@ -26,7 +26,7 @@ struct DepthImage {
 struct DecimationParams {
   int factor = 2;             // block size, pixels per axis; 1 = only convert and clip
   double min_depth_m = 0.28;  // nearer values are dropped (D435i min-Z), m
-  double max_depth_m = 10.0;  // farther values are dropped, m
+  double max_depth_m = 16.0;  // farther values are dropped, m
 };
 
 // Median of the valid depths of each factor x factor block (the RealSense decimation

@@ -11,6 +11,7 @@
 #include "helmsman/camera/frame.hpp"
 #include "helmsman/perception/bearing.hpp"
 #include "helmsman/perception/bev.hpp"
+#include "helmsman/perception/cloud_stages.hpp"
 #include "helmsman/perception/depth_processing.hpp"
 #include "helmsman/perception/detector.hpp"
 #include "helmsman/perception/point_cloud.hpp"
@@ -26,11 +27,29 @@ struct MeasurementNoiseParams {
   double position_sigma_per_range2 = 0.002;  // 1/m
 };
 
+// Class from shape and size, not paint: size gates first (what no vessel of the table can
+// be: a buoy, debris, a quay), then the class whose footprint and superstructure height
+// fit the cloud best (ProfileFit cost + ((top height - class top) / sigma)^2).
+struct ShapeClassifierParams {
+  bool enabled = true;          // false: the detector's class (hull colour) is kept
+  double min_width_m = 0.18;    // narrower across the line of sight: a buoy or post, m
+  double max_length_m = 2.4;    // a longer footprint (PCA extent): a quay or pontoon, m
+  double min_top_m = 0.07;      // lower top (95th percentile height): debris, m
+  double max_top_m = 0.55;      // higher: not a vessel of the table, m
+  double top_sigma_m = 0.03;    // spread of the measured top about the class's, m
+  double max_fit_cost = 60.0;   // a best cost above this: no class fits (unknown), cost units
+  // A smaller vessel report whose centre is within a larger one's footprint + this is a
+  // fragment of it and becomes an obstacle of unknown class, m.
+  double fragment_pad_m = 0.3;
+};
+
 struct PerceptionParams {
   DepthProcessingParams depth;
   WaterPlaneParams water;
   AboveWaterDetectorParams detector;  // for the default detector
   RoiCloudParams roi;
+  CloudFilterParams cloud;
+  ShapeClassifierParams shape;
   MedianClusterParams cluster;
   ProfileFitParams bearing;  // for the default bearing estimator
   MeasurementNoiseParams measurement;
@@ -83,10 +102,14 @@ class PerceptionPipeline {
  private:
   ObjectEstimate estimate_one(const camera::Frame& frame, const Detection& d,
                               std::vector<CloudPoint>& cloud);
+  // The class by shape and size (ShapeClassifierParams), kUnknown for no vessel.
+  VesselClass classify_by_shape(const camera::Frame& frame, const Detection& d,
+                                const std::vector<CloudPoint>& cloud);
 
   PerceptionParams params_;
   std::unique_ptr<Detector> detector_;
   std::unique_ptr<BearingEstimator> bearing_;
+  ProfileFitBearingEstimator shape_fit_;  // the shape classifier's footprint fit
   TemporalDepthFilter temporal_;
   MultiObjectTracker tracker_;
   DepthImage depth_;

@@ -28,6 +28,9 @@ struct VesselClassInfo {
   double superstructure_length_of_length = 0.25;        // box length / L
   double superstructure_beam_of_beam = 0.8;             // box beam / B
   std::array<std::uint8_t, 3> hull_rgb{128, 128, 128};  // hull paint, for the colour classifier
+  // Top of the superstructure's main block (wheelhouse, bridge) in freeboards: the height
+  // cue of the shape classifier (a thin mast above it hardly shows in the cloud).
+  double top_of_freeboard = 2.0;
 };
 
 // Look-up table by class. Length, beam, freeboard and hull paint default to
@@ -35,8 +38,9 @@ struct VesselClassInfo {
 // which the simulator renders; the layout fractions follow the synthetic camera's bodies
 // (wheelhouse amidships on the tug, accommodation forward on the offshore vessel).
 struct ClassTable {
-  VesselClassInfo tugboat{0.97, 0.30, 0.10, 0.28, true, 0.06, 0.24, 0.72, {200, 40, 35}};
-  VesselClassInfo offshore_vessel{1.50, 0.33, 0.12, 0.18, false, 0.24, 0.26, 0.90, {30, 60, 140}};
+  VesselClassInfo tugboat{0.97, 0.30, 0.10, 0.28, true, 0.06, 0.24, 0.72, {200, 40, 35}, 2.1};
+  VesselClassInfo offshore_vessel{1.50, 0.33, 0.12, 0.18,          false,
+                                  0.24, 0.26, 0.90, {30, 60, 140}, 2.9};
   const VesselClassInfo& operator[](VesselClass c) const {
     return c == VesselClass::kOffshoreVessel ? offshore_vessel : tugboat;
   }

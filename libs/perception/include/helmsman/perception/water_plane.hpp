@@ -29,8 +29,10 @@ struct WaterPlaneParams {
   double max_range_m = 6.0;           // farther points are too noisy to help, m
   int stride_px = 3;                  // use every stride-th pixel per axis, pixels
   int min_inliers = 200;              // fewer: keep the prior, count
-  double max_tilt_rad = 0.05;         // a fit tilted more than this from the prior is rejected, rad
-  double max_height_change_m = 0.05;  // a fit moving the plane more than this is rejected, m
+  double max_tilt_rad = 0.12;         // a fit tilted more than this from the prior is rejected, rad
+  double max_height_change_m = 0.08;  // a fit moving the plane more than this is rejected, m
+  double ransac_distance_m = 0.02;    // RANSAC inlier distance (fit_water_plane_ransac), m
+  int ransac_iterations = 100;        // RANSAC hypotheses, count
 };
 
 struct WaterPlaneFit {
