@@ -48,7 +48,7 @@ pipeline:
   water:
     refine: true
     inlier_band_m: 0.04       # points this close to the prior plane fit it [m]
-    max_range_m: 6.0          # farther points not used [m]
+    max_range_m: 12.0         # farther points not used [m]
     stride_px: 3              # every n-th pixel per axis [px]
     min_inliers: 200          # fewer: keep the prior [count]
     max_tilt_rad: 0.12        # larger tilt of the fit (and RANSAC's axis tolerance) [rad]

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,50 @@ Footprint footprint_of(const std::vector<CloudPoint>& cloud, const Eigen::Vector
     u_hi = std::max(u_hi, u);
   }
   return {(hi - lo) * (mean - camera).norm(), u_hi - u_lo};
+}
+
+// Whether a nearer object hides the detection's left / right end: in most of its rows the
+// processed pixel just beyond its outermost pixel belongs to another object at least
+// kOcclusionGapM nearer.
+struct Occlusion {
+  bool left = false, right = false;
+};
+
+Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels, const Detection& d) {
+  constexpr double kOcclusionGapM = 0.3;
+  constexpr int kReachPx = 2;  // processed pixels beyond the end (a stereo shadow between)
+  Occlusion o;
+  if (d.label < 0 || labels.size() != depth.depth_m.size()) return o;
+  const int s = depth.scale;
+  const int v0 = std::max(0, d.box.v_min / s), v1 = std::min(depth.height(), d.box.v_max / s);
+  const int u0 = std::max(0, d.box.u_min / s), u1 = std::min(depth.width(), d.box.u_max / s);
+  int rows = 0, left = 0, right = 0;
+  const auto nearer = [&](int u, int v, float z) {
+    for (int k = 1; k <= kReachPx; ++k) {
+      const int uu = u + k * (u < u0 + 1 ? -1 : 1);
+      if (uu < 0 || uu >= depth.width()) return false;
+      const std::size_t j = depth.index(uu, v);
+      if (labels[j] >= 0 && labels[j] != d.label && depth.depth_m[j] > 0.0f &&
+          depth.depth_m[j] < z - kOcclusionGapM)
+        return true;
+    }
+    return false;
+  };
+  for (int v = v0; v < v1; ++v) {
+    int first = -1, last = -1;
+    for (int u = u0; u < u1; ++u) {
+      if (labels[depth.index(u, v)] != d.label) continue;
+      if (first < 0) first = u;
+      last = u;
+    }
+    if (first < 0) continue;
+    ++rows;
+    left += first == u0 && nearer(first, v, depth.depth_m[depth.index(first, v)]);
+    right += last == u1 - 1 && nearer(last, v, depth.depth_m[depth.index(last, v)]);
+  }
+  o.left = rows > 0 && 2 * left >= rows;
+  o.right = rows > 0 && 2 * right >= rows;
+  return o;
 }
 
 }  // namespace
@@ -122,20 +167,26 @@ const DetectorOutput& PerceptionPipeline::detect(const camera::Frame& frame) {
 }
 
 VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, const Detection& d,
-                                                  const std::vector<CloudPoint>& cloud) {
+                                                  const std::vector<CloudPoint>& cloud,
+                                                  double& cost) {
   const ShapeClassifierParams& s = params_.shape;
   if (int(cloud.size()) < params_.min_cluster_points) return VesselClass::kUnknown;
   const Eigen::Vector2d camera = frame.camera_pose.position_ned_m.head<2>();
   const double top = quantile_height(cloud, 0.95);
   if (top < s.min_top_m || top > s.max_top_m) return VesselClass::kUnknown;
   const int edge = depth_.scale;
-  const bool low_cut = d.box.u_min <= edge, high_cut = d.box.u_max >= frame.width() - edge;
+  const Occlusion hidden = occlusion_of(depth_, detections_.labels, d);
+  const bool low_cut = d.box.u_min <= edge || hidden.left;
+  const bool high_cut = d.box.u_max >= frame.width() - edge || hidden.right;
+  // Cut off on both sides (a quay between two vessels in front of it): its extent is
+  // unknown, so its shape says nothing; a vessel hidden that much is not reported as one.
+  if (low_cut && high_cut) return VesselClass::kUnknown;
   const Footprint f = footprint_of(cloud, camera);
   if ((!low_cut && !high_cut && f.width_m < s.min_width_m) || f.length_m > s.max_length_m) {
     return VesselClass::kUnknown;
   }
   VesselClass best = VesselClass::kUnknown;
-  double best_cost = s.max_fit_cost;
+  double best_cost = std::numeric_limits<double>::infinity();
   for (VesselClass c : {VesselClass::kTugboat, VesselClass::kOffshoreVessel}) {
     const VesselClassInfo& info = params_.classes[c];
     const BearingInput in{cloud, camera, c, &info, 1.0 / depth_.intrinsics.fx_px, low_cut, high_cut};
@@ -147,7 +198,8 @@ VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, co
       best = c;
     }
   }
-  return best;
+  cost = best_cost;
+  return best_cost <= s.max_fit_cost ? best : VesselClass::kUnknown;
 }
 
 ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, const Detection& d,
@@ -158,7 +210,8 @@ ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, cons
   extract_roi_cloud(depth_, d.box, detections_.labels, d.label, water_.plane, pose, params_.roi,
                     cloud);
   filter_object_cloud(cloud, pose.position_ned_m, params_.cloud);
-  e.vessel_class = params_.shape.enabled ? classify_by_shape(frame, d, cloud) : d.vessel_class;
+  e.vessel_class =
+      params_.shape.enabled ? classify_by_shape(frame, d, cloud, e.shape_cost) : d.vessel_class;
   e.detection.vessel_class = e.vessel_class;
   const bool known = e.vessel_class != VesselClass::kUnknown;
   const VesselClassInfo* vessel = known ? &params_.classes[e.vessel_class] : nullptr;

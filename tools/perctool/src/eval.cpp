@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -141,9 +144,9 @@ struct Placer {
 // Non-vessel bait for the hard world: buoys, floating debris, sometimes a quay wall across
 // the far side. Ids from kFirstBaitId.
 void add_bait(Placer& at, cam::Scene& scene, double wall_range_m) {
-  std::uint32_t id = kFirstBaitId;
+  std::uint32_t id = kFirstBaitId + 1;  // kFirstBaitId: the quay wall
   if (wall_range_m > 0) {
-    cam::Body wall = at.body_at(id++, cam::BodyClass::kStaticBox, wall_range_m,
+    cam::Body wall = at.body_at(kFirstBaitId, cam::BodyClass::kStaticBox, wall_range_m,
                                 (2 * at.unit() - 1) * 0.2, 0.0);
     wall.psi_rad = at.axis_rad + kPi / 2 + (2 * at.unit() - 1) * 0.3;
     wall.dimensions = {4.0 + 6.0 * at.unit(), 0.6, 0.2 + 0.2 * at.unit()};
@@ -153,9 +156,10 @@ void add_bait(Placer& at, cam::Scene& scene, double wall_range_m) {
   const int count = int(at.unit() * 4);  // 0..3
   for (int k = 0; k < count; ++k) {
     const bool buoy = at.unit() < 0.5;
-    cam::BodyDimensions d = buoy ? cam::BodyDimensions{0.10 + 0.08 * at.unit(),
-                                                       0.10 + 0.08 * at.unit(),
-                                                       0.12 + 0.18 * at.unit()}
+    // Model scale (1:30): a 2-3 m harbour buoy is 6-12 cm across.
+    cam::BodyDimensions d = buoy ? cam::BodyDimensions{0.06 + 0.06 * at.unit(),
+                                                       0.06 + 0.06 * at.unit(),
+                                                       0.10 + 0.15 * at.unit()}
                                  : cam::BodyDimensions{0.15 + 0.35 * at.unit(),
                                                        0.04 + 0.15 * at.unit(),
                                                        0.01 + 0.025 * at.unit()};
@@ -303,7 +307,8 @@ void score_match(const GroundTruth& g, const per::ObjectEstimate& e, Tally& t, b
     std::cerr << "  " << (g.body.body_class == cam::BodyClass::kTugboat ? "tug " : "osv ")
               << "r=" << g.range_m << " psi=" << g.body.psi_rad << " est=" << e.heading_rad
               << " err=" << err << " dp=" << dp << " class=" << per::to_string(e.vessel_class)
-              << " flip=" << e.flip_margin << "\n";
+              << " flip=" << e.flip_margin << " cost=" << e.shape_cost << " h=" << e.height_m
+              << "\n";
   }
 }
 
@@ -327,7 +332,26 @@ json tally_json(const Tally& t) {
           {"false_positives", t.false_positives}};
 }
 
-void report_frame(int index, const std::vector<GroundTruth>& gts,
+// The body most seen inside box (kNoBody: water, sky, noise).
+std::uint32_t body_in(const cam::Frame& f, const per::ImageBox& box) {
+  std::map<std::uint32_t, int> seen;
+  for (int v = std::max(0, box.v_min); v < std::min(f.height(), box.v_max); ++v) {
+    for (int u = std::max(0, box.u_min); u < std::min(f.width(), box.u_max); ++u)
+      ++seen[f.body_mask[f.index(u, v)]];
+  }
+  seen.erase(cam::kNoBody);
+  std::uint32_t best = cam::kNoBody;
+  int most = 0;
+  for (const auto& [id, n] : seen) {
+    if (n > most) {
+      best = id;
+      most = n;
+    }
+  }
+  return best;
+}
+
+void report_frame(int index, const cam::Frame& frame, const std::vector<GroundTruth>& gts,
                   const std::vector<per::ObjectEstimate>& est, const std::vector<int>& of_gt) {
   std::cerr << "frame " << index << ": " << gts.size() << " gt, " << est.size() << " est\n";
   for (std::size_t e = 0; e < est.size(); ++e) {
@@ -340,6 +364,8 @@ void report_frame(int index, const std::vector<GroundTruth>& gts,
     std::cerr << "  FALSE POSITIVE box " << b.u_min << "," << b.v_min << "-" << b.u_max << ","
               << b.v_max << " class=" << per::to_string(est[e].vessel_class)
               << " r=" << est[e].range_m << " points=" << est[e].points << " best_iou=" << best_iou
+              << " cost=" << est[e].shape_cost << " h=" << est[e].height_m
+              << " body=" << body_in(frame, b)
               << "\n";
   }
 }
@@ -417,7 +443,17 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
     totals.vessel_reports += c.vessel_reports;
     totals.false_positives += c.false_positives;
     totals.non_vessel_reports += c.non_vessel_reports;
-    if (o.verbose) report_frame(i, gts, est, of_gt);
+    if (o.verbose) report_frame(i, frame, gts, est, of_gt);
+    if (std::getenv("PERC_DUMP") && i == std::atoi(std::getenv("PERC_DUMP"))) {  // TEMP
+      FILE* fp = std::fopen("/tmp/x/dump.ppm", "wb");
+      std::fprintf(fp, "P6 %d %d 255\n", frame.width(), frame.height());
+      std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), fp);
+      std::fclose(fp);
+      fp = std::fopen("/tmp/x/dumpd.pgm", "wb");
+      std::fprintf(fp, "P5 %d %d 255\n", frame.width(), frame.height());
+      for (auto d : frame.depth_mm) std::fputc(d == 0 ? 0 : 255 - std::min(250, d / 64), fp);
+      std::fclose(fp);
+    }
     for (std::size_t g = 0; g < gts.size(); ++g) {
       if (!gts[g].scored) continue;
       Tally t;

@@ -73,6 +73,7 @@ struct ObjectEstimate {
   double range_m = 0.0;                                 // horizontal, camera to centre, m
   bool truncated = false;  // the detection touches the image side (size is a lower bound)
   int points = 0;          // cluster size, count
+  double shape_cost = 0.0;  // the shape classifier's best cost (0 when it did not run)
 };
 
 class PerceptionPipeline {
@@ -104,7 +105,7 @@ class PerceptionPipeline {
                               std::vector<CloudPoint>& cloud);
   // The class by shape and size (ShapeClassifierParams), kUnknown for no vessel.
   VesselClass classify_by_shape(const camera::Frame& frame, const Detection& d,
-                                const std::vector<CloudPoint>& cloud);
+                                const std::vector<CloudPoint>& cloud, double& cost);
 
   PerceptionParams params_;
   std::unique_ptr<Detector> detector_;

@@ -26,7 +26,7 @@ WaterPlane water_plane_from_pose(const camera::CameraPose& pose);
 struct WaterPlaneParams {
   bool refine = true;
   double inlier_band_m = 0.04;        // points within this of the prior plane fit it, m
-  double max_range_m = 6.0;           // farther points are too noisy to help, m
+  double max_range_m = 12.0;          // farther points are too noisy to help, m
   int stride_px = 3;                  // use every stride-th pixel per axis, pixels
   int min_inliers = 200;              // fewer: keep the prior, count
   double max_tilt_rad = 0.12;         // a fit tilted more than this from the prior is rejected, rad
