@@ -82,15 +82,19 @@ pipeline:
     euclidean_clustering: false # EuclideanClusterExtraction: keep the largest cluster (off: see README)
     cluster_tolerance_m: 0.08   # at zero range [m]
     cluster_tolerance_per_range2: 0.004  # extra per squared metre of range [1/m]
-    max_points: 3000          # larger clouds thinned evenly first [count]
+    max_points: 600           # larger clouds thinned evenly first [count]
   shape:                      # class from shape and size, not paint
     enabled: true             # false: the detector's hull-colour class
+    min_points: 20            # fewer cloud points: unknown [count]
     min_width_m: 0.18         # narrower across the view: buoy, post [m]
     max_length_m: 2.4         # longer footprint: quay, pontoon [m]
     min_top_m: 0.07           # lower top (95th percentile height): debris [m]
     max_top_m: 0.55           # higher: not a vessel of the table [m]
     top_sigma_m: 0.03         # spread of the measured top about the class's [m]
     max_fit_cost: 60.0        # best fit worse than this: unknown [cost units]
+    max_flat_top_share: 0.95  # this share of azimuth bins at the top: a wall or box [0..1]
+    flat_top_tolerance_m: 0.03  # within this of the top [m]
+    flat_top_min_bins: 8      # bins of two processed pixels needed to judge [count]
     fragment_pad_m: 0.3       # a smaller vessel report within a larger one's footprint + this: unknown [m]
   cluster:
     half_length_weight: 1.0   # radius term w_L * L/2 (paper 0) [count]

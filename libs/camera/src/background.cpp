@@ -13,12 +13,6 @@ using Colour = Eigen::Vector3d;
 
 Colour to_colour(Rgb8 c) { return {double(c.r), double(c.g), double(c.b)}; }
 
-// Sky brightness from the horizon (elevation 0) to 60 degrees up.
-Colour sky_colour(const Appearance& look, double elevation_rad) {
-  const double t = std::clamp(elevation_rad / (std::numbers::pi / 3), 0.0, 1.0);
-  return (1 - t) * to_colour(look.sky_horizon) + t * to_colour(look.sky_zenith);
-}
-
 std::array<int, 3> rounded(const Colour& c) {
   return {int(std::lround(c.x())), int(std::lround(c.y())), int(std::lround(c.z()))};
 }
@@ -59,6 +53,11 @@ struct WaterRowGeometry {
 };
 
 }  // namespace
+
+Eigen::Vector3d sky_colour(const Appearance& look, double elevation_rad) {
+  const double t = std::clamp(elevation_rad / (std::numbers::pi / 3), 0.0, 1.0);
+  return (1 - t) * to_colour(look.sky_horizon) + t * to_colour(look.sky_zenith);
+}
 
 DepthResponse::DepthResponse(const DepthNoiseModel& m)
     : min_m(float(m.min_range_m)),

@@ -50,6 +50,9 @@ struct RowBackground {
   std::uint32_t s0 = 0, ds = 0, t0 = 0, dt = 0;
 };
 
+// Sky brightness from the horizon (elevation 0) to 60 degrees up, 8-bit levels.
+Eigen::Vector3d sky_colour(const Appearance& look, double elevation_rad);
+
 void compute_row_backgrounds(const CameraPose& pose, const RgbdRendererParams& params,
                              double time_s, std::vector<RowBackground>& rows);
 

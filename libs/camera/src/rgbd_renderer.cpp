@@ -54,14 +54,15 @@ std::uint16_t to_depth_units(float z_m) {
 
 void validate_sea(const SeaState& sea) {
   for (const WaveTrain& w : sea.waves) {
-    require(finite_all({w.amplitude_m, w.wavelength_m, w.direction_rad, w.phase_rad}),
-            "sea.waves", "must be finite");
-    require(w.amplitude_m >= 0 && w.amplitude_m <= 0.5, "sea.waves.amplitude_m", "must be 0..0.5 m");
+    require(finite_all({w.amplitude_m, w.wavelength_m, w.direction_rad, w.phase_rad}), "sea.waves",
+            "must be finite");
+    require(w.amplitude_m >= 0 && w.amplitude_m <= 0.5, "sea.waves.amplitude_m",
+            "must be 0..0.5 m");
     require(w.wavelength_m >= 0.05, "sea.waves.wavelength_m", "must be >= 0.05 m");
   }
-  require(std::isfinite(sea.roll_pitch_gain) && sea.roll_pitch_gain >= 0 &&
-              sea.roll_pitch_gain <= 5,
-          "sea.roll_pitch_gain", "must be 0..5");
+  require(
+      std::isfinite(sea.roll_pitch_gain) && sea.roll_pitch_gain >= 0 && sea.roll_pitch_gain <= 5,
+      "sea.roll_pitch_gain", "must be 0..5");
   require(sea.glint_half_angle_rad >= 0 && sea.glint_half_angle_rad < 1.5,
           "sea.glint_half_angle_rad", "must be 0..1.5 rad");
   for (double share : {sea.glint_depth_dropout, sea.reflection_depth_probability}) {
@@ -80,7 +81,8 @@ double exposure_gain(const SeaState& sea, std::uint64_t seed, double time_s) {
   const double phase = double(detail::splitmix64(seed ^ 0xe4905u) >> 11) / double(1ULL << 53);
   const double jitter =
       double(detail::splitmix64(seed ^ std::uint64_t(std::llround(time_s * 1e3))) >> 11) /
-          double(1ULL << 53) * 2 - 1;
+          double(1ULL << 53) * 2 -
+      1;
   const double a = sea.exposure_amplitude;
   return 1 + a * std::sin(2 * std::numbers::pi * (time_s / sea.exposure_period_s + phase)) +
          a / 3 * jitter;
@@ -286,8 +288,8 @@ void RgbdRenderer::Impl::mark_stereo_shadow(int j, const float* background) {
   float leftmost = 1e30f;
   for (int i = width - 1; i >= 0; --i) {
     // On the sea a crest in front of a body hides it; in the basin a body is always in front.
-    const float seen = background != nullptr ? std::max(iz[i], background[i])
-                                             : (iz[i] > 0.0f ? iz[i] : row_iz);
+    const float seen =
+        background != nullptr ? std::max(iz[i], background[i]) : (iz[i] > 0.0f ? iz[i] : row_iz);
     const float x_right = float(i) - fb * seen;
     stereo_hidden[std::size_t(i)] = x_right >= leftmost;
     leftmost = std::min(leftmost, x_right);
@@ -363,8 +365,7 @@ std::array<int, 3> RgbdRenderer::Impl::sea_colour(int i, int j, const detail::Se
   std::array<int, 3> out{};
   for (int k = 0; k < 3; ++k) {
     const float water = w.body_colour[std::size_t(k)] + w.fresnel * seen[std::size_t(k)];
-    out[std::size_t(k)] =
-        int((1 - w.haze) * water + w.haze * horizon[std::size_t(k)] + 0.5f);
+    out[std::size_t(k)] = int((1 - w.haze) * water + w.haze * horizon[std::size_t(k)] + 0.5f);
   }
   return out;
 }
@@ -471,7 +472,8 @@ void RgbdRenderer::render(const Scene& scene, std::int64_t stamp_ns, Frame& fram
     return;
   }
   // The frame keeps the 3-DOF pose; the picture is taken from where the sea put the camera.
-  const CameraPose seen_from = sea_camera_pose(m.params.sea, frame.camera_pose, scene.own_ship, time_s);
+  const CameraPose seen_from =
+      sea_camera_pose(m.params.sea, frame.camera_pose, scene.own_ship, time_s);
   m.rows.clear();
   m.draw_bodies(scene, seen_from);
   m.draw_mirror_images(scene, seen_from);

@@ -1,5 +1,7 @@
 #include "sea.hpp"
 
+#include "background.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -9,13 +11,6 @@ namespace helmsman::camera::detail {
 namespace {
 
 constexpr double kGravity = 9.81;  // m/s^2
-
-Eigen::Vector3d sky_colour(const Appearance& look, double elevation_rad) {
-  const double t = std::clamp(elevation_rad / (std::numbers::pi / 3), 0.0, 1.0);
-  const Eigen::Vector3d h(look.sky_horizon.r, look.sky_horizon.g, look.sky_horizon.b);
-  const Eigen::Vector3d z(look.sky_zenith.r, look.sky_zenith.g, look.sky_zenith.b);
-  return (1 - t) * h + t * z;
-}
 
 // Optical depth t of the surface along ray (optical z = 1 per unit t) from c: damped
 // fixed-point iterations on the flat hit (grazing rays over steep crests do not converge
@@ -52,8 +47,8 @@ SeaSample sample_sea(const SeaState& sea, double x_m, double y_m, double time_s,
   return s;
 }
 
-void compute_sea_background(const CameraPose& pose, const RgbdRendererParams& params,
-                            double time_s, std::vector<SeaPixel>& pixels) {
+void compute_sea_background(const CameraPose& pose, const RgbdRendererParams& params, double time_s,
+                            std::vector<SeaPixel>& pixels) {
   const PinholeIntrinsics& k = params.intrinsics;
   const Appearance& look = params.appearance;
   const SeaState& sea = params.sea;
@@ -132,8 +127,8 @@ CameraPose sea_camera_pose(const SeaState& sea, const CameraPose& nominal,
   const Eigen::Vector3d origin(own_ship.x_m, own_ship.y_m, 0.0);
   CameraPose pose;
   pose.world_from_optical = tilt * nominal.world_from_optical;
-  pose.position_ned_m = origin + tilt * (nominal.position_ned_m - origin) +
-                        Eigen::Vector3d(0.0, 0.0, -s.height_m);
+  pose.position_ned_m =
+      origin + tilt * (nominal.position_ned_m - origin) + Eigen::Vector3d(0.0, 0.0, -s.height_m);
   return pose;
 }
 

@@ -36,8 +36,8 @@ TEST(HardWorld, FrameCarriesTheThreeDofPoseWhileTheCameraHeavesAndRolls) {
     max_tilt = std::max(max_tilt, std::acos(std::min(1.0, down_nominal.dot(down_seen))));
     max_heave = std::max(max_heave, std::abs(seen.position_ned_m.z() - nominal.position_ned_m.z()));
   }
-  EXPECT_GT(max_tilt, 0.01);   // rad: the rolling camera the perception must cope with
-  EXPECT_LT(max_tilt, 0.12);   // but a ship's, not a buoy's
+  EXPECT_GT(max_tilt, 0.01);    // rad: the rolling camera the perception must cope with
+  EXPECT_LT(max_tilt, 0.12);    // but a ship's, not a buoy's
   EXPECT_GT(max_heave, 0.004);  // m
   RgbdRenderer renderer(p, 1);
   Scene scene;

@@ -80,7 +80,8 @@ void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d&
                          const CloudFilterParams& p) {
   if (points.size() < std::size_t(p.outlier_mean_k) + 1) return;
   if (int(points.size()) > p.max_points) {  // evenly thinned: the shape survives
-    const std::size_t step = (points.size() + std::size_t(p.max_points) - 1) / std::size_t(p.max_points);
+    const std::size_t step =
+        (points.size() + std::size_t(p.max_points) - 1) / std::size_t(p.max_points);
     std::size_t kept = 0;
     for (std::size_t i = 0; i < points.size(); i += step) points[kept++] = points[i];
     points.resize(kept);

@@ -61,12 +61,16 @@ void cloud_fields(Fields& f, CloudFilterParams& p) {
 
 void shape_fields(Fields& f, ShapeClassifierParams& p) {
   f.boolean("enabled", p.enabled);
+  f.integer("min_points", p.min_points, 3, 1000000);
   f.number("min_width_m", p.min_width_m, kNonNegative);
   f.number("max_length_m", p.max_length_m, kPositive);
   f.number("min_top_m", p.min_top_m, kNonNegative);
   f.number("max_top_m", p.max_top_m, kPositive);
   f.number("top_sigma_m", p.top_sigma_m, kPositive);
   f.number("max_fit_cost", p.max_fit_cost, kPositive);
+  f.number("max_flat_top_share", p.max_flat_top_share, kUnit);
+  f.number("flat_top_tolerance_m", p.flat_top_tolerance_m, kNonNegative);
+  f.integer("flat_top_min_bins", p.flat_top_min_bins, 1, 100000);
   f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
 }
 

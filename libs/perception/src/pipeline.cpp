@@ -60,6 +60,36 @@ Footprint footprint_of(const std::vector<CloudPoint>& cloud, const Eigen::Vector
   return {(hi - lo) * (mean - camera).norm(), u_hi - u_lo};
 }
 
+// Share of the object's azimuth bins (one processed pixel wide) whose highest point comes
+// within tolerance_m of the object's top: about 1 for a wall or box (a flat top edge),
+// well below for a vessel (hull ends at the freeboard, superstructure above).
+double flat_top_share(const std::vector<CloudPoint>& cloud, const Eigen::Vector2d& camera,
+                      double pixel_angle_rad, double top_m, double tolerance_m, int& bins) {
+  std::vector<double> azimuths(cloud.size());
+  double lo = 1e9;
+  const Eigen::Vector2d first = cloud.front().ned_m.head<2>() - camera;
+  const double reference = std::atan2(first.y(), first.x());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector2d q = cloud[i].ned_m.head<2>() - camera;
+    azimuths[i] = wrap_angle(std::atan2(q.y(), q.x()) - reference);
+    lo = std::min(lo, azimuths[i]);
+  }
+  std::vector<double> column_top;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const auto b = std::size_t((azimuths[i] - lo) / pixel_angle_rad);
+    if (b >= column_top.size()) column_top.resize(b + 1, -1.0);
+    column_top[b] = std::max(column_top[b], cloud[i].height_m);
+  }
+  int seen = 0, flat = 0;
+  for (double t : column_top) {
+    if (t < 0) continue;
+    ++seen;
+    flat += t >= top_m - tolerance_m;
+  }
+  bins = seen;
+  return seen > 0 ? double(flat) / seen : 0.0;
+}
+
 // Whether a nearer object hides the detection's left / right end: in most of its rows the
 // processed pixel just beyond its outermost pixel belongs to another object at least
 // kOcclusionGapM nearer.
@@ -67,7 +97,8 @@ struct Occlusion {
   bool left = false, right = false;
 };
 
-Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels, const Detection& d) {
+Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels,
+                       const Detection& d) {
   constexpr double kOcclusionGapM = 0.3;
   constexpr int kReachPx = 2;  // processed pixels beyond the end (a stereo shadow between)
   Occlusion o;
@@ -76,9 +107,9 @@ Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels, 
   const int v0 = std::max(0, d.box.v_min / s), v1 = std::min(depth.height(), d.box.v_max / s);
   const int u0 = std::max(0, d.box.u_min / s), u1 = std::min(depth.width(), d.box.u_max / s);
   int rows = 0, left = 0, right = 0;
-  const auto nearer = [&](int u, int v, float z) {
+  const auto nearer = [&](int u, int v, float z, int step) {
     for (int k = 1; k <= kReachPx; ++k) {
-      const int uu = u + k * (u < u0 + 1 ? -1 : 1);
+      const int uu = u + k * step;
       if (uu < 0 || uu >= depth.width()) return false;
       const std::size_t j = depth.index(uu, v);
       if (labels[j] >= 0 && labels[j] != d.label && depth.depth_m[j] > 0.0f &&
@@ -96,8 +127,8 @@ Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels, 
     }
     if (first < 0) continue;
     ++rows;
-    left += first == u0 && nearer(first, v, depth.depth_m[depth.index(first, v)]);
-    right += last == u1 - 1 && nearer(last, v, depth.depth_m[depth.index(last, v)]);
+    left += nearer(first, v, depth.depth_m[depth.index(first, v)], -1);
+    right += nearer(last, v, depth.depth_m[depth.index(last, v)], 1);
   }
   o.left = rows > 0 && 2 * left >= rows;
   o.right = rows > 0 && 2 * right >= rows;
@@ -170,7 +201,7 @@ VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, co
                                                   const std::vector<CloudPoint>& cloud,
                                                   double& cost) {
   const ShapeClassifierParams& s = params_.shape;
-  if (int(cloud.size()) < params_.min_cluster_points) return VesselClass::kUnknown;
+  if (int(cloud.size()) < s.min_points) return VesselClass::kUnknown;
   const Eigen::Vector2d camera = frame.camera_pose.position_ned_m.head<2>();
   const double top = quantile_height(cloud, 0.95);
   if (top < s.min_top_m || top > s.max_top_m) return VesselClass::kUnknown;
@@ -185,11 +216,16 @@ VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, co
   if ((!low_cut && !high_cut && f.width_m < s.min_width_m) || f.length_m > s.max_length_m) {
     return VesselClass::kUnknown;
   }
+  int bins = 0;
+  const double pixel_angle = 2.0 / depth_.intrinsics.fx_px;  // two processed pixels
+  const double flat = flat_top_share(cloud, camera, pixel_angle, top, s.flat_top_tolerance_m, bins);
+  if (bins >= s.flat_top_min_bins && flat >= s.max_flat_top_share) return VesselClass::kUnknown;
   VesselClass best = VesselClass::kUnknown;
   double best_cost = std::numeric_limits<double>::infinity();
   for (VesselClass c : {VesselClass::kTugboat, VesselClass::kOffshoreVessel}) {
     const VesselClassInfo& info = params_.classes[c];
-    const BearingInput in{cloud, camera, c, &info, 1.0 / depth_.intrinsics.fx_px, low_cut, high_cut};
+    const BearingInput in{cloud,   camera,  c, &info, 1.0 / depth_.intrinsics.fx_px,
+                          low_cut, high_cut};
     const BearingEstimate b = shape_fit_.estimate(in);
     if (!b.valid) continue;
     const double z = (top - info.top_of_freeboard * info.freeboard_m) / s.top_sigma_m;
@@ -264,8 +300,9 @@ bool inside_footprint(const ObjectEstimate& e, const Eigen::Vector2d& p, double 
 void suppress_fragments(std::vector<ObjectEstimate>& estimates, double pad_m) {
   std::vector<std::size_t> order(estimates.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return estimates[a].points > estimates[b].points; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return estimates[a].points > estimates[b].points;
+  });
   for (std::size_t k = 0; k < order.size(); ++k) {
     ObjectEstimate& small = estimates[order[k]];
     if (small.vessel_class == VesselClass::kUnknown) continue;

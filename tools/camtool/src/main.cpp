@@ -113,7 +113,8 @@ std::vector<std::uint8_t> mask_bytes(const cam::Frame& f) {
 }
 
 cam::RgbdRendererParams params_for(const Options& o, bool mask) {
-  cam::RgbdRendererParams p = o.world == "hard" ? cam::hard_world_params() : cam::RgbdRendererParams{};
+  cam::RgbdRendererParams p =
+      o.world == "hard" ? cam::hard_world_params() : cam::RgbdRendererParams{};
   p.mount.pitch_rad = o.pitch_rad;
   p.mount.z_m = -o.height_m;
   p.body_mask = mask;
@@ -146,9 +147,13 @@ int run_render(const Options& o) {
   json bodies = json::object();
   for (const auto& [id, n] : pixels) bodies[std::to_string(id)] = n;
   if (o.json) {
-    std::cout << json{{"files", files},       {"width", w},
-                      {"height", h},          {"scene", o.scene}, {"world", o.world},
-                      {"seed", o.seed},       {"valid_depth_fraction", valid_fraction},
+    std::cout << json{{"files", files},
+                      {"width", w},
+                      {"height", h},
+                      {"scene", o.scene},
+                      {"world", o.world},
+                      {"seed", o.seed},
+                      {"valid_depth_fraction", valid_fraction},
                       {"body_pixels", bodies}}
                      .dump()
               << "\n";
@@ -193,7 +198,8 @@ int run_bench(const Options& o) {
                       {"ms_per_frame_median", median},
                       {"ms_per_frame_p90", p90},
                       {"frames", o.frames},
-                      {"scene", o.scene}, {"world", o.world},
+                      {"scene", o.scene},
+                      {"world", o.world},
                       {"bodies", scene.bodies.size()},
                       {"width", frame.width()},
                       {"height", frame.height()},

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -28,8 +26,8 @@ const std::vector<double>& band_edges(World w) {
   static const std::vector<double> kHard = {1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0001};
   return w == World::kHard ? kHard : kBasin;
 }
-constexpr double kTargetRange = 8.0;    // position RMSE target holds within this range, m
-constexpr int kMinVisiblePixels = 100;  // fewer mask pixels: not counted as ground truth
+constexpr double kTargetRange = 8.0;      // position RMSE target holds within this range, m
+constexpr int kMinVisiblePixels = 100;    // fewer mask pixels: not counted as ground truth
 constexpr double kMinVisibleShare = 0.5;  // of an occluded vessel's unoccluded pixels
 constexpr double kMatchIou = 0.5;
 // Or: the detection box lies this much inside the ground truth's and covers this much of
@@ -105,8 +103,8 @@ cam::Rgb8 random_paint(std::mt19937_64& rng) {
   const double h = 6 * unit(rng), s = 0.15 + 0.8 * unit(rng), v = 0.3 + 0.65 * unit(rng);
   const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
   const int sector = int(h) % 6;
-  const std::array<std::array<double, 3>, 6> rgb = {{{c, x, 0}, {x, c, 0}, {0, c, x},
-                                                     {0, x, c}, {x, 0, c}, {c, 0, x}}};
+  const std::array<std::array<double, 3>, 6> rgb = {
+      {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}}};
   const auto level = [&](double t) { return std::uint8_t(std::lround(255 * (t + m))); };
   const auto& p = rgb[std::size_t(sector)];
   return {level(p[0]), level(p[1]), level(p[2])};
@@ -157,12 +155,11 @@ void add_bait(Placer& at, cam::Scene& scene, double wall_range_m) {
   for (int k = 0; k < count; ++k) {
     const bool buoy = at.unit() < 0.5;
     // Model scale (1:30): a 2-3 m harbour buoy is 6-12 cm across.
-    cam::BodyDimensions d = buoy ? cam::BodyDimensions{0.06 + 0.06 * at.unit(),
-                                                       0.06 + 0.06 * at.unit(),
-                                                       0.10 + 0.15 * at.unit()}
-                                 : cam::BodyDimensions{0.15 + 0.35 * at.unit(),
-                                                       0.04 + 0.15 * at.unit(),
-                                                       0.01 + 0.025 * at.unit()};
+    cam::BodyDimensions d =
+        buoy ? cam::BodyDimensions{0.06 + 0.06 * at.unit(), 0.06 + 0.06 * at.unit(),
+                                   0.10 + 0.15 * at.unit()}
+             : cam::BodyDimensions{0.15 + 0.35 * at.unit(), 0.04 + 0.15 * at.unit(),
+                                   0.01 + 0.025 * at.unit()};
     const double range = 1.0 + (wall_range_m > 0 ? wall_range_m - 3.0 : 13.0) * at.unit();
     const double az = at.azimuth(range, angular_radius(d, range) + 0.02, false, 0.0);
     if (std::isnan(az)) continue;
@@ -195,8 +192,8 @@ cam::Scene make_scene(std::mt19937_64& rng, int index, std::size_t& class_counte
     const double ar = angular_radius(cam::default_dimensions(c), range) + 0.03;
     const double az = at.azimuth(range, ar, hard, 2.0);
     if (std::isnan(az)) continue;
-    cam::Body b = at.body_at(std::uint32_t(scene.bodies.size() + 1), c, range, az,
-                             2 * kPi * unit(rng) - kPi);
+    cam::Body b =
+        at.body_at(std::uint32_t(scene.bodies.size() + 1), c, range, az, 2 * kPi * unit(rng) - kPi);
     if (hard) b.colour = random_paint(rng);
     scene.bodies.push_back(b);
     ++class_counter;
@@ -365,8 +362,7 @@ void report_frame(int index, const cam::Frame& frame, const std::vector<GroundTr
               << b.v_max << " class=" << per::to_string(est[e].vessel_class)
               << " r=" << est[e].range_m << " points=" << est[e].points << " best_iou=" << best_iou
               << " cost=" << est[e].shape_cost << " h=" << est[e].height_m
-              << " body=" << body_in(frame, b)
-              << "\n";
+              << " body=" << body_in(frame, b) << "\n";
   }
 }
 
@@ -444,16 +440,6 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
     totals.false_positives += c.false_positives;
     totals.non_vessel_reports += c.non_vessel_reports;
     if (o.verbose) report_frame(i, frame, gts, est, of_gt);
-    if (std::getenv("PERC_DUMP") && i == std::atoi(std::getenv("PERC_DUMP"))) {  // TEMP
-      FILE* fp = std::fopen("/tmp/x/dump.ppm", "wb");
-      std::fprintf(fp, "P6 %d %d 255\n", frame.width(), frame.height());
-      std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), fp);
-      std::fclose(fp);
-      fp = std::fopen("/tmp/x/dumpd.pgm", "wb");
-      std::fprintf(fp, "P5 %d %d 255\n", frame.width(), frame.height());
-      for (auto d : frame.depth_mm) std::fputc(d == 0 ? 0 : 255 - std::min(250, d / 64), fp);
-      std::fclose(fp);
-    }
     for (std::size_t g = 0; g < gts.size(); ++g) {
       if (!gts[g].scored) continue;
       Tally t;
@@ -483,8 +469,7 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
   out["config"] = o.config_path;
   out["detections"] = totals.vessel_reports;
   out["non_vessel_reports"] = totals.non_vessel_reports;
-  out["precision"] =
-      ratio(totals.vessel_reports - totals.false_positives, totals.vessel_reports);
+  out["precision"] = ratio(totals.vessel_reports - totals.false_positives, totals.vessel_reports);
   out["position_rmse_all_m"] = out["position_rmse_m"];
   out["position_rmse_m"] =
       std::sqrt(within_target.position_se / std::max(1, within_target.matched));
@@ -496,8 +481,7 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
     out["targets"][key] = {{"target", target}, {"met", ok}};
     return ok;
   };
-  const bool ok = met("recall", targets.recall, true) &
-                  met("precision", targets.precision, true) &
+  const bool ok = met("recall", targets.recall, true) & met("precision", targets.precision, true) &
                   met("orientation_recall_pi8", targets.orientation_recall_pi8, true) &
                   met("position_rmse_m", targets.position_rmse_m, false);
   out["targets_met"] = ok;

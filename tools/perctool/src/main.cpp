@@ -92,9 +92,9 @@ std::string config_file(const std::string& given) {
 
 void print_eval(const json& r) {
   std::cerr << std::fixed << std::setprecision(3) << "perception eval: world "
-            << r["world"].get<std::string>() << ", " << r["frames"] << " frames, seed " << r["seed"] << ", bearing "
-            << r["bearing_estimator"].get<std::string>() << ", " << r["ground_truths"]
-            << " ground truths, " << r["detections"] << " vessel reports ("
+            << r["world"].get<std::string>() << ", " << r["frames"] << " frames, seed " << r["seed"]
+            << ", bearing " << r["bearing_estimator"].get<std::string>() << ", "
+            << r["ground_truths"] << " ground truths, " << r["detections"] << " vessel reports ("
             << r["non_vessel_reports"] << " other obstacles)\n"
             << "  recall " << r["recall"].get<double>() << ", precision "
             << r["precision"].get<double>() << ", class accuracy "

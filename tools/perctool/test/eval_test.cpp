@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "eval.hpp"
+
+#include <gtest/gtest.h>
 
 namespace helmsman::perctool {
 namespace {

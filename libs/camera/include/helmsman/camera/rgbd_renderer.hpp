@@ -65,16 +65,16 @@ struct Appearance {
 // the camera and rolls and pitches with its slope, which Frame::camera_pose does not know
 // (it stays the 3-DOF navigation pose, as the simulator publishes it).
 struct WaveTrain {
-  double amplitude_m = 0.0;   // crest height above the mean water, m
-  double wavelength_m = 1.0;  // m; the period follows from deep-water dispersion
-  double direction_rad = 0.0; // direction the crests travel, clockwise from north, rad
-  double phase_rad = 0.0;     // rad
+  double amplitude_m = 0.0;    // crest height above the mean water, m
+  double wavelength_m = 1.0;   // m; the period follows from deep-water dispersion
+  double direction_rad = 0.0;  // direction the crests travel, clockwise from north, rad
+  double phase_rad = 0.0;      // rad
 };
 
 struct SeaState {
   bool enabled = false;
-  std::array<WaveTrain, 3> waves{{{0.008, 1.6, 0.4, 0.0}, {0.005, 0.9, -0.9, 1.3},
-                                  {0.0025, 0.45, 2.0, 2.1}}};
+  std::array<WaveTrain, 3> waves{
+      {{0.008, 1.6, 0.4, 0.0}, {0.005, 0.9, -0.9, 1.3}, {0.0025, 0.45, 2.0, 2.1}}};
   double roll_pitch_gain = 1.5;  // camera tilt / surface slope at the camera, count
   // Specular glints: a water pixel whose mirrored ray comes within this angle of the sun
   // sparkles (every other pixel, at random) and loses its depth (stereo cannot match a

@@ -26,15 +26,15 @@ struct CloudFilterParams {
   // is more than stddev_mul sigmas above the cloud's mean is dropped (stray stereo
   // matches, mirror-image depth, hole-fill bridges).
   bool outlier_removal = true;
-  int outlier_mean_k = 8;          // count
+  int outlier_mean_k = 8;           // count
   double outlier_stddev_mul = 2.5;  // sigmas
   // pcl::EuclideanClusterExtraction: only the largest cluster of the detection stays
   // (what a 2-D component joined across a gap: a second object, spray); the tolerance
   // grows with the stereo noise at the cloud's range.
-  bool euclidean_clustering = false;  // off by default: it splits grazing decks (README)
-  double cluster_tolerance_m = 0.08;              // at zero range, m
-  double cluster_tolerance_per_range2 = 0.004;    // extra per squared metre of range, 1/m
-  int max_points = 3000;  // larger clouds are thinned evenly first (speed), count
+  bool euclidean_clustering = false;            // off by default: it splits grazing decks (README)
+  double cluster_tolerance_m = 0.08;            // at zero range, m
+  double cluster_tolerance_per_range2 = 0.004;  // extra per squared metre of range, 1/m
+  int max_points = 600;  // larger clouds are thinned evenly first (speed), count
 };
 
 // Both filters in order on points (NED); camera_ned_m gives the range. Clouds smaller

@@ -31,13 +31,20 @@ struct MeasurementNoiseParams {
 // be: a buoy, debris, a quay), then the class whose footprint and superstructure height
 // fit the cloud best (ProfileFit cost + ((top height - class top) / sigma)^2).
 struct ShapeClassifierParams {
-  bool enabled = true;          // false: the detector's class (hull colour) is kept
-  double min_width_m = 0.18;    // narrower across the line of sight: a buoy or post, m
-  double max_length_m = 2.4;    // a longer footprint (PCA extent): a quay or pontoon, m
-  double min_top_m = 0.07;      // lower top (95th percentile height): debris, m
-  double max_top_m = 0.55;      // higher: not a vessel of the table, m
-  double top_sigma_m = 0.03;    // spread of the measured top about the class's, m
-  double max_fit_cost = 60.0;   // a best cost above this: no class fits (unknown), cost units
+  bool enabled = true;         // false: the detector's class (hull colour) is kept
+  int min_points = 20;         // fewer cloud points say nothing about the shape, count
+  double min_width_m = 0.18;   // narrower across the line of sight: a buoy or post, m
+  double max_length_m = 2.4;   // a longer footprint (PCA extent): a quay or pontoon, m
+  double min_top_m = 0.07;     // lower top (95th percentile height): debris, m
+  double max_top_m = 0.55;     // higher: not a vessel of the table, m
+  double top_sigma_m = 0.03;   // spread of the measured top about the class's, m
+  double max_fit_cost = 60.0;  // a best cost above this: no class fits (unknown), cost units
+  // A flat top edge (a wall, a box): when at least this share of the object's azimuth bins
+  // (flat_top_min_bins or more, two processed pixels each) reach within the tolerance of
+  // its top, it is no vessel of the table.
+  double max_flat_top_share = 0.95;    // 0..1
+  double flat_top_tolerance_m = 0.03;  // m
+  int flat_top_min_bins = 8;           // count
   // A smaller vessel report whose centre is within a larger one's footprint + this is a
   // fragment of it and becomes an obstacle of unknown class, m.
   double fragment_pad_m = 0.3;
@@ -71,8 +78,8 @@ struct ObjectEstimate {
   double flip_margin = 0.0;                             // BearingEstimate::flip_margin
   double length_m = 0.0, beam_m = 0.0, height_m = 0.0;  // m
   double range_m = 0.0;                                 // horizontal, camera to centre, m
-  bool truncated = false;  // the detection touches the image side (size is a lower bound)
-  int points = 0;          // cluster size, count
+  bool truncated = false;   // the detection touches the image side (size is a lower bound)
+  int points = 0;           // cluster size, count
   double shape_cost = 0.0;  // the shape classifier's best cost (0 when it did not run)
 };
 
