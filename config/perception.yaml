@@ -63,6 +63,7 @@ pipeline:
     flat_link_height_m: 0.015 # height difference of one flat deck [m]
     flat_link_max_jump_m: 0.6 # largest depth jump along a deck [m]
     min_pixels: 8             # smaller objects are noise [decimated px]
+    open_width_px: 1          # opening of the standing mask, horizontal element (OpenCV); 1 = off [decimated px]
     min_peak_height_m: 0.05   # an object reaches this height somewhere [m]
     merge_gap_m: 0.10         # components this close in the bird's-eye view merge [m]
     stacked_merge_gap_m: 1.0  # superstructure behind a hull face merges up to this [m]

@@ -1,7 +1,8 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
-# Only the components the stages use: PCL's segmentation (RANSAC plane, Euclidean
-# clusters), filters (statistical outlier removal) and their search/kd-tree; PCL stays
-# private to src/cloud_stages.cpp.
+# Only the components the stages use: OpenCV's core and imgproc (the detector's mask
+# morphology), PCL's segmentation (RANSAC plane, Euclidean clusters), filters (statistical
+# outlier removal) and their search/kd-tree; both private, PCL only in src/cloud_stages.cpp.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree filters segmentation)
 
 helmsman_library(perception
@@ -19,8 +20,9 @@ helmsman_library(perception
     src/water_plane.cpp
     src/world.cpp
   PUBLIC helmsman::camera helmsman::support Eigen3::Eigen
-  PRIVATE ${PCL_LIBRARIES})
-target_include_directories(helmsman_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  PRIVATE opencv_core opencv_imgproc ${PCL_LIBRARIES})
+target_include_directories(helmsman_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS}
+  ${PCL_INCLUDE_DIRS})
 target_compile_definitions(helmsman_perception PRIVATE ${PCL_DEFINITIONS})
 
 # The loader of PerceptionParams (YAML, class tables from libs/scenario), apart from the

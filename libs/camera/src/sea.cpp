@@ -1,11 +1,11 @@
 #include "sea.hpp"
 
-#include "background.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "background.hpp"
 
 namespace helmsman::camera::detail {
 namespace {

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace helmsman::perception {
 namespace {
@@ -222,11 +224,23 @@ void AboveWaterDetector::detect(const DetectorInput& in, DetectorOutput& out) {
     return jump < params_.flat_link_max_jump_m &&
            std::abs(height_m_[a] - height_m_[b]) < params_.flat_link_height_m;
   };
+  // The standing mask, opened with a horizontal 3 x 1 element (OpenCV): a wave crest or a
+  // stray stereo match one or two pixels wide is not an object; a hull is wider than
+  // three processed pixels even at 15 m, and a one-row structure survives.
+  cv::Mat mask(h, w, CV_8U);
+  for (int v = 0; v < h; ++v) {
+    auto* row = mask.ptr<std::uint8_t>(v);
+    for (int u = 0; u < w; ++u) row[u] = standing(depth.index(u, v)) ? 255 : 0;
+  }
+  if (params_.open_width_px > 1) {
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_RECT, {params_.open_width_px, 1}));
+  }
   parent_.resize(depth.depth_m.size());
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const std::size_t i = depth.index(u, v);
-      parent_[i] = standing(i) ? int(i) : -1;
+      parent_[i] = mask.at<std::uint8_t>(v, u) != 0 ? int(i) : -1;
       if (parent_[i] < 0) continue;
       // Earlier neighbours: left, up-left, up, up-right.
       const int du[] = {-1, -1, 0, 1}, dv[] = {0, -1, -1, -1};

@@ -82,6 +82,7 @@ void detector_fields(Fields& f, AboveWaterDetectorParams& p) {
   f.number("flat_link_height_m", p.flat_link_height_m, kNonNegative);
   f.number("flat_link_max_jump_m", p.flat_link_max_jump_m, kNonNegative);
   f.integer("min_pixels", p.min_pixels, 1, 1000000);
+  f.integer("open_width_px", p.open_width_px, 1, 31);
   f.number("min_peak_height_m", p.min_peak_height_m, kNonNegative);
   f.number("merge_gap_m", p.merge_gap_m, kNonNegative);
   f.number("stacked_merge_gap_m", p.stacked_merge_gap_m, kNonNegative);

@@ -142,3 +142,33 @@ TEST(Pipeline, TracksAMovingVesselWithItsVelocityHeadingAndOneId) {
 
 }  // namespace
 }  // namespace helmsman::perception
+
+namespace helmsman::perception {
+namespace {
+
+// A post two processed pixels wide next to a tug: the opening (open_width_px 3) drops the
+// post and keeps the tug; without it both are objects.
+TEST(Detector, MaskOpeningDropsSpecksNarrowerThanItsElement) {
+  camera::Scene scene = test::one_body(BodyClass::kTugboat, 3, -0.6, 0.3);
+  camera::Body post = camera::default_body(9, BodyClass::kStaticBox, 3.0, 0.6, 0.0);
+  post.dimensions = {0.015, 0.015, 0.2};  // 3 full-resolution pixels at 3 m
+  scene.bodies.push_back(post);
+  const camera::Frame f = test::render_scene(scene);
+  DepthImage depth;
+  decimate(f.depth_mm, f.depth_scale_m, f.intrinsics, {}, depth);
+  const WaterPlane water = water_plane_from_pose(f.camera_pose);
+  const auto count = [&](int open_width_px) {
+    AboveWaterDetectorParams p;
+    p.min_pixels = 3;
+    p.open_width_px = open_width_px;
+    AboveWaterDetector detector{p};
+    DetectorOutput out;
+    detector.detect({f, depth, water}, out);
+    return out.detections.size();
+  };
+  EXPECT_EQ(count(1), 2u);
+  EXPECT_EQ(count(3), 1u);
+}
+
+}  // namespace
+}  // namespace helmsman::perception

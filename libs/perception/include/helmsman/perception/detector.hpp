@@ -59,7 +59,10 @@ struct AboveWaterDetectorParams {
   double flat_link_height_m = 0.015;  // height difference of one flat surface, m
   double flat_link_max_jump_m = 0.6;  // largest depth jump along it, m
   int min_pixels = 8;                 // smaller objects are noise, processed-depth pixels
-  double min_peak_height_m = 0.05;    // an object must reach this height somewhere, m
+  // Morphological opening of the standing mask with a horizontal element this wide
+  // (OpenCV): narrower specks are dropped; 1 = off, processed pixels.
+  int open_width_px = 1;
+  double min_peak_height_m = 0.05;  // an object must reach this height somewhere, m
   // Components whose image boxes touch and whose bird's-eye bounds come this close are
   // one object (a deck seen at a grazing angle breaks up row by row), m.
   double merge_gap_m = 0.10;
