@@ -37,8 +37,8 @@ struct ShapeClassifierParams {
   double max_length_m = 2.4;   // a longer footprint (PCA extent): a quay or pontoon, m
   double min_top_m = 0.07;     // lower top (95th percentile height): debris, m
   double max_top_m = 0.55;     // higher: not a vessel of the table, m
-  double top_sigma_m = 0.03;   // spread of the measured top about the class's, m
-  double max_fit_cost = 60.0;  // a best cost above this: no class fits (unknown), cost units
+  double top_sigma_m = 0.05;   // spread of the measured top about the class's, m
+  double max_fit_cost = 90.0;  // a best cost above this: no class fits (unknown), cost units
   // A flat top edge (a wall, a box): when at least this share of the object's azimuth bins
   // (flat_top_min_bins or more, two processed pixels each) reach within the tolerance of
   // its top, it is no vessel of the table.
