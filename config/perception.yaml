@@ -31,7 +31,7 @@ pipeline:
     decimation:
       factor: 2               # block size per axis [px], 1..8
       min_depth_m: 0.28       # nearer depths dropped (D435i min-Z) [m]
-      max_depth_m: 10.0       # farther depths dropped [m]
+      max_depth_m: 16.0       # farther depths dropped (the D435i reports to ~16 m) [m]
     spatial:
       enabled: true
       alpha: 0.5              # weight of the new pixel in the recursion [0..1]
@@ -49,11 +49,13 @@ pipeline:
   water:
     refine: true
     inlier_band_m: 0.04       # points this close to the prior plane fit it [m]
-    max_range_m: 6.0          # farther points not used [m]
+    max_range_m: 12.0         # farther points not used [m]
     stride_px: 3              # every n-th pixel per axis [px]
     min_inliers: 200          # fewer: keep the prior [count]
-    max_tilt_rad: 0.05        # larger tilt of the fit: rejected [rad]
-    max_height_change_m: 0.05 # larger move of the plane: rejected [m]
+    max_tilt_rad: 0.12        # larger tilt of the fit (and RANSAC's axis tolerance) [rad]
+    max_height_change_m: 0.08 # larger move of the plane: rejected [m]
+    ransac_distance_m: 0.02   # RANSAC inlier distance (PCL SACSegmentation) [m]
+    ransac_iterations: 100    # RANSAC hypotheses [count]
   detector:
     min_height_m: 0.03        # above the water = standing on it [m]
     max_height_m: 5.0         # higher: not a vessel [m]
@@ -62,6 +64,7 @@ pipeline:
     flat_link_height_m: 0.015 # height difference of one flat deck [m]
     flat_link_max_jump_m: 0.6 # largest depth jump along a deck [m]
     min_pixels: 8             # smaller objects are noise [decimated px]
+    open_width_px: 1          # opening of the standing mask, horizontal element (OpenCV); 1 = off [decimated px]
     min_peak_height_m: 0.05   # an object reaches this height somewhere [m]
     merge_gap_m: 0.10         # components this close in the bird's-eye view merge [m]
     stacked_merge_gap_m: 1.0  # superstructure behind a hull face merges up to this [m]
@@ -74,6 +77,27 @@ pipeline:
   roi:
     min_height_m: 0.03        # lower cloud points are water [m]
     max_height_m: 5.0         # higher points are not a vessel [m]
+  cloud:                      # PCL filters on each detection's cloud
+    outlier_removal: true     # StatisticalOutlierRemoval
+    outlier_mean_k: 8         # neighbours [count]
+    outlier_stddev_mul: 2.5   # drop above mean + this many sigmas [sigmas]
+    euclidean_clustering: false # EuclideanClusterExtraction: keep the largest cluster (off: see README)
+    cluster_tolerance_m: 0.08   # at zero range [m]
+    cluster_tolerance_per_range2: 0.004  # extra per squared metre of range [1/m]
+    max_points: 600           # larger clouds thinned evenly first [count]
+  shape:                      # class from shape and size, not paint
+    enabled: true             # false: the detector's hull-colour class
+    min_points: 20            # fewer cloud points: unknown [count]
+    min_width_m: 0.18         # narrower across the view: buoy, post [m]
+    max_length_m: 2.4         # longer footprint: quay, pontoon [m]
+    min_top_m: 0.07           # lower top (95th percentile height): debris [m]
+    max_top_m: 0.55           # higher: not a vessel of the table [m]
+    top_sigma_m: 0.05         # spread of the measured top about the class's [m]
+    max_fit_cost: 90.0        # best fit worse than this: unknown [cost units]
+    max_flat_top_share: 0.95  # this share of azimuth bins at the top: a wall or box [0..1]
+    flat_top_tolerance_m: 0.03  # within this of the top [m]
+    flat_top_min_bins: 8      # bins of two processed pixels needed to judge [count]
+    fragment_pad_m: 0.3       # a smaller vessel report within a larger one's footprint + this: unknown [m]
   cluster:
     half_length_weight: 1.0   # radius term w_L * L/2 (paper 0) [count]
     half_beam_weight: 1.0     # radius term w_B * B/2 (paper 1) [count]

@@ -45,6 +45,33 @@ void water_fields(Fields& f, WaterPlaneParams& p) {
   f.integer("min_inliers", p.min_inliers, 3, 1000000);
   f.number("max_tilt_rad", p.max_tilt_rad, kNonNegative);
   f.number("max_height_change_m", p.max_height_change_m, kNonNegative);
+  f.number("ransac_distance_m", p.ransac_distance_m, kPositive);
+  f.integer("ransac_iterations", p.ransac_iterations, 1, 100000);
+}
+
+void cloud_fields(Fields& f, CloudFilterParams& p) {
+  f.boolean("outlier_removal", p.outlier_removal);
+  f.integer("outlier_mean_k", p.outlier_mean_k, 1, 1000);
+  f.number("outlier_stddev_mul", p.outlier_stddev_mul, kPositive);
+  f.boolean("euclidean_clustering", p.euclidean_clustering);
+  f.number("cluster_tolerance_m", p.cluster_tolerance_m, kPositive);
+  f.number("cluster_tolerance_per_range2", p.cluster_tolerance_per_range2, kNonNegative);
+  f.integer("max_points", p.max_points, 10, 1000000);
+}
+
+void shape_fields(Fields& f, ShapeClassifierParams& p) {
+  f.boolean("enabled", p.enabled);
+  f.integer("min_points", p.min_points, 3, 1000000);
+  f.number("min_width_m", p.min_width_m, kNonNegative);
+  f.number("max_length_m", p.max_length_m, kPositive);
+  f.number("min_top_m", p.min_top_m, kNonNegative);
+  f.number("max_top_m", p.max_top_m, kPositive);
+  f.number("top_sigma_m", p.top_sigma_m, kPositive);
+  f.number("max_fit_cost", p.max_fit_cost, kPositive);
+  f.number("max_flat_top_share", p.max_flat_top_share, kUnit);
+  f.number("flat_top_tolerance_m", p.flat_top_tolerance_m, kNonNegative);
+  f.integer("flat_top_min_bins", p.flat_top_min_bins, 1, 100000);
+  f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
 }
 
 void detector_fields(Fields& f, AboveWaterDetectorParams& p) {
@@ -55,6 +82,7 @@ void detector_fields(Fields& f, AboveWaterDetectorParams& p) {
   f.number("flat_link_height_m", p.flat_link_height_m, kNonNegative);
   f.number("flat_link_max_jump_m", p.flat_link_max_jump_m, kNonNegative);
   f.integer("min_pixels", p.min_pixels, 1, 1000000);
+  f.integer("open_width_px", p.open_width_px, 1, 31);
   f.number("min_peak_height_m", p.min_peak_height_m, kNonNegative);
   f.number("merge_gap_m", p.merge_gap_m, kNonNegative);
   f.number("stacked_merge_gap_m", p.stacked_merge_gap_m, kNonNegative);
@@ -119,6 +147,8 @@ void fields(Fields& f, PerceptionParams& p) {
     c.number("min_height_m", p.roi.min_height_m, kNonNegative);
     c.number("max_height_m", p.roi.max_height_m, kPositive);
   });
+  f.section("cloud", [&](Fields& c) { cloud_fields(c, p.cloud); });
+  f.section("shape", [&](Fields& c) { shape_fields(c, p.shape); });
   f.section("cluster", [&](Fields& c) { cluster_fields(c, p.cluster); });
   f.section("bearing", [&](Fields& c) { bearing_fields(c, p.bearing); });
   f.section("measurement", [&](Fields& c) {
