@@ -97,6 +97,7 @@ pipeline:
     max_flat_top_share: 0.95  # this share of azimuth bins at the top: a wall or box [0..1]
     flat_top_tolerance_m: 0.03  # within this of the top [m]
     flat_top_min_bins: 8      # bins of two processed pixels needed to judge [count]
+    flat_top_min_width_m: 0.45  # ... and wider than this (bow-on vessels show a flat top) [m]
     fragment_pad_m: 0.3       # a smaller vessel report within a larger one's footprint + this: unknown [m]
   cluster:
     half_length_weight: 1.0   # radius term w_L * L/2 (paper 0) [count]

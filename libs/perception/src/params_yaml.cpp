@@ -71,6 +71,7 @@ void shape_fields(Fields& f, ShapeClassifierParams& p) {
   f.number("max_flat_top_share", p.max_flat_top_share, kUnit);
   f.number("flat_top_tolerance_m", p.flat_top_tolerance_m, kNonNegative);
   f.integer("flat_top_min_bins", p.flat_top_min_bins, 1, 100000);
+  f.number("flat_top_min_width_m", p.flat_top_min_width_m, kNonNegative);
   f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
 }
 

@@ -219,7 +219,10 @@ VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, co
   int bins = 0;
   const double pixel_angle = 2.0 / depth_.intrinsics.fx_px;  // two processed pixels
   const double flat = flat_top_share(cloud, camera, pixel_angle, top, s.flat_top_tolerance_m, bins);
-  if (bins >= s.flat_top_min_bins && flat >= s.max_flat_top_share) return VesselClass::kUnknown;
+  if (bins >= s.flat_top_min_bins && flat >= s.max_flat_top_share &&
+      f.width_m > s.flat_top_min_width_m) {
+    return VesselClass::kUnknown;
+  }
   VesselClass best = VesselClass::kUnknown;
   double best_cost = std::numeric_limits<double>::infinity();
   for (VesselClass c : {VesselClass::kTugboat, VesselClass::kOffshoreVessel}) {

@@ -72,6 +72,8 @@ TEST_P(KnownVessel, GivesItsPoseAndSizeBack) {
   const auto& objects = pipeline.observe(f);
   ASSERT_EQ(objects.size(), 1u);
   const ObjectEstimate& o = objects[0];
+  EXPECT_EQ(o.vessel_class, k.body_class == BodyClass::kTugboat ? VesselClass::kTugboat
+                                                                : VesselClass::kOffshoreVessel);
   const camera::BodyDimensions dims = camera::default_dimensions(k.body_class);
   EXPECT_LT((o.position_ne_m - Eigen::Vector2d(k.x, k.y)).norm(), 0.10);
   EXPECT_LT(std::abs(wrap_angle(o.heading_rad - k.psi)), std::numbers::pi / 8);

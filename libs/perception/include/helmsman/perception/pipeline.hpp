@@ -45,6 +45,9 @@ struct ShapeClassifierParams {
   double max_flat_top_share = 0.95;    // 0..1
   double flat_top_tolerance_m = 0.03;  // m
   int flat_top_min_bins = 8;           // count
+  // ... and when it is wider across the line of sight than this: a vessel seen bow- or
+  // stern-on shows only its beam, nearly all of it under a flat superstructure top, m.
+  double flat_top_min_width_m = 0.45;
   // A smaller vessel report whose centre is within a larger one's footprint + this is a
   // fragment of it and becomes an obstacle of unknown class, m.
   double fragment_pad_m = 0.3;
