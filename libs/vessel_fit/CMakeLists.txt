@@ -9,8 +9,9 @@ helmsman_library(vessel_fit
   PRIVATE NLopt::nlopt yaml-cpp)
 
 if(HELMSMAN_TESTS)
+  # 2-8 s per fit in a release build, well over ten times that in the sanitizer (Debug) one.
   helmsman_test(vessel_fit_test SOURCES test/fit_test.cpp test/record_test.cpp
-    LIBS helmsman::vessel_fit helmsman::runfolder SOURCE_DIR)
+    LIBS helmsman::vessel_fit helmsman::runfolder SOURCE_DIR TIMEOUT 900)
 endif()
 
 helmsman_benchmark(vessel_fit_bench SOURCES bench/vessel_fit_bench.cpp

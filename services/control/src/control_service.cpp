@@ -154,6 +154,7 @@ void ControlService::publish_hold(std::int64_t now_ns, const std::string& why) {
 void ControlService::deactivate() {
   state_reader_.reset();
   trajectory_reader_.reset();
+  status_reader_.reset();  // before the node's participant goes
   // Leave the thrusters stopped, not at the last set-point.
   if (command_writer_ && loop_) publish_hold(clock_->system_ns(), "service stopping");
   status_writer_.reset();
