@@ -30,7 +30,7 @@ if(HELMSMAN_TESTS)
            "start.d11_ns_per_m==3.43408" "rms_position_error_m<0.005"
            "rms_heading_error_rad<0.002" "evaluations>10")
   # Seconds in a release build, about ten times that under the sanitizers.
-  set_tests_properties(simtool.fit_json PROPERTIES TIMEOUT 600)
+  set_tests_properties(simtool.fit_json PROPERTIES TIMEOUT 1800)
   helmsman_json_test(simtool.fitted_vessel_flies COMMAND helmsman-simtool manoeuvre zigzag
     --vessel ${_fit}/fitted.yaml --json CHECKS "ok==true")
   helmsman_json_test(simtool.excite_straight_json COMMAND helmsman-simtool excite

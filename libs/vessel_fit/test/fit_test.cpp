@@ -10,6 +10,14 @@
 #include "../../vessel/test/test_support.hpp"
 #include "helmsman/vessel_fit/excitation.hpp"
 
+// A fit is seconds in a release build and many minutes in the Debug sanitizer build; its
+// memory paths are those of VesselFitRecord and simtool.fit_json, which do run there.
+#ifdef __SANITIZE_ADDRESS__
+#define SKIP_UNDER_SANITIZERS() GTEST_SKIP() << "minutes per fit under the sanitizers"
+#else
+#define SKIP_UNDER_SANITIZERS() static_cast<void>(0)
+#endif
+
 namespace hf = helmsman::vessel_fit;
 namespace hv = helmsman::vessel;
 
@@ -67,6 +75,7 @@ void expect_recovered(const hf::FitResult& r, double tolerance) {
 }  // namespace
 
 TEST(VesselFit, RecoversThirtyPercentOffWithinFivePercentOnTheTrueState) {
+  SKIP_UNDER_SANITIZERS();
   const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(false), perturbed(truth));
   print(r);
@@ -80,6 +89,7 @@ TEST(VesselFit, RecoversThirtyPercentOffWithinFivePercentOnTheTrueState) {
 // The sensor model of the vessel file: GNSS at 5 Hz with 2 cm noise and 0.1 s latency,
 // heading at 16 Hz with 0.01 rad noise, held between fixes at the 20 Hz trace rate.
 TEST(VesselFit, RecoversThirtyPercentOffWithinTenPercentWithTheSensorModel) {
+  SKIP_UNDER_SANITIZERS();
   const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(true), perturbed(truth));
   print(r);
@@ -89,6 +99,7 @@ TEST(VesselFit, RecoversThirtyPercentOffWithinTenPercentWithTheSensorModel) {
 }
 
 TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
+  SKIP_UNDER_SANITIZERS();
   const hv::VesselParams truth = hv::test::tito_neri();
   const hf::FitResult r = hf::fit_vessel(trial(true, 4), perturbed(truth, 0.7));
   print(r);
@@ -98,6 +109,7 @@ TEST(VesselFit, RecoversFromTheOtherSideWithAnotherNoiseSeed) {
 // A run that logs only the pose, at 10 Hz (a boat whose log has no velocities): every
 // window starts from velocities differenced from the poses.
 TEST(VesselFit, FitsATraceWithoutVelocitiesAtTenHertz) {
+  SKIP_UNDER_SANITIZERS();
   const hv::VesselParams truth = hv::test::tito_neri();
   auto run = hf::excitation_run(truth, {});
   std::vector<helmsman::runfolder::TraceSample> poses;
@@ -115,6 +127,7 @@ TEST(VesselFit, FitsATraceWithoutVelocitiesAtTenHertz) {
 // One window over the whole run (single shooting): the simulation of a model 30 % off
 // drifts away within seconds and the optimiser is lost; the windows are what converges.
 TEST(VesselFit, OneLongWindowDoesNotRecoverTheParameters) {
+  SKIP_UNDER_SANITIZERS();
   const hv::VesselParams truth = hv::test::tito_neri();
   hf::FitSettings s;
   s.window_s = 1000.0, s.refine_window_s = 0.0, s.max_evaluations = 400;
