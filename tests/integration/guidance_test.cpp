@@ -147,11 +147,12 @@ TEST(Guidance, PlansATrajectoryClearOfTheReportedObstacles) {
           last_plan = t->plan_id();
           ++seen_with_obstacles;
         }
-        return seen_with_obstacles >= 4;
+        // The status reader is another participant: under the sanitizers its discovery
+        // can finish after the first plans, so wait for a status too.
+        return seen_with_obstacles >= 4 && rig.watch.status().has_value();
       },
       30s))
-      << "no trajectory within 30 s";
-  ASSERT_TRUE(rig.watch.status().has_value());
+      << "no trajectory and plan status within 30 s";
   const auto t = *rig.watch.trajectory();
   const auto s = *rig.watch.status();
   EXPECT_TRUE(s.status() == msg::SOLVER_OPTIMAL || s.status() == msg::SOLVER_FEASIBLE_TIME_LIMIT)
