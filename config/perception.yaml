@@ -74,6 +74,21 @@ pipeline:
       min_saturation: 0.06           # greyer pixels do not vote [chroma units]
       max_hue_difference_rad: 0.35   # farther from every class's hue: no vote [rad]
       min_vote_fraction: 0.2         # fewer votes for the leader: unknown [0..1]
+  learned_detector:           # an ONNX detector (OpenCV DNN) instead of the one above
+    enabled: false            # true: boxes from the model; the rest of the pipeline is the same
+    model: ""                 # .onnx file, found like other config files
+    layout: yolov5            # output rows: yolov5 [1,N,5+C] or ssd [1,1,N,7]
+    input_width_px: 640       # network input size; the colour image is resized to it [px]
+    input_height_px: 640
+    scale: 0.00392156862745098  # input = (pixel - mean) * scale (1/255) [1/unit]
+    mean_r: 0.0               # per-channel mean subtracted first [0..255]
+    mean_g: 0.0
+    mean_b: 0.0
+    bgr_input: false          # the network wants B, G, R order
+    score_threshold: 0.5      # weaker detections dropped [0..1]
+    nms_iou: 0.45             # same-class boxes overlapping more: one kept [0..1]
+    max_detections: 64        # highest-scoring kept [count]
+    label_classes: ""         # class of each label, comma-separated: unknown, tugboat, offshore_vessel
   roi:
     min_height_m: 0.03        # lower cloud points are water [m]
     max_height_m: 5.0         # higher points are not a vessel [m]

@@ -39,6 +39,10 @@ void FieldReader::word(std::string_view key, std::string& value,
   reader_.fail(key, "'" + given + "' is not one of: " + list);
 }
 
+void FieldReader::text(std::string_view key, std::string& value) {
+  value = reader_.text_or(key, value);
+}
+
 void FieldReader::section(std::string_view key, const std::function<void(Fields&)>& fill) {
   if (auto child = reader_.child_if(key)) {
     FieldReader fields(*child);
@@ -63,6 +67,8 @@ void FieldList::word(std::string_view key, std::string& value,
                      const std::vector<std::string_view>&) {
   put(key, value);
 }
+
+void FieldList::text(std::string_view key, std::string& value) { put(key, value); }
 
 void FieldList::section(std::string_view key, const std::function<void(Fields&)>& fill) {
   FieldList fields(out_, prefix_ + std::string(key) + ".");

@@ -140,10 +140,55 @@ void tracker_fields(Fields& f, TrackerParams& p) {
   f.number("sure_flip_margin", p.sure_flip_margin, kNonNegative);
 }
 
+std::string label_classes_text(const std::vector<VesselClass>& classes) {
+  std::string text;
+  for (VesselClass c : classes) text += (text.empty() ? "" : ",") + std::string(to_string(c));
+  return text;
+}
+
+std::vector<VesselClass> label_classes(std::string_view text) {
+  std::vector<VesselClass> out;
+  while (!text.empty()) {
+    const auto comma = text.find(',');
+    std::string_view name = text.substr(0, comma);
+    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
+    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+    const auto c = vessel_class_named(name);
+    if (!c) {
+      throw std::invalid_argument("learned_detector.label_classes: '" + std::string(name) +
+                                  "' is not unknown, tugboat or offshore_vessel");
+    }
+    out.push_back(*c);
+    text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
+  }
+  return out;
+}
+
+void learned_detector_fields(Fields& f, OnnxDetectorParams& p) {
+  f.boolean("enabled", p.enabled);
+  f.text("model", p.model_path);
+  f.choice("layout", p.layout,
+           {{"yolov5", OnnxOutputLayout::kYoloV5}, {"ssd", OnnxOutputLayout::kSsd}});
+  f.integer("input_width_px", p.input_width_px, 1, 4096);
+  f.integer("input_height_px", p.input_height_px, 1, 4096);
+  f.number("scale", p.scale, kPositive);
+  f.number("mean_r", p.mean_r);
+  f.number("mean_g", p.mean_g);
+  f.number("mean_b", p.mean_b);
+  f.boolean("bgr_input", p.bgr_input);
+  f.number("score_threshold", p.score_threshold, kUnit);
+  f.number("nms_iou", p.nms_iou, kUnit);
+  f.integer("max_detections", p.max_detections, 1, 10000);
+  std::string classes = label_classes_text(p.class_of_label);
+  f.text("label_classes", classes);
+  p.class_of_label = label_classes(classes);
+}
+
 void fields(Fields& f, PerceptionParams& p) {
   f.section("depth", [&](Fields& c) { depth_fields(c, p.depth); });
   f.section("water", [&](Fields& c) { water_fields(c, p.water); });
   f.section("detector", [&](Fields& c) { detector_fields(c, p.detector); });
+  f.section("learned_detector", [&](Fields& c) { learned_detector_fields(c, p.learned_detector); });
   f.section("roi", [&](Fields& c) {
     c.number("min_height_m", p.roi.min_height_m, kNonNegative);
     c.number("max_height_m", p.roi.max_height_m, kPositive);
@@ -173,9 +218,13 @@ VesselClassInfo with_file_dimensions(VesselClassInfo info, const scenario::Class
 PerceptionParams read_perception_params(config::Reader r) {
   PerceptionParams p;
   config::FieldReader f(r);
-  fields(f, p);
-  r.finish();
   try {
+    fields(f, p);
+    r.finish();
+    // A relative model path is found like every other file a config names.
+    if (p.learned_detector.enabled) {
+      p.learned_detector.model_path = r.child("learned_detector").existing_file("model", "");
+    }
     validate(p);
   } catch (const std::invalid_argument& e) {
     // The library's cross-field checks, reported like any other config error.

@@ -144,6 +144,7 @@ void validate(const PerceptionParams& p) {
   require(p.detector.min_height_m >= 0 && p.detector.min_height_m < p.detector.max_height_m,
           "detector.min_height_m", "must be >= 0 and below max_height_m");
   require(p.detector.min_pixels >= 1, "detector.min_pixels", "must be >= 1");
+  validate(p.learned_detector);
   require(p.roi.min_height_m < p.roi.max_height_m, "roi.min_height_m",
           "must be below max_height_m");
   require(p.bearing.coarse_step_rad > 0 && p.bearing.fine_step_rad > 0 &&
@@ -158,7 +159,7 @@ void validate(const PerceptionParams& p) {
 }
 
 PerceptionPipeline::PerceptionPipeline(PerceptionParams params)
-    : PerceptionPipeline(params, std::make_unique<AboveWaterDetector>(params.detector),
+    : PerceptionPipeline(params, make_detector(params.detector, params.learned_detector),
                          std::make_unique<ProfileFitBearingEstimator>(params.bearing)) {}
 
 PerceptionPipeline::PerceptionPipeline(PerceptionParams params, std::unique_ptr<Detector> detector,

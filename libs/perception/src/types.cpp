@@ -7,10 +7,15 @@
 
 namespace helmsman::perception {
 
-const char* to_string(VesselClass c) {
-  constexpr std::array kNames{"unknown", "tugboat", "offshore_vessel"};
-  static_assert(support::covers<VesselClass::kOffshoreVessel>(kNames));
-  return support::lookup(kNames, c, "unknown");
+namespace {
+constexpr std::array kClassNames{"unknown", "tugboat", "offshore_vessel"};
+static_assert(support::covers<VesselClass::kOffshoreVessel>(kClassNames));
+}  // namespace
+
+const char* to_string(VesselClass c) { return support::lookup(kClassNames, c, "unknown"); }
+
+std::optional<VesselClass> vessel_class_named(std::string_view name) {
+  return support::find_name<VesselClass>(kClassNames, name);
 }
 
 double intersection_over_union(const ImageBox& a, const ImageBox& b) {

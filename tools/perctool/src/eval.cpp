@@ -419,7 +419,7 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
   cam::RgbdRenderer renderer(rp, o.seed);
   const per::PerceptionParams params = per::load_perception_params(o.config_path);
   per::PerceptionPipeline pipeline(params,
-                                   std::make_unique<per::AboveWaterDetector>(params.detector),
+                                   per::make_detector(params.detector, params.learned_detector),
                                    make_bearing(o.bearing, params));
   std::mt19937_64 rng(o.seed);
   const std::vector<double>& edges = band_edges(o.world);

@@ -29,6 +29,8 @@ class Fields {
   // One of the allowed words.
   virtual void word(std::string_view key, std::string& value,
                     const std::vector<std::string_view>& allowed) = 0;
+  // Free text (a file name, a list the caller parses).
+  virtual void text(std::string_view key, std::string& value) = 0;
   // A nested map; when absent its fields keep their values.
   virtual void section(std::string_view key, const std::function<void(Fields&)>& fill) = 0;
 
@@ -58,6 +60,7 @@ class FieldReader final : public Fields {
   void boolean(std::string_view key, bool& value) override;
   void word(std::string_view key, std::string& value,
             const std::vector<std::string_view>& allowed) override;
+  void text(std::string_view key, std::string& value) override;
   void section(std::string_view key, const std::function<void(Fields&)>& fill) override;
 
  private:
@@ -74,6 +77,7 @@ class FieldList final : public Fields {
   void boolean(std::string_view key, bool& value) override;
   void word(std::string_view key, std::string& value,
             const std::vector<std::string_view>& allowed) override;
+  void text(std::string_view key, std::string& value) override;
   void section(std::string_view key, const std::function<void(Fields&)>& fill) override;
 
  private:

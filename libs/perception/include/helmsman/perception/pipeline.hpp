@@ -14,6 +14,7 @@
 #include "helmsman/perception/cloud_stages.hpp"
 #include "helmsman/perception/depth_processing.hpp"
 #include "helmsman/perception/detector.hpp"
+#include "helmsman/perception/onnx_detector.hpp"
 #include "helmsman/perception/point_cloud.hpp"
 #include "helmsman/perception/tracker.hpp"
 #include "helmsman/perception/types.hpp"
@@ -57,6 +58,7 @@ struct PerceptionParams {
   DepthProcessingParams depth;
   WaterPlaneParams water;
   AboveWaterDetectorParams detector;  // for the default detector
+  OnnxDetectorParams learned_detector;  // replaces it when enabled
   RoiCloudParams roi;
   CloudFilterParams cloud;
   ShapeClassifierParams shape;

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
 namespace helmsman::perception {
 
@@ -13,6 +15,8 @@ namespace helmsman::perception {
 enum class VesselClass : std::uint8_t { kUnknown, kTugboat, kOffshoreVessel };
 
 const char* to_string(VesselClass c);
+// The class named as to_string names it, if any.
+std::optional<VesselClass> vessel_class_named(std::string_view name);
 
 // What perception knows about a class: the look-up table the paper uses for the beam,
 // extended with the layout cues the bearing estimator needs for bow/stern.
