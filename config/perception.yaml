@@ -114,6 +114,7 @@ pipeline:
     flat_top_min_bins: 8      # bins of two processed pixels needed to judge [count]
     flat_top_min_width_m: 0.45  # ... and wider than this (bow-on vessels show a flat top) [m]
     fragment_pad_m: 0.3       # a smaller vessel report within a larger one's footprint + this: unknown [m]
+    split_rejected: true      # an object no class fits: its Euclidean clusters classified one by one
   cluster:
     half_length_weight: 1.0   # radius term w_L * L/2 (paper 0) [count]
     half_beam_weight: 1.0     # radius term w_B * B/2 (paper 1) [count]

@@ -76,6 +76,42 @@ WaterPlaneFit fit_water_plane_ransac(const DepthImage& depth, const WaterPlane& 
   return fit;
 }
 
+namespace {
+
+// Relative to the first point: float precision far from the origin.
+std::shared_ptr<Cloud> to_pcl(const std::vector<CloudPoint>& points) {
+  auto cloud = std::make_shared<Cloud>();
+  cloud->reserve(points.size());
+  const Eigen::Vector3d origin = points.front().ned_m;
+  for (const CloudPoint& q : points) {
+    const Eigen::Vector3f r = (q.ned_m - origin).cast<float>();
+    cloud->push_back(pcl::PointXYZ(r.x(), r.y(), r.z()));
+  }
+  return cloud;
+}
+
+double tolerance_at(const CloudFilterParams& p, double range_m) {
+  return p.cluster_tolerance_m + p.cluster_tolerance_per_range2 * range_m * range_m;
+}
+
+// Sorted largest first.
+std::vector<pcl::PointIndices> extract_clusters(
+    const std::shared_ptr<Cloud>& cloud,
+    const std::shared_ptr<pcl::search::KdTree<pcl::PointXYZ>>& tree, const std::vector<int>& subset,
+    double tolerance_m, int min_points) {
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(tolerance_m);
+  ec.setMinClusterSize(min_points);
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(cloud);
+  ec.setIndices(std::make_shared<pcl::Indices>(subset));
+  std::vector<pcl::PointIndices> clusters;
+  ec.extract(clusters);
+  return clusters;
+}
+
+}  // namespace
+
 void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d& camera_ned_m,
                          const CloudFilterParams& p) {
   if (points.size() < std::size_t(p.outlier_mean_k) + 1) return;
@@ -86,13 +122,7 @@ void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d&
     for (std::size_t i = 0; i < points.size(); i += step) points[kept++] = points[i];
     points.resize(kept);
   }
-  auto cloud = std::make_shared<Cloud>();
-  cloud->reserve(points.size());
-  const Eigen::Vector3d origin = points.front().ned_m;  // float precision far from the origin
-  for (const CloudPoint& q : points) {
-    const Eigen::Vector3f r = (q.ned_m - origin).cast<float>();
-    cloud->push_back(pcl::PointXYZ(r.x(), r.y(), r.z()));
-  }
+  auto cloud = to_pcl(points);
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   tree->setInputCloud(cloud);
   std::vector<int> kept_index;
@@ -110,15 +140,8 @@ void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d&
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int i : kept_index) mean += points[std::size_t(i)].ned_m;
     const double range = (mean / double(kept_index.size()) - camera_ned_m).head<2>().norm();
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(p.cluster_tolerance_m + p.cluster_tolerance_per_range2 * range * range);
-    ec.setMinClusterSize(1);
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(cloud);
-    auto indices = std::make_shared<pcl::Indices>(kept_index);
-    ec.setIndices(indices);
-    std::vector<pcl::PointIndices> clusters;
-    ec.extract(clusters);  // sorted largest first
+    const std::vector<pcl::PointIndices> clusters =
+        extract_clusters(cloud, tree, kept_index, tolerance_at(p, range), 1);
     if (!clusters.empty()) kept_index = clusters.front().indices;
   }
   std::sort(kept_index.begin(), kept_index.end());
@@ -126,6 +149,31 @@ void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d&
   out.reserve(kept_index.size());
   for (int i : kept_index) out.push_back(points[std::size_t(i)]);
   points.swap(out);
+}
+
+std::vector<std::vector<CloudPoint>> euclidean_clusters(const std::vector<CloudPoint>& points,
+                                                        const Eigen::Vector3d& camera_ned_m,
+                                                        const CloudFilterParams& params,
+                                                        int min_points) {
+  std::vector<std::vector<CloudPoint>> out;
+  if (points.size() < 2 || min_points < 1) return out;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const CloudPoint& q : points) mean += q.ned_m;
+  const double range = (mean / double(points.size()) - camera_ned_m).head<2>().norm();
+  auto cloud = to_pcl(points);
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  std::vector<int> all(points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  for (const pcl::PointIndices& c :
+       extract_clusters(cloud, tree, all, tolerance_at(params, range), min_points)) {
+    std::vector<int> index = c.indices;
+    std::sort(index.begin(), index.end());
+    std::vector<CloudPoint>& cluster = out.emplace_back();
+    cluster.reserve(index.size());
+    for (int i : index) cluster.push_back(points[std::size_t(i)]);
+  }
+  return out;
 }
 
 }  // namespace helmsman::perception

@@ -73,6 +73,7 @@ void shape_fields(Fields& f, ShapeClassifierParams& p) {
   f.integer("flat_top_min_bins", p.flat_top_min_bins, 1, 100000);
   f.number("flat_top_min_width_m", p.flat_top_min_width_m, kNonNegative);
   f.number("fragment_pad_m", p.fragment_pad_m, kNonNegative);
+  f.boolean("split_rejected", p.split_rejected);
 }
 
 void detector_fields(Fields& f, AboveWaterDetectorParams& p) {

@@ -93,10 +93,6 @@ double flat_top_share(const std::vector<CloudPoint>& cloud, const Eigen::Vector2
 // Whether a nearer object hides the detection's left / right end: in most of its rows the
 // processed pixel just beyond its outermost pixel belongs to another object at least
 // kOcclusionGapM nearer.
-struct Occlusion {
-  bool left = false, right = false;
-};
-
 Occlusion occlusion_of(const DepthImage& depth, const std::vector<int>& labels,
                        const Detection& d) {
   constexpr double kOcclusionGapM = 0.3;
@@ -200,14 +196,13 @@ const DetectorOutput& PerceptionPipeline::detect(const camera::Frame& frame) {
 
 VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, const Detection& d,
                                                   const std::vector<CloudPoint>& cloud,
-                                                  double& cost) {
+                                                  Occlusion hidden, double& cost) {
   const ShapeClassifierParams& s = params_.shape;
   if (int(cloud.size()) < s.min_points) return VesselClass::kUnknown;
   const Eigen::Vector2d camera = frame.camera_pose.position_ned_m.head<2>();
   const double top = quantile_height(cloud, 0.95);
   if (top < s.min_top_m || top > s.max_top_m) return VesselClass::kUnknown;
   const int edge = depth_.scale;
-  const Occlusion hidden = occlusion_of(depth_, detections_.labels, d);
   const bool low_cut = d.box.u_min <= edge || hidden.left;
   const bool high_cut = d.box.u_max >= frame.width() - edge || hidden.right;
   // Cut off on both sides (a quay between two vessels in front of it): its extent is
@@ -244,14 +239,21 @@ VesselClass PerceptionPipeline::classify_by_shape(const camera::Frame& frame, co
 
 ObjectEstimate PerceptionPipeline::estimate_one(const camera::Frame& frame, const Detection& d,
                                                 std::vector<CloudPoint>& cloud) {
-  ObjectEstimate e;
-  e.detection = d;
   const camera::CameraPose& pose = frame.camera_pose;
   extract_roi_cloud(depth_, d.box, detections_.labels, d.label, water_.plane, pose, params_.roi,
                     cloud);
   filter_object_cloud(cloud, pose.position_ned_m, params_.cloud);
-  e.vessel_class =
-      params_.shape.enabled ? classify_by_shape(frame, d, cloud, e.shape_cost) : d.vessel_class;
+  return estimate_cloud(frame, d, cloud, occlusion_of(depth_, detections_.labels, d));
+}
+
+ObjectEstimate PerceptionPipeline::estimate_cloud(const camera::Frame& frame, const Detection& d,
+                                                  std::vector<CloudPoint>& cloud,
+                                                  Occlusion hidden) {
+  ObjectEstimate e;
+  e.detection = d;
+  const camera::CameraPose& pose = frame.camera_pose;
+  e.vessel_class = params_.shape.enabled ? classify_by_shape(frame, d, cloud, hidden, e.shape_cost)
+                                         : d.vessel_class;
   e.detection.vessel_class = e.vessel_class;
   const bool known = e.vessel_class != VesselClass::kUnknown;
   const VesselClassInfo* vessel = known ? &params_.classes[e.vessel_class] : nullptr;
@@ -324,12 +326,108 @@ void suppress_fragments(std::vector<ObjectEstimate>& estimates, double pad_m) {
 
 }  // namespace
 
+namespace {
+
+struct Part {
+  std::vector<CloudPoint> cloud;
+  ImageBox box;
+  double range_m = 0.0;
+};
+
+// The full-resolution image box of points seen from the frame's camera.
+ImageBox image_box_of(const std::vector<CloudPoint>& points, const camera::Frame& frame) {
+  double u0 = frame.width(), v0 = frame.height(), u1 = 0.0, v1 = 0.0;
+  for (const CloudPoint& p : points) {
+    const Eigen::Vector3d o = frame.camera_pose.to_optical(p.ned_m);
+    if (!(o.z() > 0.0)) continue;
+    const Eigen::Vector2d uv = camera::project(frame.intrinsics, o);
+    u0 = std::min(u0, uv.x());
+    v0 = std::min(v0, uv.y());
+    u1 = std::max(u1, uv.x());
+    v1 = std::max(v1, uv.y());
+  }
+  ImageBox b;
+  b.u_min = std::clamp(int(std::floor(u0)), 0, frame.width());
+  b.v_min = std::clamp(int(std::floor(v0)), 0, frame.height());
+  b.u_max = std::clamp(int(std::ceil(u1)) + 1, 0, frame.width());
+  b.v_max = std::clamp(int(std::ceil(v1)) + 1, 0, frame.height());
+  return b;
+}
+
+// A part's end is hidden where a nearer part reaches within `reach_px` of it, or where
+// it is the whole object's end and that was hidden.
+Occlusion occlusion_among(const std::vector<Part>& parts, std::size_t i, const ImageBox& whole,
+                          Occlusion whole_hidden, int reach_px) {
+  const Part& p = parts[i];
+  Occlusion o;
+  o.left = whole_hidden.left && p.box.u_min <= whole.u_min + reach_px;
+  o.right = whole_hidden.right && p.box.u_max >= whole.u_max - reach_px;
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    const Part& q = parts[j];
+    if (j == i || q.range_m >= p.range_m) continue;
+    o.left = o.left || (q.box.u_min < p.box.u_min && q.box.u_max >= p.box.u_min - reach_px);
+    o.right = o.right || (q.box.u_max > p.box.u_max && q.box.u_min <= p.box.u_max + reach_px);
+  }
+  return o;
+}
+
+}  // namespace
+
+std::vector<ObjectEstimate> PerceptionPipeline::split_rejected(const camera::Frame& frame,
+                                                               const Detection& d) {
+  // One tolerance: finer ones (tried: 0.5 and 0.25 of it) split quay walls into tug-sized
+  // pieces (hard world: 23 -> 34 false vessels for +0.5 % recall).
+  const Eigen::Vector3d camera = frame.camera_pose.position_ned_m;
+  // From the unthinned cloud: thinned to max_points for the whole, a hull in front of a
+  // long quay keeps too few points to be classed.
+  std::vector<CloudPoint> raw;
+  extract_roi_cloud(depth_, d.box, detections_.labels, d.label, water_.plane, frame.camera_pose,
+                    params_.roi, raw);
+  std::vector<Part> parts;
+  for (auto& c : euclidean_clusters(raw, camera, params_.cloud, params_.shape.min_points)) {
+    filter_object_cloud(c, camera, params_.cloud);
+    if (int(c.size()) < params_.shape.min_points) continue;
+    Part& p = parts.emplace_back();
+    p.box = image_box_of(c, frame);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const CloudPoint& q : c) mean += q.ned_m;
+    p.range_m = (mean / double(c.size()) - camera).head<2>().norm();
+    p.cloud = std::move(c);
+  }
+  if (parts.size() < 2) return {};
+  const Occlusion whole_hidden = occlusion_of(depth_, detections_.labels, d);
+  std::vector<ObjectEstimate> out;
+  bool any_vessel = false;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    Detection part = d;
+    part.box = parts[i].box;
+    part.label = -1;  // the mask's label is the whole object's
+    part.pixel_count = int(parts[i].cloud.size());
+    const Occlusion hidden = occlusion_among(parts, i, d.box, whole_hidden, 2 * depth_.scale);
+    ObjectEstimate e = estimate_cloud(frame, part, parts[i].cloud, hidden);
+    if (e.points < params_.min_cluster_points) continue;
+    any_vessel = any_vessel || e.vessel_class != VesselClass::kUnknown;
+    out.push_back(e);
+  }
+  if (!any_vessel) return {};
+  return out;
+}
+
 const std::vector<ObjectEstimate>& PerceptionPipeline::estimate_objects(
     const camera::Frame& frame) {
   estimates_.clear();
   clouds_.resize(detections_.detections.size());
   for (std::size_t i = 0; i < detections_.detections.size(); ++i) {
-    ObjectEstimate e = estimate_one(frame, detections_.detections[i], clouds_[i]);
+    const Detection& d = detections_.detections[i];
+    ObjectEstimate e = estimate_one(frame, d, clouds_[i]);
+    if (e.vessel_class == VesselClass::kUnknown && params_.shape.split_rejected &&
+        params_.shape.enabled) {
+      std::vector<ObjectEstimate> parts = split_rejected(frame, d);
+      if (!parts.empty()) {
+        estimates_.insert(estimates_.end(), parts.begin(), parts.end());
+        continue;
+      }
+    }
     if (e.points >= params_.min_cluster_points) estimates_.push_back(e);
   }
   if (params_.shape.enabled) suppress_fragments(estimates_, params_.shape.fragment_pad_m);

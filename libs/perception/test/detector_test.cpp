@@ -102,6 +102,31 @@ TEST(Pipeline, StaticBoxIsAnUnknownObstacleWithItsExtent) {
   EXPECT_NEAR(objects[0].position_ne_m.y(), 0.0, 0.1);
 }
 
+// A tug 0.45 m in front of a quay wall is one object in the image (the stacked rule joins
+// them); no class fits the whole, so its Euclidean clusters are classified one by one.
+TEST(Pipeline, ATugInFrontOfAQuayIsSplitFromIt) {
+  camera::Scene scene = test::one_body(BodyClass::kTugboat, 5.0, 0.0, 1.5707963);
+  camera::Body quay = camera::default_body(2, BodyClass::kStaticBox, 5.8, 0.0, 1.5707963);
+  quay.dimensions = {6.0, 0.4, 0.3};
+  scene.bodies.push_back(quay);
+  const camera::Frame f = test::render_scene(scene);
+  const auto tugs = [&](bool split) {
+    PerceptionParams p;
+    p.shape.split_rejected = split;
+    PerceptionPipeline pipeline{p};
+    std::vector<ObjectEstimate> found;
+    for (const ObjectEstimate& e : pipeline.observe(f)) {
+      if (e.vessel_class == VesselClass::kTugboat) found.push_back(e);
+    }
+    return found;
+  };
+  EXPECT_TRUE(tugs(false).empty()) << "the scene no longer joins the tug and the quay";
+  const auto split = tugs(true);
+  ASSERT_EQ(split.size(), 1u);
+  EXPECT_NEAR(split[0].position_ne_m.x(), 5.0, 0.15);
+  EXPECT_NEAR(split[0].position_ne_m.y(), 0.0, 0.15);
+}
+
 TEST(ColourClassifier, UsesHullChromaticity) {
   const ClassTable t;
   const ColourClassifierParams p;

@@ -348,6 +348,23 @@ std::uint32_t body_in(const cam::Frame& f, const per::ImageBox& box) {
   return best;
 }
 
+// A missed vessel and what perception made of its pixels instead (objects whose boxes
+// overlap its box, of any class): tells a detector miss from a classifier reject.
+void report_miss(const GroundTruth& g, const std::vector<per::ObjectEstimate>& est) {
+  std::cerr << "  MISSED " << (g.body.body_class == cam::BodyClass::kTugboat ? "tug" : "osv")
+            << " r=" << g.range_m << " pixels=" << g.pixels << " box " << g.box.u_min << ","
+            << g.box.v_min << "-" << g.box.u_max << "," << g.box.v_max << "\n";
+  for (const per::ObjectEstimate& e : est) {
+    const double iou = per::intersection_over_union(g.box, e.detection.box);
+    if (iou <= 0.0) continue;
+    const per::ImageBox& b = e.detection.box;
+    std::cerr << "    overlapped by " << per::to_string(e.vessel_class) << " box " << b.u_min << ","
+              << b.v_min << "-" << b.u_max << "," << b.v_max << " iou=" << iou
+              << " points=" << e.points << " cost=" << e.shape_cost << " h=" << e.height_m
+              << " length=" << e.length_m << " beam=" << e.beam_m << "\n";
+  }
+}
+
 void report_frame(int index, const cam::Frame& frame, const std::vector<GroundTruth>& gts,
                   const std::vector<per::ObjectEstimate>& est, const std::vector<int>& of_gt) {
   std::cerr << "frame " << index << ": " << gts.size() << " gt, " << est.size() << " est\n";
@@ -447,7 +464,7 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
       if (of_gt[g] >= 0)
         score_match(gts[g], est[std::size_t(of_gt[g])], t, o.verbose);
       else if (o.verbose)
-        std::cerr << "  MISSED r=" << gts[g].range_m << " pixels=" << gts[g].pixels << "\n";
+        report_miss(gts[g], est);
       bands[std::size_t(band_of(edges, gts[g].range_m))].add(t);
       if (gts[g].range_m <= kTargetRange) within_target.add(t);
     }

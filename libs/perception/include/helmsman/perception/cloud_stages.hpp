@@ -42,4 +42,12 @@ struct CloudFilterParams {
 void filter_object_cloud(std::vector<CloudPoint>& points, const Eigen::Vector3d& camera_ned_m,
                          const CloudFilterParams& params);
 
+// The clusters of points (pcl::EuclideanClusterExtraction with the tolerance above at the
+// cloud's mean range), largest first, each of at least min_points: the objects a 2-D
+// detection joined (a vessel in front of a quay, two hulls on one bearing).
+std::vector<std::vector<CloudPoint>> euclidean_clusters(const std::vector<CloudPoint>& points,
+                                                        const Eigen::Vector3d& camera_ned_m,
+                                                        const CloudFilterParams& params,
+                                                        int min_points);
+
 }  // namespace helmsman::perception

@@ -52,12 +52,21 @@ struct ShapeClassifierParams {
   // A smaller vessel report whose centre is within a larger one's footprint + this is a
   // fragment of it and becomes an obstacle of unknown class, m.
   double fragment_pad_m = 0.3;
+  // An object no class fits is split into its Euclidean clusters (CloudFilterParams'
+  // tolerance, PCL), each classified on its own: a vessel joined in the image to a quay
+  // behind it or to another hull. Kept whole when no part is a vessel.
+  bool split_rejected = true;
+};
+
+// Whether a nearer object hides an object's left / right end in the image.
+struct Occlusion {
+  bool left = false, right = false;
 };
 
 struct PerceptionParams {
   DepthProcessingParams depth;
   WaterPlaneParams water;
-  AboveWaterDetectorParams detector;  // for the default detector
+  AboveWaterDetectorParams detector;    // for the default detector
   OnnxDetectorParams learned_detector;  // replaces it when enabled
   RoiCloudParams roi;
   CloudFilterParams cloud;
@@ -115,9 +124,15 @@ class PerceptionPipeline {
  private:
   ObjectEstimate estimate_one(const camera::Frame& frame, const Detection& d,
                               std::vector<CloudPoint>& cloud);
+  // The estimate of an object whose filtered cloud is given.
+  ObjectEstimate estimate_cloud(const camera::Frame& frame, const Detection& d,
+                                std::vector<CloudPoint>& cloud, Occlusion hidden);
+  // The parts of a rejected object, when one of them is a vessel; else nothing.
+  std::vector<ObjectEstimate> split_rejected(const camera::Frame& frame, const Detection& d);
   // The class by shape and size (ShapeClassifierParams), kUnknown for no vessel.
   VesselClass classify_by_shape(const camera::Frame& frame, const Detection& d,
-                                const std::vector<CloudPoint>& cloud, double& cost);
+                                const std::vector<CloudPoint>& cloud, Occlusion hidden,
+                                double& cost);
 
   PerceptionParams params_;
   std::unique_ptr<Detector> detector_;
