@@ -5,7 +5,7 @@
 set -u
 root="$1" build="$2"
 runs=$(mktemp -d)
-domain=$((150 + $$ % 60))
+domain=$((216 + $$ % 14))  # above the C++ tests' 20-199 and the config tests' 200-215
 export HELMSMAN_BUILD_DIR="$build" HELMSMAN_RUNS="$runs"
 status="$build/tools/status/helmsman-status"
 fail() { echo "FAIL: $*"; "$root/helmsman" down; cat "$runs"/current/*.log | tail -30; exit 1; }
