@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
@@ -17,16 +21,51 @@ namespace {
 using Server = websocketpp::server<websocketpp::config::asio>;
 using Handle = websocketpp::connection_hdl;
 
+struct WebFile {
+  std::string content_type;
+  std::string body;
+};
+
+std::string content_type(const std::filesystem::path& p) {
+  const std::string ext = p.extension().string();
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".png") return "image/png";
+  return "application/octet-stream";
+}
+
+// Every regular file directly in dir, by request path ("/" is index.html).
+std::map<std::string, WebFile> load_web(const std::string& dir) {
+  std::map<std::string, WebFile> out;
+  if (dir.empty()) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream body;
+    body << in.rdbuf();
+    out["/" + entry.path().filename().string()] = {content_type(entry.path()), body.str()};
+  }
+  if (out.count("/index.html") == 0) {
+    throw std::runtime_error("bridge: no index.html in the dashboard's directory " + dir);
+  }
+  out["/"] = out["/index.html"];
+  return out;
+}
+
 }  // namespace
 
 struct LiveServer::Impl {
   LiveOptions settings;
   std::vector<Channel> channels;
-  std::string schema;
+  std::map<std::string, WebFile> web;  // "/index.html" -> its type and bytes
+  std::mutex state_mutex;
+  std::string state = "{}";
   Server server;
   std::map<Handle, ClientSubscriptions, std::owner_less<Handle>> clients;  // I/O thread only
   std::atomic<std::uint64_t> queued_bytes{0};
-  std::atomic<std::uint64_t> client_count{0}, sent{0}, dropped{0}, rejected{0};
+  std::atomic<std::uint64_t> client_count{0}, sent{0}, dropped{0}, rejected{0}, http{0};
   std::thread io;
   std::unique_ptr<boost::asio::steady_timer> stop_deadline;  // set once shutting down
 
@@ -56,7 +95,7 @@ struct LiveServer::Impl {
     clients.emplace(h, ClientSubscriptions(channels));
     client_count = clients.size();
     send_text(h, server_info("helmsman-bridge", std::to_string(::getpid())));
-    send_text(h, advertise(channels, schema));
+    send_text(h, advertise(channels));
   }
 
   void close(Handle h) {
@@ -72,6 +111,31 @@ struct LiveServer::Impl {
       reply(h, c->second.handle_text(m->get_payload()));
     } else {
       reply(h, c->second.handle_binary());
+    }
+  }
+
+  // A request that is no WebSocket upgrade: the dashboard's files and its /state.
+  void serve_http(Handle h) {
+    ++http;
+    const auto con = server.get_con_from_hdl(h);
+    std::string resource = con->get_resource();
+    resource = resource.substr(0, resource.find('?'));
+    con->append_header("Cache-Control", "no-store");
+    if (con->get_request().get_method() != "GET") {
+      con->set_status(websocketpp::http::status_code::method_not_allowed);
+      con->set_body("GET only\n");
+    } else if (resource == "/state") {
+      std::lock_guard lock(state_mutex);
+      con->append_header("Content-Type", "application/json");
+      con->set_body(state);
+      con->set_status(websocketpp::http::status_code::ok);
+    } else if (const auto f = web.find(resource); f != web.end()) {
+      con->append_header("Content-Type", f->second.content_type);
+      con->set_body(f->second.body);
+      con->set_status(websocketpp::http::status_code::ok);
+    } else {
+      con->set_status(websocketpp::http::status_code::not_found);
+      con->set_body("not found: " + resource + "\n");
     }
   }
 
@@ -102,6 +166,7 @@ struct LiveServer::Impl {
     server.set_close_handler([this](Handle h) { close(h); });
     server.set_fail_handler([this](Handle h) { close(h); });
     server.set_message_handler([this](Handle h, Server::message_ptr m) { message(h, m); });
+    server.set_http_handler([this](Handle h) { serve_http(h); });
     boost::system::error_code ec;
     const auto address = boost::asio::ip::make_address(settings.bind_address, ec);
     if (ec) throw std::runtime_error("bridge: bad bind_address '" + settings.bind_address + "'");
@@ -137,13 +202,17 @@ struct LiveServer::Impl {
   }
 };
 
-LiveServer::LiveServer(const LiveOptions& settings, std::vector<Channel> channels,
-                       std::string schema)
+LiveServer::LiveServer(const LiveOptions& settings, std::vector<Channel> channels)
     : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
   impl_->channels = std::move(channels);
-  impl_->schema = std::move(schema);
+  impl_->web = load_web(settings.web_dir);
   impl_->listen();
+}
+
+void LiveServer::set_state(std::string json) {
+  std::lock_guard lock(impl_->state_mutex);
+  impl_->state = std::move(json);
 }
 
 LiveServer::~LiveServer() { impl_->shut_down(); }
@@ -166,7 +235,7 @@ void LiveServer::publish(std::uint32_t channel_id, std::int64_t log_time_ns,
 }
 
 LiveStats LiveServer::stats() const {
-  return {impl_->client_count, impl_->sent, impl_->dropped, impl_->rejected};
+  return {impl_->client_count, impl_->sent, impl_->dropped, impl_->rejected, impl_->http};
 }
 
 }  // namespace helmsman::bridge_service

@@ -38,14 +38,14 @@ std::string server_info(std::string_view name, std::string_view session_id) {
       .dump();
 }
 
-std::string advertise(const std::vector<Channel>& channels, std::string_view schema_text) {
+std::string advertise(const std::vector<Channel>& channels) {
   json list = json::array();
   for (const auto& c : channels) {
     list.push_back({{"id", c.id},
                     {"topic", c.topic},
                     {"encoding", "cdr"},
                     {"schemaName", c.schema_name},
-                    {"schema", schema_text},
+                    {"schema", c.schema},
                     {"schemaEncoding", "omgidl"}});
   }
   return json{{"op", "advertise"}, {"channels", std::move(list)}}.dump();

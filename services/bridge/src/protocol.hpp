@@ -14,20 +14,21 @@ namespace helmsman::bridge_service {
 
 inline constexpr std::string_view kSubprotocol = "foxglove.websocket.v1";
 
-// A contract topic offered to clients: CDR messages, its type in the omgidl schema text.
+// A topic offered to clients: CDR messages, its type in the omgidl schema text.
 struct Channel {
   std::uint32_t id = 0;
   std::string topic;        // "helmsman/vessel_state"
   std::string schema_name;  // "helmsman::msg::VesselState"
+  std::string_view schema;  // omgidl text holding the type; static storage (compiled-in IDL)
 };
 
 enum class StatusLevel { kInfo = 0, kWarning = 1, kError = 2 };
 
 // {"op":"serverInfo",...}: no optional capabilities (clients only subscribe).
 std::string server_info(std::string_view name, std::string_view session_id);
-// {"op":"advertise","channels":[...]}: every channel with encoding cdr and the IDL text
-// (holding every message type) as its omgidl schema.
-std::string advertise(const std::vector<Channel>& channels, std::string_view schema_text);
+// {"op":"advertise","channels":[...]}: every channel with encoding cdr and its IDL text as
+// its omgidl schema.
+std::string advertise(const std::vector<Channel>& channels);
 std::string status(StatusLevel level, std::string_view message);
 
 // Binary message data: opcode 0x01, uint32 subscription id, uint64 log time [ns], payload

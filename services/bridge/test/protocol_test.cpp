@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "helmsman/config/reader.hpp"
@@ -16,8 +17,10 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<Channel> kChannels = {{1, "helmsman/vessel_state", "helmsman::msg::VesselState"},
-                                        {2, "helmsman/plan_status", "helmsman::msg::PlanStatus"}};
+const std::vector<Channel> kChannels = {
+    {1, "helmsman/vessel_state", "helmsman::msg::VesselState", "module helmsman { };"},
+    {2, "helmsman/plan_status", "helmsman::msg::PlanStatus", "module helmsman { };"},
+    {3, "/scene", "foxglove::SceneUpdate", "module foxglove { };"}};
 
 json only_status(const std::vector<std::string>& replies) {
   EXPECT_EQ(replies.size(), 1u);
@@ -33,9 +36,10 @@ TEST(BridgeProtocol, ServerInfoNamesTheServerAndNoCapabilities) {
 }
 
 TEST(BridgeProtocol, AdvertiseGivesEveryChannelCdrWithTheOmgidlSchema) {
-  const json j = json::parse(advertise(kChannels, "module helmsman { };"));
+  const json j = json::parse(advertise(kChannels));
   EXPECT_EQ(j["op"], "advertise");
-  ASSERT_EQ(j["channels"].size(), 2u);
+  ASSERT_EQ(j["channels"].size(), 3u);
+  EXPECT_EQ(j["channels"][2]["schema"], "module foxglove { };") << "each channel its own schema";
   const json& c = j["channels"][1];
   EXPECT_EQ(c["id"], 2);
   EXPECT_EQ(c["topic"], "helmsman/plan_status");
@@ -115,34 +119,57 @@ TEST(BridgeSubscriptions, ADuplicateIdOrChannelIsRejectedTheRestApplies) {
 
 TEST(BridgeSettings, DefaultsAndChannelsFromTheContract) {
   auto reader = config::Reader::from_string("{}", "bridge.yaml");
-  const BridgeSettings s = read_settings(reader);
+  const BridgeSettings s = read_settings(reader, HELMSMAN_SOURCE_DIR);
   EXPECT_EQ(s.port, 8765);
   EXPECT_EQ(s.bind_address, "127.0.0.1");
   const auto& contract = contract::embedded();
-  const auto channels = select_channels(contract, s);
+  const auto channels = select_channels(contract, s, "idl");
   EXPECT_EQ(channels.size(), contract.subscribed_by("bridge").size() - 1) << "no camera by default";
   for (std::size_t i = 0; i < channels.size(); ++i) {
     EXPECT_EQ(channels[i].id, i + 1);
     EXPECT_EQ(channels[i].schema_name, contract.topic(channels[i].topic).type);
     EXPECT_NE(channels[i].topic, "helmsman/camera_frame");
+    EXPECT_EQ(channels[i].schema, "idl");
   }
+  EXPECT_DOUBLE_EQ(s.scene_rate_hz, 5.0);
+  EXPECT_DOUBLE_EQ(s.datum.latitude_deg, 52.0);
+  EXPECT_TRUE(std::filesystem::exists(s.web_dir + "/index.html")) << s.web_dir;
+  const auto scene = scene_channels(12);
+  ASSERT_EQ(scene.size(), 2u);
+  EXPECT_EQ(scene[0].id, 12u);
+  EXPECT_EQ(scene[0].topic, "/scene");
+  EXPECT_EQ(scene[1].schema_name, "foxglove::LocationFix");
+  EXPECT_NE(scene[0].schema.find("struct SceneUpdate"), std::string::npos);
+  EXPECT_EQ(scene[0].schema.find("#include"), std::string::npos);
 }
 
 TEST(BridgeSettings, ChosenTopicsAndBadValues) {
   auto reader = config::Reader::from_string(
       "{port: 9000, topics: [helmsman/plan_status, helmsman/vessel_state]}", "bridge.yaml");
-  const BridgeSettings s = read_settings(reader);
-  const auto channels = select_channels(contract::embedded(), s);
+  const BridgeSettings s = read_settings(reader, HELMSMAN_SOURCE_DIR);
+  const auto channels = select_channels(contract::embedded(), s, "idl");
   ASSERT_EQ(channels.size(), 2u);
   EXPECT_EQ(channels[0].topic, "helmsman/plan_status");
   EXPECT_EQ(channels[1].id, 2u);
   BridgeSettings unknown;
   unknown.topics = {"helmsman/nothing"};
-  EXPECT_THROW(select_channels(contract::embedded(), unknown), std::invalid_argument);
+  EXPECT_THROW(select_channels(contract::embedded(), unknown, "idl"), std::invalid_argument);
   auto bad_port = config::Reader::from_string("{port: 70000}", "bridge.yaml");
-  EXPECT_THROW(read_settings(bad_port), config::ConfigError);
+  EXPECT_THROW(read_settings(bad_port, HELMSMAN_SOURCE_DIR), config::ConfigError);
+  for (const char* bad : {"{scene_rate_hz: 0}", "{datum: {latitude_deg: 91}}",
+                          "{own_ship: {length_m: -1}}", "{web_index: nowhere/index.html}",
+                          "{own_ship: {draught_m: 1}}"}) {
+    auto r = config::Reader::from_string(bad, "bridge.yaml");
+    EXPECT_THROW(
+        {
+          read_settings(r, HELMSMAN_SOURCE_DIR);
+          r.finish();
+        },
+        config::ConfigError)
+        << bad;
+  }
   auto empty = config::Reader::from_string("{bind_address: ''}", "bridge.yaml");
-  EXPECT_THROW(read_settings(empty), config::ConfigError);
+  EXPECT_THROW(read_settings(empty, HELMSMAN_SOURCE_DIR), config::ConfigError);
 }
 
 }  // namespace
