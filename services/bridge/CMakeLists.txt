@@ -36,5 +36,5 @@ if(HELMSMAN_TESTS)
   helmsman_test(bridge_protocol_test SOURCES test/protocol_test.cpp
     LIBS helmsman_bridge_service SOURCE_DIR)
   helmsman_test(bridge_scene_test SOURCES test/scene_test.cpp LIBS helmsman_bridge_service
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json SOURCE_DIR)
 endif()

@@ -136,3 +136,8 @@ service_test(security_integration_test SOURCE security_test.cpp TIMEOUT 120
   SERVICES simulator contract)
 target_compile_definitions(security_integration_test PRIVATE
   HELMSMAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# The web dashboard in headless Chromium during a run of simulator, perception, guidance,
+# control and the bridge (skipped without Debian's chromium).
+service_test(dashboard_integration_test SOURCE dashboard_test.cpp TIMEOUT 600
+  SERVICES simulator perception guidance control bridge)

@@ -4,8 +4,10 @@
 // @foxglove/omgidl-serialization, in tests/integration/bridge_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -13,7 +15,9 @@
 #include "convert.hpp"
 #include "dashboard.hpp"
 #include "foxglove_cdr.hpp"
+#include "helmsman/bus/serialized.hpp"
 #include "scene.hpp"
+#include "settings.hpp"
 
 namespace helmsman::bridge_service {
 namespace {
@@ -209,6 +213,38 @@ TEST(Convert, NonFiniteSamplesAreRefusedAndABoxObstacleGetsItsCorners) {
   EXPECT_EQ(mission_verdict(status), "failed: collision");
   status.service_name("guidance");
   EXPECT_FALSE(mission_verdict(status));
+}
+
+// The shipped Foxglove layout shows what the bridge offers: its 3D panel the /scene
+// channel, its map the /location channel, its plots fields of the advertised types.
+TEST(FoxgloveLayout, PanelsNameTheBridgesChannelsAndExistingFields) {
+  std::ifstream in(std::string(HELMSMAN_SOURCE_DIR) + "/deploy/foxglove/helmsman-layout.json");
+  const json layout = json::parse(in);
+  const json& panels = layout["configById"];
+  EXPECT_TRUE(panels["3D!helmsman"]["topics"]["/scene"]["visible"].get<bool>());
+  EXPECT_EQ(panels["map!helmsman"]["followTopic"], kLocationTopic);
+  auto channels = select_channels(contract::embedded(), BridgeSettings{}, "");
+  for (auto& c : scene_channels(100)) channels.push_back(c);
+  int plotted = 0;
+  for (const auto& [id, panel] : panels.items()) {
+    if (id.rfind("Plot!", 0) != 0) continue;
+    for (const auto& p : panel["paths"]) {
+      const std::string path = p["value"];
+      // "topic".field or /topic.field
+      const bool quoted = path.front() == '"';
+      const auto end = quoted ? path.find('"', 1) : path.find('.');
+      const std::string topic = quoted ? path.substr(1, end - 1) : path.substr(0, end);
+      const std::string field = path.substr(path.rfind('.') + 1);
+      const auto c = std::find_if(channels.begin(), channels.end(),
+                                  [&](const Channel& ch) { return ch.topic == topic; });
+      ASSERT_NE(c, channels.end()) << path;
+      const std::string_view idl =
+          c->schema_name.rfind("foxglove::", 0) == 0 ? foxglove_idl_text() : bus::idl_text();
+      EXPECT_NE(idl.find(" " + field + ";"), std::string::npos) << path;
+      ++plotted;
+    }
+  }
+  EXPECT_EQ(plotted, 4) << "heading, surge, sway, cross-track";
 }
 
 }  // namespace
