@@ -1,13 +1,13 @@
 // Helmsman's web dashboard: polls the bridge's GET /state (the same process and port) and
-// draws the plan view, the heading / speed / cross-track plots and the service table. Plain
-// ES module, no network beyond the bridge. What it shows also goes into data attributes
-// of #live, for tests and scripts.
+// draws the plan view, the heading / speed / cross-track plots (the bridge keeps their last
+// 120 s, so a page opened late shows them too) and the service table. Plain ES module, no
+// network beyond the bridge. What it shows also goes into data attributes of #live, for
+// tests and scripts.
 const POLL_MS = 200;
 const PLOT_SPAN_S = 120;
 const STALE_S = 3;  // a heartbeat older than this marks the service stale
 
 const root = document.getElementById("live");
-const history = { heading: [], speed: [], xte: [] };  // [t_s, value]
 let updates = 0;
 
 function fitView(state, canvas) {
@@ -120,20 +120,12 @@ function drawPlan(state) {
   if (state.own) drawShip(ctx, view, state.own);
 }
 
-function record(series, t, v) {
-  if (!Number.isFinite(v)) return;
-  const last = series[series.length - 1];
-  if (last && t <= last[0]) return;
-  series.push([t, v]);
-  while (series.length && series[0][0] < t - PLOT_SPAN_S) series.shift();
-}
-
 function drawPlot(id, series, color) {
   const canvas = document.getElementById(id);
   const ctx = canvas.getContext("2d");
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   if (series.length < 2) return;
-  const t1 = series[series.length - 1][0], t0 = t1 - PLOT_SPAN_S;
+  const t0 = -PLOT_SPAN_S;  // t: seconds before the newest sample
   let lo = Math.min(...series.map((p) => p[1])), hi = Math.max(...series.map((p) => p[1]));
   if (hi - lo < 1e-3) { lo -= 0.5; hi += 0.5; }
   const m = (hi - lo) * 0.1;
@@ -185,22 +177,23 @@ function showVerdict(verdict) {
                              : verdict ? "run" : "");
 }
 
+// One plot's [t, value] pairs from the bridge's rows [t, heading, speed, cross-track].
+function series(plots, column, scale = 1) {
+  return plots.filter((p) => p[column] !== null).map((p) => [p[0], p[column] * scale]);
+}
+
 function showState(state) {
-  const t = state.stamp_ns / 1e9;
   if (state.own) {
-    record(history.heading, t, (state.own.psi * 180) / Math.PI);
-    record(history.speed, t, state.own.speed);
     document.getElementById("readout").textContent =
       `N ${state.own.x.toFixed(2)} m  E ${state.own.y.toFixed(2)} m  ` +
       `heading ${((state.own.psi * 180) / Math.PI).toFixed(1)} deg  ` +
       `speed ${state.own.speed.toFixed(2)} m/s  plan ${state.plan.id} (${state.plan.mode || "-"})` +
       (state.control ? `  control ${state.control.controller} ${state.control.mode}` : "");
   }
-  if (state.control) record(history.xte, t, state.control.cross_track);
   drawPlan(state);
-  drawPlot("plot-heading", history.heading, "#6fa8ff");
-  drawPlot("plot-speed", history.speed, "#1abf4d");
-  drawPlot("plot-xte", history.xte, "#e68c33");
+  drawPlot("plot-heading", series(state.plots, 1, 180 / Math.PI), "#6fa8ff");
+  drawPlot("plot-speed", series(state.plots, 2), "#1abf4d");
+  drawPlot("plot-xte", series(state.plots, 3), "#e68c33");
   drawServices(state.services);
   showVerdict(state.verdict);
   updates += 1;

@@ -38,3 +38,6 @@ if(HELMSMAN_TESTS)
   helmsman_test(bridge_scene_test SOURCES test/scene_test.cpp LIBS helmsman_bridge_service
     nlohmann_json::nlohmann_json SOURCE_DIR)
 endif()
+
+helmsman_benchmark(bridge_scene_bench SOURCES bench/scene_bench.cpp
+  LIBS helmsman_bridge_service benchmark::benchmark)

@@ -96,6 +96,7 @@ void BridgeService::publish_scene(std::int64_t now_ns) {
   std::string state;
   {
     std::lock_guard lock(picture_mutex_);
+    picture_->sample_plots(now_ns);
     scene = encode(build_scene(*picture_, settings_.hull, now_ns));
     fix = location_fix(*picture_, *frame_, 0.0);
     state = dashboard_state(*picture_, now_ns, context_->clock.steady_ns());

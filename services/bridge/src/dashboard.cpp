@@ -57,6 +57,18 @@ json services(const LivePicture& picture, std::int64_t steady_now_ns) {
   return out;
 }
 
+// [[t_s, heading_rad, speed_mps, cross_track_m | null], ...], t relative to the newest.
+json plots(const LivePicture& picture) {
+  json out = json::array();
+  if (picture.plots().empty()) return out;
+  const std::int64_t newest = picture.plots().back().stamp_ns;
+  for (const auto& p : picture.plots()) {
+    out.push_back({static_cast<double>(p.stamp_ns - newest) * 1e-9, p.heading_rad, p.speed_mps,
+                   p.cross_track_m ? json(*p.cross_track_m) : json(nullptr)});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string dashboard_state(const LivePicture& picture, std::int64_t stamp_ns,
@@ -86,6 +98,7 @@ std::string dashboard_state(const LivePicture& picture, std::int64_t stamp_ns,
               {"mission", std::move(mission)},
               {"control", std::move(control)},
               {"services", services(picture, steady_now_ns)},
+              {"plots", plots(picture)},
               {"verdict", picture.verdict()}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }

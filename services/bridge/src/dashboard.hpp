@@ -7,6 +7,7 @@
 //    "reference": [x,y] | null, "mission": {"goal","margin","goal_tolerance"} | null,
 //    "control": {"mode","controller","cross_track","heading_error","speed_error"} | null,
 //    "services": [{"name","state","host","pid","uptime","warnings","errors","age"}],
+//    "plots": [[t_s (0 = newest, negative before), heading_rad, speed_mps, cross_track_m|null]],
 //    "verdict": "running" | "succeeded" | "failed: ..." | ""}
 #include <cstdint>
 #include <string>

@@ -7,9 +7,23 @@ namespace helmsman::bridge_service {
 
 double OwnShip::speed() const { return std::hypot(u, v); }
 
-LivePicture::LivePicture(std::size_t track_capacity, double track_spacing_m)
+LivePicture::LivePicture(std::size_t track_capacity, double track_spacing_m,
+                         double plot_window_s)
     : track_capacity_(std::max<std::size_t>(track_capacity, 2)),
-      track_spacing_m_(track_spacing_m) {}
+      track_spacing_m_(track_spacing_m),
+      plot_window_ns_(static_cast<std::int64_t>(plot_window_s * 1e9)) {}
+
+void LivePicture::sample_plots(std::int64_t stamp_ns) {
+  if (!own_) return;
+  std::optional<double> xte;
+  if (control_) xte = control_->cross_track_m;
+  if (plots_.empty() || stamp_ns > plots_.back().stamp_ns) {
+    plots_.push_back({stamp_ns, own_->pose.psi, own_->speed(), xte});
+  }
+  while (!plots_.empty() && plots_.front().stamp_ns < stamp_ns - plot_window_ns_) {
+    plots_.pop_front();
+  }
+}
 
 void LivePicture::set_own_ship(const OwnShip& own) {
   own_ = own;

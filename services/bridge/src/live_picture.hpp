@@ -60,6 +60,14 @@ struct ServiceRow {
   std::int64_t received_steady_ns = 0;
 };
 
+// One row of the dashboard's plots, taken at the scene rate.
+struct PlotSample {
+  std::int64_t stamp_ns = 0;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  std::optional<double> cross_track_m;  // without a control status: none
+};
+
 struct MissionView {
   geometry::Vec2 goal;     // NED [m]
   double margin_m = 0.0;   // the safety margin the planner keeps [m]
@@ -68,8 +76,10 @@ struct MissionView {
 
 class LivePicture {
  public:
-  // The track keeps a point every track_spacing_m of travel, at most track_capacity points.
-  explicit LivePicture(std::size_t track_capacity = 2000, double track_spacing_m = 0.1);
+  // The track keeps a point every track_spacing_m of travel, at most track_capacity points;
+  // the plots keep plot_window_s of samples.
+  explicit LivePicture(std::size_t track_capacity = 2000, double track_spacing_m = 0.1,
+                       double plot_window_s = 120.0);
 
   void set_own_ship(const OwnShip& own);
   void set_obstacles(std::vector<ObstacleShape> obstacles) { obstacles_ = std::move(obstacles); }
@@ -78,6 +88,9 @@ class LivePicture {
   void set_control(const ControlView& control) { control_ = control; }
   void set_service(const ServiceRow& row) { services_[row.name] = row; }
   void set_verdict(std::string verdict) { verdict_ = std::move(verdict); }
+  // Appends the latest own-ship heading and speed and control's cross-track error at
+  // stamp_ns (nothing without an own-ship state) and forgets samples older than the window.
+  void sample_plots(std::int64_t stamp_ns);
 
   const std::optional<OwnShip>& own_ship() const { return own_; }
   const std::deque<geometry::Vec2>& track() const { return track_; }
@@ -87,6 +100,7 @@ class LivePicture {
   const std::optional<ControlView>& control() const { return control_; }
   const std::map<std::string, ServiceRow>& services() const { return services_; }
   const std::string& verdict() const { return verdict_; }  // evaluation's "mission" diagnostic
+  const std::deque<PlotSample>& plots() const { return plots_; }
 
   // The plan's point at the own ship's stamp (linear between samples, clamped to the ends):
   // what control tracks now. Empty without a plan or an own-ship state.
@@ -95,6 +109,8 @@ class LivePicture {
  private:
   std::size_t track_capacity_;
   double track_spacing_m_;
+  std::int64_t plot_window_ns_;
+  std::deque<PlotSample> plots_;
   std::optional<OwnShip> own_;
   std::deque<geometry::Vec2> track_;
   std::vector<ObstacleShape> obstacles_;

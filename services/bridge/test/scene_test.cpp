@@ -39,6 +39,8 @@ LivePicture sample_picture() {
   p.set_control({"tracking", "mpc", 0.25, 0.01, -0.02});
   p.set_service({"guidance", "active", "host", 42, 3.5, 1, 0, 5 * kS});
   p.set_verdict("running");
+  p.sample_plots(9 * kS);
+  p.sample_plots(10 * kS);
   return p;
 }
 
@@ -50,6 +52,19 @@ TEST(LivePicture, TrackKeepsAPointPerSpacingAndDropsTheOldest) {
   ASSERT_EQ(p.track().size(), 3u);
   EXPECT_NEAR(p.track().back().x, 3.5, 1e-9);
   EXPECT_NEAR(p.own_ship()->pose.x, 3.9, 1e-9) << "the state itself is always the latest";
+}
+
+TEST(LivePicture, PlotsKeepTheirWindowAndStartWithTheFirstState) {
+  LivePicture p(100, 0.1, 10.0);
+  p.sample_plots(0);
+  EXPECT_TRUE(p.plots().empty()) << "no state yet";
+  p.set_own_ship(own_at(0, 0, 0.5, 0));
+  for (int i = 0; i <= 30; ++i) p.sample_plots(i * kS);
+  p.sample_plots(30 * kS);  // the same tick twice: one row
+  ASSERT_EQ(p.plots().size(), 11u) << "20..30 s";
+  EXPECT_EQ(p.plots().front().stamp_ns, 20 * kS);
+  EXPECT_DOUBLE_EQ(p.plots().back().heading_rad, 0.5);
+  EXPECT_FALSE(p.plots().back().cross_track_m) << "no control status yet";
 }
 
 TEST(LivePicture, ReferenceIsThePlanAtTheStateStampClampedToItsEnds) {
@@ -169,6 +184,9 @@ TEST(Dashboard, StateJsonCarriesWhatThePageDraws) {
   EXPECT_EQ(j["services"][0]["warnings"], 1);
   EXPECT_DOUBLE_EQ(j["services"][0]["age"].get<double>(), 2.0);
   EXPECT_EQ(j["verdict"], "running");
+  ASSERT_EQ(j["plots"].size(), 2u);
+  EXPECT_EQ(j["plots"][0], json::array({-1.0, std::numbers::pi / 2, 0.5, 0.25}));
+  EXPECT_EQ(j["plots"][1][0], 0.0) << "times relative to the newest row";
   const json empty = json::parse(dashboard_state(LivePicture(), 1, 1));
   EXPECT_TRUE(empty["own"].is_null() && empty["reference"].is_null());
 }
