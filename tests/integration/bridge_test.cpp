@@ -220,6 +220,23 @@ struct SceneSources {
       t.points().push_back(p);
     }
     trajectory.write(t);
+    if (i % 5 == 4) publish_bad();
+  }
+
+  // Samples the picture must refuse (counted as refused_samples, never drawn).
+  void publish_bad() {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    msg::VesselState s;
+    s.vessel_id("own");
+    s.pose().x(nan);
+    state.write(s);
+    msg::ObstacleList l;
+    l.source_id("perception");
+    msg::Obstacle o;
+    o.id("bad");
+    o.length(std::numeric_limits<double>::infinity());
+    l.obstacles().push_back(o);
+    obstacles.write(l);
   }
 
   bus::Participant simulator, perception, guidance;
@@ -231,7 +248,8 @@ struct SceneSources {
 
 // /scene and /location decoded by @foxglove/omgidl-serialization from the advertised schema:
 // every part of the picture is in the scene, the obstacle's corner at ENU (0, 12), and the
-// map fix is north-east of the datum (52 N, 4.37 E, config/bridge.yaml).
+// map fix is north-east of the datum (52 N, 4.37 E, config/bridge.yaml). Every fifth round
+// also carries a NaN state and an obstacle of infinite length: never drawn.
 TEST(Bridge, SceneAndLocationFixDecodeWithFoxglovesReaderAndShowThePicture) {
   const int domain = test_domain(0);
   const int port = test_port(0);
@@ -282,6 +300,10 @@ TEST(Bridge, SceneAndLocationFixDecodeWithFoxglovesReaderAndShowThePicture) {
   EXPECT_NEAR(obstacle["lines"][0]["points"][1]["y"].get<double>(), 12.0, 1e-12);
   EXPECT_EQ(obstacle["texts"][0]["text"], "b1 (static)");
   EXPECT_GE(by_id["track"]["lines"][0]["points"].size(), 2u);
+  for (const auto& p : by_id["track"]["lines"][0]["points"]) {
+    EXPECT_TRUE(std::isfinite(p["y"].get<double>())) << "a refused state is not in the track";
+  }
+  EXPECT_FALSE(by_id.contains("obstacle/bad"));
 
   EXPECT_GT(fix["latitude"].get<double>(), 52.0);
   EXPECT_LT(fix["latitude"].get<double>(), 52.001);

@@ -20,7 +20,7 @@ namespace {
 
 constexpr std::int64_t kS = 1'000'000'000;
 
-hb::LivePicture full_picture() {
+hb::LivePicture full_picture(int obstacle_count, int vertices, int plan_points) {
   hb::LivePicture p(2000, 0.1);
   for (int i = 0; i < 4000; ++i) {
     const double a = 0.002 * i;
@@ -28,10 +28,10 @@ hb::LivePicture full_picture() {
     if (i % 2 == 0) p.sample_plots(i * kS / 5);
   }
   std::vector<hb::ObstacleShape> obstacles;
-  for (int k = 0; k < 64; ++k) {
+  for (int k = 0; k < obstacle_count; ++k) {
     hb::ObstacleShape o{"track_" + std::to_string(k), "tugboat", {}};
-    for (int v = 0; v < 64; ++v) {
-      const double a = 2 * M_PI * v / 64;
+    for (int v = 0; v < vertices; ++v) {
+      const double a = 2 * M_PI * v / vertices;
       o.outline.push_back({5.0 * k + std::cos(a), 3.0 + 2 * std::sin(a)});
     }
     obstacles.push_back(std::move(o));
@@ -39,7 +39,7 @@ hb::LivePicture full_picture() {
   p.set_obstacles(std::move(obstacles));
   p.set_mission({{30, 30}, 2.0, 0.5});
   hb::Plan plan{1, "receding", {}};
-  for (int i = 0; i < 2048; ++i) plan.points.push_back({i * kS / 10, {0.05 * i, 0.02 * i}});
+  for (int i = 0; i < plan_points; ++i) plan.points.push_back({i * kS / 10, {0.05 * i, 0.02 * i}});
   p.set_plan(std::move(plan));
   p.set_control({"tracking", "mpc", 0.1, 0.01, 0.0});
   for (int s = 0; s < 12; ++s) {
@@ -49,7 +49,9 @@ hb::LivePicture full_picture() {
 }
 
 void BM_SceneTick(benchmark::State& state) {
-  hb::LivePicture picture = full_picture();
+  hb::LivePicture picture = full_picture(static_cast<int>(state.range(0)),
+                                         static_cast<int>(state.range(1)),
+                                         static_cast<int>(state.range(2)));
   const helmsman::vessel_io::LocalFrame frame(helmsman::vessel_io::Datum{});
   std::vector<double> us;
   std::size_t scene_bytes = 0, json_bytes = 0;
@@ -70,7 +72,11 @@ void BM_SceneTick(benchmark::State& state) {
   state.counters["scene_bytes"] = static_cast<double>(scene_bytes);
   state.counters["state_json_bytes"] = static_cast<double>(json_bytes);
 }
-BENCHMARK(BM_SceneTick)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_SceneTick)
+    ->Args({64, 64, 2048})
+    ->Args({3, 4, 31})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
 
 }  // namespace
 
