@@ -8,13 +8,13 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
-#include <atomic>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <thread>
@@ -160,10 +160,10 @@ std::optional<json> foxglove_client(int port, const std::string& topics, int cou
                                     const std::string& name) {
   const std::string dir = std::string(HELMSMAN_SOURCE_DIR) + "/tests/foxglove";
   const std::string out = temp_path(name + ".json");
-  support::ChildProcess client({HELMSMAN_NODE, dir + "/live_view.js",
-                                "ws://127.0.0.1:" + std::to_string(port), topics, "--count",
-                                std::to_string(count), "--timeout", "30"},
-                               support::SpawnOptions{"", out, temp_path(name + ".err")});
+  support::ChildProcess client(
+      {HELMSMAN_NODE, dir + "/live_view.js", "ws://127.0.0.1:" + std::to_string(port), topics,
+       "--count", std::to_string(count), "--timeout", "30"},
+      support::SpawnOptions{"", out, temp_path(name + ".err")});
   if (client.wait_for_exit(60s) != 0) return std::nullopt;
   return json::parse(read_file(out));
 }

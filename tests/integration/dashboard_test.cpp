@@ -101,16 +101,16 @@ TEST(Dashboard, HeadlessChromiumSeesTheOwnShipMoveAndEveryServiceListed) {
   const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/";
   const std::string d = std::to_string(domain);
   const std::string sim_config =
-      write_file("dashboard_sim.yaml", "scenario: " + kPaperScenario +
-                                           "\ncamera: {enabled: true, rate_hz: 5}\n");
+      write_file("dashboard_sim.yaml",
+                 "scenario: " + kPaperScenario + "\ncamera: {enabled: true, rate_hz: 5}\n");
   ChildProcess bridge({HELMSMAN_BRIDGE, "--domain", d, "--set", "port=" + std::to_string(port),
                        "--log-level", "warn"},
                       temp_path("dashboard_bridge.err"));
   ChildProcess perception({HELMSMAN_PERCEPTION, "--domain", d, "--log-level", "warn"});
   ChildProcess guidance({HELMSMAN_GUIDANCE, "--domain", d, "--log-level", "warn"});
   ChildProcess control({HELMSMAN_CONTROL, "--domain", d, "--log-level", "warn"});
-  ChildProcess sim({HELMSMAN_SIMULATOR, "--domain", d, "--config", sim_config, "--log-level",
-                    "warn"});
+  ChildProcess sim(
+      {HELMSMAN_SIMULATOR, "--domain", d, "--config", sim_config, "--log-level", "warn"});
 
   PageState first;
   ASSERT_TRUE(eventually(
@@ -120,7 +120,8 @@ TEST(Dashboard, HeadlessChromiumSeesTheOwnShipMoveAndEveryServiceListed) {
       },
       240s))
       << "updates " << first.updates << ", services " << first.services.size() << ": "
-      << read_file(temp_path("dashboard_first.err")) << read_file(temp_path("dashboard_bridge.err"));
+      << read_file(temp_path("dashboard_first.err"))
+      << read_file(temp_path("dashboard_bridge.err"));
   for (const auto& [name, state] : first.services) {
     EXPECT_TRUE(kServices.contains(name)) << "only the running services: " << name;
   }

@@ -49,9 +49,9 @@ hb::LivePicture full_picture(int obstacle_count, int vertices, int plan_points) 
 }
 
 void BM_SceneTick(benchmark::State& state) {
-  hb::LivePicture picture = full_picture(static_cast<int>(state.range(0)),
-                                         static_cast<int>(state.range(1)),
-                                         static_cast<int>(state.range(2)));
+  hb::LivePicture picture =
+      full_picture(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                   static_cast<int>(state.range(2)));
   const helmsman::vessel_io::LocalFrame frame(helmsman::vessel_io::Datum{});
   std::vector<double> us;
   std::size_t scene_bytes = 0, json_bytes = 0;
@@ -61,8 +61,8 @@ void BM_SceneTick(benchmark::State& state) {
     const auto scene = hb::encode(hb::build_scene(picture, hb::HullSize{}, 800 * kS));
     const auto fix = hb::encode(*hb::location_fix(picture, frame, 0.0));
     const std::string json = hb::dashboard_state(picture, 800 * kS, 0);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                     .count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     scene_bytes = scene.size();
     json_bytes = json.size();
     benchmark::DoNotOptimize(fix.data());

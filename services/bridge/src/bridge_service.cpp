@@ -36,9 +36,10 @@ void BridgeService::activate(node::Context& ctx) {
       [this, ids](std::size_t i, const bus::SerializedSample& s, const bus::SampleMeta& m) {
         server_->publish(ids[i], m.reception_timestamp_ns, s.bytes);
       });
-  spdlog::info("live view of {} topics on ws://{}:{} (foxglove.websocket.v1), dashboard http://{}:{}/",
-               channels.size(), settings_.bind_address, settings_.port, settings_.bind_address,
-               settings_.port);
+  spdlog::info(
+      "live view of {} topics on ws://{}:{} (foxglove.websocket.v1), dashboard http://{}:{}/",
+      channels.size(), settings_.bind_address, settings_.port, settings_.bind_address,
+      settings_.port);
 }
 
 template <class T, class F>
@@ -121,8 +122,9 @@ void BridgeService::report(std::int64_t steady_ns) {
   std::lock_guard lock(picture_mutex_);
   if (refused_ > 0) {
     context_->diagnostics.report("refused_samples", node::Level::kWarn,
-                                 std::to_string(refused_) + " sample(s) with non-finite fields "
-                                                            "not drawn");
+                                 std::to_string(refused_) +
+                                     " sample(s) with non-finite fields "
+                                     "not drawn");
   }
 }
 

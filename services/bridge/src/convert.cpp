@@ -15,10 +15,14 @@ bool finite(std::initializer_list<double> values) {
 
 std::string obstacle_kind(msg::ObstacleClass c) {
   switch (c) {
-    case msg::ObstacleClass::OBSTACLE_TUGBOAT: return "tugboat";
-    case msg::ObstacleClass::OBSTACLE_OFFSHORE_VESSEL: return "offshore_vessel";
-    case msg::ObstacleClass::OBSTACLE_STATIC: return "static";
-    default: return "unknown";
+    case msg::ObstacleClass::OBSTACLE_TUGBOAT:
+      return "tugboat";
+    case msg::ObstacleClass::OBSTACLE_OFFSHORE_VESSEL:
+      return "offshore_vessel";
+    case msg::ObstacleClass::OBSTACLE_STATIC:
+      return "static";
+    default:
+      return "unknown";
   }
 }
 
@@ -31,28 +35,37 @@ std::optional<ObstacleShape> to_shape(const msg::Obstacle& o) {
   if (shape.outline.empty()) {  // no polygon: the rotated box
     const auto& q = o.pose();
     if (!finite({q.x(), q.y(), q.psi(), o.length(), o.width()})) return std::nullopt;
-    shape.outline = geometry::rotated_rectangle({q.x(), q.y()}, q.psi(), o.length(), o.width())
-                        .vertices;
+    shape.outline =
+        geometry::rotated_rectangle({q.x(), q.y()}, q.psi(), o.length(), o.width()).vertices;
   }
   return shape;
 }
 
 std::string control_mode(msg::ControlMode m) {
   switch (m) {
-    case msg::ControlMode::CONTROL_TRACKING: return "tracking";
-    case msg::ControlMode::CONTROL_HOLD_ZERO_THRUST: return "hold_zero_thrust";
-    case msg::ControlMode::CONTROL_HOLD_STATION: return "hold_station";
-    default: return "idle";
+    case msg::ControlMode::CONTROL_TRACKING:
+      return "tracking";
+    case msg::ControlMode::CONTROL_HOLD_ZERO_THRUST:
+      return "hold_zero_thrust";
+    case msg::ControlMode::CONTROL_HOLD_STATION:
+      return "hold_station";
+    default:
+      return "idle";
   }
 }
 
 std::string lifecycle(msg::LifecycleState s) {
   switch (s) {
-    case msg::LifecycleState::LIFECYCLE_UNCONFIGURED: return "unconfigured";
-    case msg::LifecycleState::LIFECYCLE_INACTIVE: return "inactive";
-    case msg::LifecycleState::LIFECYCLE_ACTIVE: return "active";
-    case msg::LifecycleState::LIFECYCLE_FINALIZED: return "finalized";
-    default: return "error";
+    case msg::LifecycleState::LIFECYCLE_UNCONFIGURED:
+      return "unconfigured";
+    case msg::LifecycleState::LIFECYCLE_INACTIVE:
+      return "inactive";
+    case msg::LifecycleState::LIFECYCLE_ACTIVE:
+      return "active";
+    case msg::LifecycleState::LIFECYCLE_FINALIZED:
+      return "finalized";
+    default:
+      return "error";
   }
 }
 

@@ -20,7 +20,7 @@ json points(const std::vector<geometry::Vec2>& ps) {
 json own_ship(const LivePicture& picture) {
   const auto& o = picture.own_ship();
   if (!o) return nullptr;
-  return {{"x", o->pose.x}, {"y", o->pose.y}, {"psi", o->pose.psi}, {"u", o->u},
+  return {{"x", o->pose.x}, {"y", o->pose.y}, {"psi", o->pose.psi},  {"u", o->u},
           {"v", o->v},      {"r", o->r},      {"speed", o->speed()}, {"stamp_ns", o->stamp_ns}};
 }
 
@@ -28,10 +28,11 @@ json obstacles(const LivePicture& picture) {
   const double margin = picture.mission() ? picture.mission()->margin_m : 0.0;
   json out = json::array();
   for (const auto& o : picture.obstacles()) {
-    out.push_back({{"id", o.id},
-                   {"kind", o.kind},
-                   {"outline", points(o.outline)},
-                   {"margin", margin > 0 ? points(margin_ring(o.outline, margin)) : json::array()}});
+    out.push_back(
+        {{"id", o.id},
+         {"kind", o.kind},
+         {"outline", points(o.outline)},
+         {"margin", margin > 0 ? points(margin_ring(o.outline, margin)) : json::array()}});
   }
   return out;
 }
@@ -76,9 +77,8 @@ std::string dashboard_state(const LivePicture& picture, std::int64_t stamp_ns,
   const std::vector<geometry::Vec2> track(picture.track().begin(), picture.track().end());
   json mission = nullptr;
   if (const auto& m = picture.mission()) {
-    mission = {{"goal", point(m->goal)},
-               {"margin", m->margin_m},
-               {"goal_tolerance", m->goal_tolerance_m}};
+    mission = {
+        {"goal", point(m->goal)}, {"margin", m->margin_m}, {"goal_tolerance", m->goal_tolerance_m}};
   }
   json control = nullptr;
   if (const auto& c = picture.control()) {

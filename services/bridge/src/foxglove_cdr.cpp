@@ -24,7 +24,7 @@ class CdrWriter {
 
  private:
   template <class T>
-  void put(T v) {  // little-endian whatever the host's order
+  void put(T v) {                                // little-endian whatever the host's order
     const std::size_t body = bytes_.size() - 4;  // alignment counts from the body's start
     bytes_.resize(bytes_.size() + (sizeof(T) - body % sizeof(T)) % sizeof(T), 0);
     for (std::size_t i = 0; i < sizeof(T); ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));

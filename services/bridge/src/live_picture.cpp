@@ -7,8 +7,7 @@ namespace helmsman::bridge_service {
 
 double OwnShip::speed() const { return std::hypot(u, v); }
 
-LivePicture::LivePicture(std::size_t track_capacity, double track_spacing_m,
-                         double plot_window_s)
+LivePicture::LivePicture(std::size_t track_capacity, double track_spacing_m, double plot_window_s)
     : track_capacity_(std::max<std::size_t>(track_capacity, 2)),
       track_spacing_m_(track_spacing_m),
       plot_window_ns_(static_cast<std::int64_t>(plot_window_s * 1e9)) {}
@@ -45,8 +44,9 @@ std::optional<geometry::Vec2> plan_position_at(const std::vector<PlanPoint>& pla
   if (plan.empty()) return std::nullopt;
   if (t_ns <= plan.front().time_ns) return plan.front().position;
   if (t_ns >= plan.back().time_ns) return plan.back().position;
-  const auto after = std::upper_bound(plan.begin(), plan.end(), t_ns,
-                                      [](std::int64_t t, const PlanPoint& p) { return t < p.time_ns; });
+  const auto after =
+      std::upper_bound(plan.begin(), plan.end(), t_ns,
+                       [](std::int64_t t, const PlanPoint& p) { return t < p.time_ns; });
   const PlanPoint& b = *after;
   const PlanPoint& a = *(after - 1);
   const double span = static_cast<double>(b.time_ns - a.time_ns);

@@ -69,8 +69,8 @@ struct PlotSample {
 };
 
 struct MissionView {
-  geometry::Vec2 goal;     // NED [m]
-  double margin_m = 0.0;   // the safety margin the planner keeps [m]
+  geometry::Vec2 goal;    // NED [m]
+  double margin_m = 0.0;  // the safety margin the planner keeps [m]
   double goal_tolerance_m = 0.0;
 };
 

@@ -61,26 +61,26 @@ Entity own_ship_entity(const OwnShip& own, const HullSize& hull, std::int64_t st
   cube.size = {hull.length_m, hull.beam_m, hull.height_m};
   cube.color = kOwnShip;
   e.cubes.push_back(cube);
-  const auto box = geometry::rotated_rectangle(own.pose.position(), own.pose.psi, hull.length_m,
-                                               hull.beam_m);
+  const auto box =
+      geometry::rotated_rectangle(own.pose.position(), own.pose.psi, hull.length_m, hull.beam_m);
   e.lines.push_back(polyline(box.vertices, LineType::kLineLoop, 0.03, kOwnShip));
   return e;
 }
 
-void add_obstacles(const LivePicture& picture, std::int64_t stamp_ns,
-                   std::vector<Entity>& out) {
+void add_obstacles(const LivePicture& picture, std::int64_t stamp_ns, std::vector<Entity>& out) {
   const double margin = picture.mission() ? picture.mission()->margin_m : 0.0;
   for (const auto& o : picture.obstacles()) {
     if (o.outline.size() < 2) continue;
     Entity e = entity("obstacle/" + o.id, stamp_ns);
     e.lines.push_back(polyline(o.outline, LineType::kLineLoop, 0.06, kObstacle));
     if (margin > 0) {
-      e.lines.push_back(polyline(margin_ring(o.outline, margin), LineType::kLineLoop, 0.03,
-                                 kMargin));
+      e.lines.push_back(
+          polyline(margin_ring(o.outline, margin), LineType::kLineLoop, 0.03, kMargin));
     }
     foxglove::Text label;
     geometry::Vec2 centre;
-    for (const auto& p : o.outline) centre = centre + (1.0 / static_cast<double>(o.outline.size())) * p;
+    for (const auto& p : o.outline)
+      centre = centre + (1.0 / static_cast<double>(o.outline.size())) * p;
     label.pose.position = foxglove::to_enu(centre, 0.5);
     label.color = kObstacle;
     label.text = o.id + " (" + o.kind + ")";

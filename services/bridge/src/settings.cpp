@@ -56,9 +56,9 @@ std::vector<Channel> select_channels(const contract::Contract& contract,
 }
 
 std::vector<Channel> scene_channels(std::uint32_t first_id) {
-  return {{first_id, std::string(kSceneTopic), "foxglove::SceneUpdate", foxglove_idl_text()},
-          {first_id + 1, std::string(kLocationTopic), "foxglove::LocationFix",
-           foxglove_idl_text()}};
+  return {
+      {first_id, std::string(kSceneTopic), "foxglove::SceneUpdate", foxglove_idl_text()},
+      {first_id + 1, std::string(kLocationTopic), "foxglove::LocationFix", foxglove_idl_text()}};
 }
 
 }  // namespace helmsman::bridge_service

@@ -24,11 +24,11 @@ struct BridgeSettings {
   bool camera = false;
   // A client whose unsent data exceeds this misses messages until it catches up.
   std::uint64_t max_pending_bytes = 8u << 20;
-  double scene_rate_hz = 5.0;      // /scene, /location and the dashboard's /state [Hz]
-  std::size_t track_points = 2000; // own-ship track kept, one point per 0.1 m travelled
-  HullSize hull;                   // the own ship as drawn
-  vessel_io::Datum datum;          // WGS84 of NED x = y = 0 (the simulator's or gateway's)
-  std::string web_dir;             // the dashboard's files (index.html and what it loads)
+  double scene_rate_hz = 5.0;       // /scene, /location and the dashboard's /state [Hz]
+  std::size_t track_points = 2000;  // own-ship track kept, one point per 0.1 m travelled
+  HullSize hull;                    // the own ship as drawn
+  vessel_io::Datum datum;           // WGS84 of NED x = y = 0 (the simulator's or gateway's)
+  std::string web_dir;              // the dashboard's files (index.html and what it loads)
 };
 
 // Reads and validates the bridge's keys (config::ConfigError on bad values); a relative

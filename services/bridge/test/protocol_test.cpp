@@ -156,9 +156,9 @@ TEST(BridgeSettings, ChosenTopicsAndBadValues) {
   EXPECT_THROW(select_channels(contract::embedded(), unknown, "idl"), std::invalid_argument);
   auto bad_port = config::Reader::from_string("{port: 70000}", "bridge.yaml");
   EXPECT_THROW(read_settings(bad_port, HELMSMAN_SOURCE_DIR), config::ConfigError);
-  for (const char* bad : {"{scene_rate_hz: 0}", "{datum: {latitude_deg: 91}}",
-                          "{own_ship: {length_m: -1}}", "{web_index: nowhere/index.html}",
-                          "{own_ship: {draught_m: 1}}"}) {
+  for (const char* bad :
+       {"{scene_rate_hz: 0}", "{datum: {latitude_deg: 91}}", "{own_ship: {length_m: -1}}",
+        "{web_index: nowhere/index.html}", "{own_ship: {draught_m: 1}}"}) {
     auto r = config::Reader::from_string(bad, "bridge.yaml");
     EXPECT_THROW(
         {

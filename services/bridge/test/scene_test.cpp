@@ -2,6 +2,8 @@
 // built from it, their CDR bytes, the dashboard's /state JSON, and the message conversions
 // that refuse non-finite samples. (The CDR is decoded by an independent reader,
 // @foxglove/omgidl-serialization, in tests/integration/bridge_test.cpp.)
+#include "scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,6 @@
 #include "dashboard.hpp"
 #include "foxglove_cdr.hpp"
 #include "helmsman/bus/serialized.hpp"
-#include "scene.hpp"
 #include "settings.hpp"
 
 namespace helmsman::bridge_service {
