@@ -63,24 +63,37 @@ std::string chromium() {
 }
 
 // One headless Chromium run on the page: its DOM after the page's own polling has run for
-// a few seconds of virtual time, or a screenshot with `extra` = --screenshot=FILE.
+// a few seconds of virtual time, or a screenshot with `extra` = --screenshot=FILE. Each run
+// has a profile of its own (a second browser on a profile still locked by the first would
+// hand the page over to it and print nothing). `why` says what went wrong, if anything.
 std::string run_chromium(const std::string& url, const std::string& name,
-                         std::vector<std::string> extra) {
-  const std::string profile = temp_path(name + "_profile");
+                         std::vector<std::string> extra, std::string& why) {
+  static int runs = 0;
+  const std::string run = name + "_" + std::to_string(++runs);
+  const std::string profile = temp_path(run + "_profile");
   std::vector<std::string> argv{chromium(),
                                 "--headless",
                                 "--no-sandbox",  // the tests may run as root
                                 "--disable-gpu",
+                                "--disable-dev-shm-usage",
                                 "--no-first-run",
                                 "--user-data-dir=" + profile,
                                 "--window-size=1300,1000",
                                 "--virtual-time-budget=4000"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   argv.push_back(url);
-  const std::string out = temp_path(name + ".html");
-  support::ChildProcess browser(argv, support::SpawnOptions{"", out, temp_path(name + ".err")});
-  if (browser.wait_for_exit(120s) != 0) return "";
-  return read_file(out);
+  const std::string out = temp_path(run + ".html");
+  std::string dom;
+  {
+    support::ChildProcess browser(argv, support::SpawnOptions{"", out, temp_path(run + ".err")});
+    const int code = browser.wait_for_exit(120s);
+    dom = read_file(out);
+    why = "chromium run " + run + ": exit " + std::to_string(code) + ", " +
+          std::to_string(dom.size()) + " bytes of DOM";
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(profile, ec);
+  return dom;
 }
 
 const std::set<std::string> kServices = {"simulator", "perception", "guidance", "control",
@@ -113,15 +126,15 @@ TEST(Dashboard, HeadlessChromiumSeesTheOwnShipMoveAndEveryServiceListed) {
       {HELMSMAN_SIMULATOR, "--domain", d, "--config", sim_config, "--log-level", "warn"});
 
   PageState first;
+  std::string why;
   ASSERT_TRUE(eventually(
       [&] {
-        first = parse_page(run_chromium(url, "dashboard_first", {"--dump-dom"}));
+        first = parse_page(run_chromium(url, "dashboard_first", {"--dump-dom"}, why));
         return first.updates > 0 && first.own_x && every_service_active(first);
       },
       240s))
-      << "updates " << first.updates << ", services " << first.services.size() << ": "
-      << read_file(temp_path("dashboard_first.err"))
-      << read_file(temp_path("dashboard_bridge.err"));
+      << "updates " << first.updates << ", services " << first.services.size() << "; " << why
+      << "; bridge: " << read_file(temp_path("dashboard_bridge.err"));
   for (const auto& [name, state] : first.services) {
     EXPECT_TRUE(kServices.contains(name)) << "only the running services: " << name;
   }
@@ -130,18 +143,18 @@ TEST(Dashboard, HeadlessChromiumSeesTheOwnShipMoveAndEveryServiceListed) {
   double moved = 0.0;
   EXPECT_TRUE(eventually(  // the ship gets under way once guidance has a plan
       [&] {
-        second = parse_page(run_chromium(url, "dashboard_second", {"--dump-dom"}));
+        second = parse_page(run_chromium(url, "dashboard_second", {"--dump-dom"}, why));
         if (!second.own_x || !second.own_y) return false;
         moved = std::hypot(*second.own_x - *first.own_x, *second.own_y - *first.own_y);
         return moved > 0.05;
       },
       240s))
-      << "the own ship moved " << moved << " m between the two dumps";
+      << "the own ship moved " << moved << " m between the two dumps; " << why;
   EXPECT_TRUE(every_service_active(second));
 
   if (const char* shot = std::getenv("HELMSMAN_SCREENSHOT")) {
-    run_chromium(url, "dashboard_shot", {std::string("--screenshot=") + shot});
-    EXPECT_TRUE(std::filesystem::exists(shot)) << shot;
+    run_chromium(url, "dashboard_shot", {std::string("--screenshot=") + shot}, why);
+    EXPECT_TRUE(std::filesystem::exists(shot)) << shot << "; " << why;
   }
   EXPECT_FALSE(bridge.exited() || sim.exited() || guidance.exited() || control.exited() ||
                perception.exited());
