@@ -141,3 +141,8 @@ target_compile_definitions(security_integration_test PRIVATE
 # control and the bridge (skipped without Debian's chromium).
 service_test(dashboard_integration_test SOURCE dashboard_test.cpp TIMEOUT 600
   SERVICES simulator perception guidance control bridge)
+
+# The vendored Foxglove IDL of the live view's scene is @foxglove/schemas' own.
+add_test(NAME foxglove_idl_vendored COMMAND ${HELMSMAN_NODE_PROGRAM}
+  ${PROJECT_SOURCE_DIR}/tests/foxglove/check_idl.js ${PROJECT_SOURCE_DIR}/idl/foxglove)
+set_tests_properties(foxglove_idl_vendored PROPERTIES LABELS unit TIMEOUT 60)
