@@ -67,3 +67,21 @@ function(helmsman_service name)
   helmsman_executable(helmsman-${name} SOURCES ${S_SOURCES} LIBS ${core} helmsman::node
     SOURCE_DIR CLI VALUE --domain abc)
 endfunction()
+
+# helmsman_fuzz(name LIBS ...): the libFuzzer target <name>_fuzz from fuzz/<name>_fuzz.cpp
+# (preset fuzz, clang) and its ctest fuzz.<name> (label fuzz): $HELMSMAN_FUZZ_SECONDS
+# (default 20) from the seeds in fuzz/corpus/<name>. New inputs go to the build tree, never
+# into the committed seeds.
+function(helmsman_fuzz name)
+  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  add_executable(${name}_fuzz fuzz/${name}_fuzz.cpp)
+  target_link_libraries(${name}_fuzz PRIVATE ${F_LIBS})
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  helmsman_warnings(${name}_fuzz)
+  set(found ${CMAKE_CURRENT_BINARY_DIR}/fuzz_found/${name})
+  add_test(NAME fuzz.${name} COMMAND sh -c "mkdir -p '${found}' && exec \"$0\" \
+    -max_total_time=\${HELMSMAN_FUZZ_SECONDS:-20} -seed=1 \
+    -print_final_stats=1 '${found}' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name}'"
+    $<TARGET_FILE:${name}_fuzz>)
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+endfunction()

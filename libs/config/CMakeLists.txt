@@ -8,3 +8,8 @@ if(HELMSMAN_TESTS)
   helmsman_test(config_test SOURCES test/reader_test.cpp test/fields_test.cpp
     LIBS helmsman::config)
 endif()
+
+# libFuzzer target (preset fuzz, clang): the strict YAML reader (every accessor on every key).
+if(HELMSMAN_FUZZ)
+  helmsman_fuzz(config LIBS helmsman::config)
+endif()

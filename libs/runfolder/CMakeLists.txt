@@ -10,3 +10,8 @@ if(HELMSMAN_TESTS)
     LIBS helmsman::runfolder)
   target_include_directories(runfolder_test PRIVATE test)
 endif()
+
+# libFuzzer target (preset fuzz, clang): the run-folder reader.
+if(HELMSMAN_FUZZ)
+  helmsman_fuzz(run_folder LIBS helmsman::runfolder)
+endif()

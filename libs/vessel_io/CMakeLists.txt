@@ -17,21 +17,10 @@ if(HELMSMAN_TESTS)
     LIBS helmsman::vessel_io)
 endif()
 
-# libFuzzer targets (preset fuzz, clang): the serial line and NMEA parsers, and the ros2
-# backend's sample decoding, through the whole GatewayLoop, from the seed corpora,
-# $HELMSMAN_FUZZ_SECONDS (default 20) each. New inputs go to the build tree, never into the
-# committed seeds.
+# libFuzzer targets (preset fuzz, clang; cmake/Targets.cmake helmsman_fuzz): the serial line
+# and NMEA parsers, and the ros2 backend's sample decoding, through the whole GatewayLoop.
 if(HELMSMAN_FUZZ)
   foreach(input serial_line nmea ros2_sample)
-    add_executable(${input}_fuzz fuzz/${input}_fuzz.cpp)
-    target_link_libraries(${input}_fuzz PRIVATE helmsman::vessel_io)
-    target_link_options(${input}_fuzz PRIVATE -fsanitize=fuzzer)
-    helmsman_warnings(${input}_fuzz)
-    set(found ${CMAKE_CURRENT_BINARY_DIR}/fuzz_found/${input})
-    add_test(NAME fuzz.${input} COMMAND sh -c "mkdir -p '${found}' && exec \"$0\" \
-      -max_total_time=\${HELMSMAN_FUZZ_SECONDS:-20} -seed=1 \
-      -print_final_stats=1 '${found}' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${input}'"
-      $<TARGET_FILE:${input}_fuzz>)
-    set_tests_properties(fuzz.${input} PROPERTIES LABELS fuzz TIMEOUT 600)
+    helmsman_fuzz(${input} LIBS helmsman::vessel_io)
   endforeach()
 endif()

@@ -181,22 +181,22 @@ other_exits() {  # service
 
 # (b) kill -9 of SERVICE mid-mission; the supervisor restarts it; the mission completes.
 fault_kill() {  # service
-  local svc="$1" pid restarted=false t0 dt=null
+  local target="$1" pid restarted=false t0 dt=null
   MISSION_KPIS=null MISSION_RUN_DIR=""
-  fault_up "control,guidance,perception" || { fault_abort "kill_$svc"; return; }
-  pid=$(cat "$UP_RUN_DIR/$svc.pid")
+  fault_up "control,guidance,perception" || { fault_abort "kill_$target"; return; }
+  pid=$(cat "$UP_RUN_DIR/$target.pid")
   t0=$(date +%s.%N)
   kill -KILL "$pid"
-  log "faults: kill -9 $svc (pid $pid)"
-  if wait_restarted "$svc" "$pid" 30; then
+  log "faults: kill -9 $target (pid $pid)"
+  if wait_restarted "$target" "$pid" 30; then
     restarted=true
     dt=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
   fi
   fault_finish
   local others ok=false
-  others=$(other_exits "$svc")
+  others=$(other_exits "$target")
   [ "$restarted" = true ] && [ "$FAULT_MISSION_OK" = true ] && [ "$others" -eq 0 ] && ok=true
-  fault_entry "kill_$svc" "$ok" "{\"restarted\": $restarted, \"restart_s\": $dt,
+  fault_entry "kill_$target" "$ok" "{\"restarted\": $restarted, \"restart_s\": $dt,
     \"other_services_exited\": $others}"
 }
 
