@@ -287,12 +287,43 @@ fault_loss() {  # percent
   fault_entry "$name" "$ok" "{\"loss_pct\": $1, \"transport\": \"udp (shared memory off)\"}"
 }
 
-# (e) the system clock stepped by +-10 s: not done on a shared machine (it steps every
-# process on it); the failsafes read the steady clock (support::Clock::steady_ns).
+# (e) the wall clock stepped by +10 s mid-mission, and back by 10 s further on (east of 10 m): every
+# service runs under libfaketime (Debian faketime) with its wall clock offset from the file
+# FAKETIME_TIMESTAMP_FILE and its monotonic clock untouched, as a system clock step would
+# (the machine's own clock is not stepped: other processes share it). Watchdogs, failsafes
+# and timeouts run on the steady clock (support::Clock::steady_ns), so the mission must
+# complete with no watchdog firing at the steps.
+FAULTTIME_LIB=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1
 fault_clock_step() {
-  fault_skipped clock_step "stepping the system clock would step it for every process on this \
-shared machine; watchdog, failsafes and timeouts run on the steady clock (support::Clock \
-steady_ns; wall time only stamps messages)"
+  [ -f "$FAULTTIME_LIB" ] || { fault_skipped clock_step "needs libfaketime (Debian faketime)"; return; }
+  MISSION_KPIS=null MISSION_RUN_DIR=""
+  local offset_file
+  offset_file=$(mktemp)
+  echo "+0" >"$offset_file"
+  UP_ENV=("LD_PRELOAD=$FAULTTIME_LIB" "FAKETIME_TIMESTAMP_FILE=$offset_file"
+    FAKETIME_DONT_FAKE_MONOTONIC=1 FAKETIME_NO_CACHE=1)
+  if ! fault_up "control,guidance,perception"; then
+    UP_ENV=()
+    rm -f "$offset_file"
+    fault_abort clock_step
+    return
+  fi
+  UP_ENV=()
+  local sim_log="$UP_RUN_DIR/simulator.log" timeouts
+  timeouts=$(grep -c "propellers stopped" "$sim_log" || true)
+  echo "+10s" >"$offset_file"
+  log "faults: wall clock +10 s"
+  wait_east_of 10.0 120 || true
+  echo "+0" >"$offset_file"
+  log "faults: wall clock back by 10 s"
+  fault_finish
+  rm -f "$offset_file"
+  local after ok=false others
+  after=$(grep -c "propellers stopped" "$MISSION_RUN_DIR/simulator.log" || true)
+  others=$(other_exits none)
+  [ "$FAULT_MISSION_OK" = true ] && [ "$after" -eq "$timeouts" ] && [ "$others" -eq 0 ] && ok=true
+  fault_entry clock_step "$ok" "{\"steps_s\": [10, -10], \"watchdog_timeouts_after_steps\": $((after - timeouts)),
+    \"services_exited\": $others}"
 }
 
 # bench faults [--only a,b] [--controller pid|mpc] [--domain N] [--json]

@@ -13,6 +13,32 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// An oriented rectangle on the water: centre, heading (along its length) and half sizes.
+struct Footprint {
+  Eigen::Vector2d centre;
+  double heading_rad, half_length_m, half_beam_m;
+};
+
+// Half its extent along the unit vector u.
+double reach_along(const Footprint& f, const Eigen::Vector2d& u) {
+  const Eigen::Vector2d along(std::cos(f.heading_rad), std::sin(f.heading_rad));
+  const Eigen::Vector2d across(-along.y(), along.x());
+  return f.half_length_m * std::abs(u.dot(along)) + f.half_beam_m * std::abs(u.dot(across));
+}
+
+// Separating-axis test: two rectangles overlap unless one of their four edge normals
+// separates them.
+bool overlap(const Footprint& a, const Footprint& b) {
+  const Eigen::Vector2d d = b.centre - a.centre;
+  for (const Footprint* f : {&a, &b}) {
+    const Eigen::Vector2d along(std::cos(f->heading_rad), std::sin(f->heading_rad));
+    for (const Eigen::Vector2d& u : {along, Eigen::Vector2d(-along.y(), along.x())}) {
+      if (std::abs(u.dot(d)) > reach_along(a, u) + reach_along(b, u)) return false;
+    }
+  }
+  return true;
+}
+
 Eigen::Matrix<double, 2, 4> measurement_matrix() {
   Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
   h(0, 0) = h(1, 1) = 1.0;
@@ -133,16 +159,17 @@ Track MultiObjectTracker::start_track(const TrackMeasurement& m, std::int64_t st
   return t;
 }
 
+// Footprint overlap, not only the centre: a second estimate of a moored vessel with a wrong
+// heading (seen at an angle, partly) has its centre off the hull yet lies across it; as a
+// track it blocked the paper's goal for a whole mission (held out of view for minutes).
 bool MultiObjectTracker::inside_known_vessel(const TrackMeasurement& m) const {
+  const Footprint seen{m.position_ne_m, m.heading_rad, 0.5 * m.length_m, 0.5 * m.beam_m};
+  const double pad = params_.fragment_pad_m;
   for (const Track& t : tracks_) {
     if (!t.confirmed || t.hits < params_.established_hits) continue;
-    const Eigen::Vector2d d = m.position_ne_m - t.state.head<2>();
-    const double c = std::cos(t.heading_rad), s = std::sin(t.heading_rad);
-    const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
-    const double pad = params_.fragment_pad_m;
-    if (std::abs(along) <= 0.5 * t.length_m + pad && std::abs(across) <= 0.5 * t.beam_m + pad) {
-      return true;
-    }
+    const Footprint known{t.state.head<2>(), t.heading_rad, 0.5 * t.length_m + pad,
+                          0.5 * t.beam_m + pad};
+    if (overlap(seen, known)) return true;
   }
   return false;
 }

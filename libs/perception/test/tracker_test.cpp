@@ -141,6 +141,23 @@ TEST(Tracker, AFragmentOfAKnownVesselStartsNoTrack) {
   EXPECT_EQ(tracker.tracks().size(), 2u);
 }
 
+// The paper run's ghost: a second estimate of a moored box, turned 60 degrees, its centre
+// beside the hull but its footprint across it, started a track that blocked the goal.
+TEST(Tracker, AMisturnedEstimateAcrossAKnownVesselStartsNoTrack) {
+  MultiObjectTracker tracker = confirmed_at(3, 0);  // 1 m long, heading north
+  TrackMeasurement ghost = at(3.2, 0.75);           // centre 0.75 m abeam, outside the pad
+  ghost.heading_rad = 1.05;
+  ghost.length_m = 1.5;
+  ghost.beam_m = 0.3;
+  for (int k = 25; k < 30; ++k) tracker.update(k * kPeriodNs, {at(3, 0), ghost});
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  TrackMeasurement beside = ghost;  // the same box 1.5 m abeam: a vessel alongside
+  beside.position_ne_m = {3.0, 1.5};
+  beside.heading_rad = 0.0;
+  for (int k = 30; k < 35; ++k) tracker.update(k * kPeriodNs, {at(3, 0), beside});
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+}
+
 TEST(Tracker, AFragmentOutOfViewIsNotRemembered) {
   MultiObjectTracker tracker = confirmed_at(3, 0, 5);  // confirmed, not established
   ASSERT_EQ(tracker.confirmed_tracks().size(), 1u);

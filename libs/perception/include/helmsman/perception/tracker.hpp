@@ -62,9 +62,9 @@ struct TrackerParams {
   // From this many hits a slow track is established: out of view it is held, and its pose
   // is no longer updated from truncated detections.
   int established_hits = 20;
-  // A detection centred within an established track's footprint (grown by this) that the
-  // gate did not give it is a fragment of that vessel (a part seen up close), not a new
-  // one: it starts no track, m.
+  // A detection whose footprint overlaps an established track's footprint (grown by this)
+  // and that the gate did not give it is a fragment of that vessel (a part seen up close,
+  // or a second estimate of it with a wrong heading), not a new one: it starts no track, m.
   double fragment_pad_m = 0.3;
   double heading_gain = 0.4;               // weight of a new heading measurement, 0..1
   double size_gain = 0.2;                  // weight of a new size measurement, 0..1
