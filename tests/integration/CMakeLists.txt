@@ -33,6 +33,9 @@ set_tests_properties(multihost_discovery PROPERTIES LABELS integration TIMEOUT 6
 add_test(NAME launcher_up_down COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/launcher.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(launcher_up_down PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
+# The mission and fault benches' spread, summary and usage (no stack is started).
+add_test(NAME stackbench_logic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stackbench.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(stackbench_logic PROPERTIES LABELS unit TIMEOUT 60)
 service_test(evaluation_integration_test SOURCE evaluation_test.cpp TIMEOUT 120
   SERVICES evaluation status kpis)
 target_link_libraries(evaluation_integration_test PRIVATE nlohmann_json::nlohmann_json)

@@ -326,6 +326,13 @@ fault_clock_step() {
     \"services_exited\": $others}"
 }
 
+# The bench's JSON from its entries (one per line on stdin): a skipped fault is not a
+# success, so all_succeeded needs every fault made and survived.
+faults_summary() {  # controller
+  jq -s -c --arg c "$1" '{bench: "faults", scenario: "paper", controller: $c, faults: .,
+    all_succeeded: (length > 0 and all(.succeeded))}'
+}
+
 # bench faults [--only a,b] [--controller pid|mpc] [--domain N] [--json]
 cmd_bench_faults() {
   local only=""
@@ -362,8 +369,7 @@ cmd_bench_faults() {
   [ -n "$entries" ] || die "bench faults: --only matched none of $(IFS=,; echo "${FAULTS[*]}")" 2
   log "bench faults: the runs' stderr is in $FAULT_LOG"
   local summary
-  summary=$(jq -s -c --arg c "$FAULT_CONTROLLER" '{bench: "faults", scenario: "paper",
-    controller: $c, faults: ., all_succeeded: (length > 0 and all(.succeeded))}' <<<"$entries")
+  summary=$(faults_summary "$FAULT_CONTROLLER" <<<"$entries")
   emit_json "$summary"
   [ "$(jq .all_succeeded <<<"$summary")" = true ]
 }
