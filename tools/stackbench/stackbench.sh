@@ -78,7 +78,7 @@ cmd_bench_mission() {
 # ---- bench faults -------------------------------------------------------------------------
 
 FAULTS=(kill_control kill_guidance kill_perception stop_control perception_lost loss_10 loss_30
-  clock_step)
+  loss_10_under_8192 loss_30_under_8192 clock_step)
 FAULT_DOMAIN=0
 FAULT_CONTROLLER=mpc
 FAULT_TIMEOUT_S=300
@@ -260,8 +260,12 @@ fault_perception_lost() {
 # (a) P % of the UDP packets dropped on every topic: the whole mission in its own network
 # namespace (unshare -n) whose loopback drops them at random (nftables numgen; the kernel
 # here has no netem qdisc), shared memory off so every sample crosses UDP.
-fault_loss() {  # percent
-  local name="loss_$1"
+# With a size S (loss_P_under_S): only datagrams shorter than S bytes, so the camera frames
+# (2 MB, best effort, sent as ~64 kB datagrams of which all must arrive) are spared and the
+# loss hits every other topic.
+fault_loss() {  # percent [max_datagram_bytes]
+  local name="loss_$1${2:+_under_$2}" match="meta l4proto udp"
+  [ -z "${2:-}" ] || match="$match udp length lt $2"
   command -v unshare >/dev/null && command -v nft >/dev/null ||
     { fault_skipped "$name" "needs unshare and nft (nftables)"; return; }
   local probe="ip link set lo up && nft add table inet loss"
@@ -273,18 +277,26 @@ fault_loss() {  # percent
   out=$(mktemp)
   rules="ip link set lo up && nft add table inet loss &&
     nft add chain inet loss input '{ type filter hook input priority 0; }' &&
-    nft add rule inet loss input meta l4proto udp numgen random mod 100 lt $1 counter drop"
+    nft add rule inet loss input $match numgen random mod 100 lt $1 counter drop"
   MISSION_KPIS=null
-  HELMSMAN_RUNS="$RUNS" unshare -n bash -c "$rules && exec \"\$0\" \"\$@\"" "$ROOT/helmsman" \
+  # The namespace goes with its last process: the drop counter is read before it does.
+  local counter
+  counter=$(mktemp)
+  HELMSMAN_RUNS="$RUNS" unshare -n bash -c "$rules && { \"\$0\" \"\$@\"; rc=\$?;
+    nft list chain inet loss input > '$counter'; exit \$rc; }" "$ROOT/helmsman" \
     scenario run "$PAPER_SCENARIO" --controller "$FAULT_CONTROLLER" --domain "$FAULT_DOMAIN" \
     --timeout "$FAULT_TIMEOUT_S" --set dds.shared_memory=false --json >"$out" 2>>"$FAULT_LOG" || rc=$?
   MISSION_RUN_DIR=$(jq -r '.run_dir // empty' "$out" 2>/dev/null || true)
   MISSION_KPIS=$(jq -c . "$out" 2>/dev/null || true)
   [ -n "$MISSION_KPIS" ] || MISSION_KPIS=null
   rm -f "$out"
-  local ok=false
+  local ok=false dropped
+  dropped=$(sed -n 's/.*counter packets \([0-9]*\).*/\1/p' "$counter" | head -1)
+  rm -f "$counter"
   [ "$rc" -eq 0 ] && [ "$(jq '.success' <<<"$MISSION_KPIS")" = true ] && ok=true
-  fault_entry "$name" "$ok" "{\"loss_pct\": $1, \"transport\": \"udp (shared memory off)\"}"
+  fault_entry "$name" "$ok" "{\"loss_pct\": $1, \"datagrams_under_bytes\": ${2:-null},
+    \"dropped_datagrams\": ${dropped:-null},
+    \"transport\": \"udp (shared memory off)\"}"
 }
 
 # (e) the wall clock stepped by +10 s mid-mission, and back by 10 s further on (east of 10 m): every
@@ -359,6 +371,7 @@ cmd_bench_faults() {
       kill_*) fault_kill "${f#kill_}" 2>>"$FAULT_LOG" ;;
       stop_control) fault_stop_control 2>>"$FAULT_LOG" ;;
       perception_lost) fault_perception_lost 2>>"$FAULT_LOG" ;;
+      loss_*_under_*) f=${f#loss_}; fault_loss "${f%%_under_*}" "${f#*_under_}"; f="loss_$f" ;;
       loss_*) fault_loss "${f#loss_}" ;;
       clock_step) fault_clock_step ;;
     esac
