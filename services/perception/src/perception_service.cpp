@@ -23,6 +23,7 @@ void PerceptionService::activate(node::Context& ctx) {
   diagnostics_ = &ctx.diagnostics;
   clock_ = &ctx.clock;
   pipeline_ = std::make_unique<perception::PerceptionPipeline>(settings_.pipeline);
+  stream_.emplace(settings_.pipeline.tracker.max_coast_s, settings_.pipeline.tracker.confirm_hits);
   obstacle_writer_.emplace(ctx.bus.writer<msg::ObstacleList>("helmsman/obstacles"));
   state_reader_.emplace(ctx.bus.reader<msg::VesselState>(
       "helmsman/vessel_state",
@@ -118,7 +119,15 @@ void PerceptionService::process(const msg::CameraFrame& m) {
   const std::int64_t start_ns = clock_->steady_ns();
   try {
     const auto& tracks = pipeline_->step(frame_);
-    publish(tracks, frame_.stamp_ns);
+    switch (stream_->on_frame(m.camera_id(), frame_.stamp_ns)) {
+      case FrameStream::Verdict::kTrusted: publish(tracks, frame_.stamp_ns); break;
+      case FrameStream::Verdict::kWarmingUp: break;
+      case FrameStream::Verdict::kAfterGap:
+        diagnostics_->report("camera_stream_starved", node::Level::kWarn,
+                             "frames further apart than the tracker's max_coast_s: no "
+                             "obstacle list until confirm_hits frames in a row");
+        break;
+    }
   } catch (const std::exception& e) {
     // A core failure loses this frame only; the tracker keeps its tracks for the next one.
     spdlog::error("perception pipeline failed: {}", e.what());

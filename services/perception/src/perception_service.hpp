@@ -17,6 +17,7 @@
 #include "helmsman/node/service.hpp"
 #include "helmsman/perception/pipeline.hpp"
 #include "latest_slot.hpp"
+#include "frame_stream.hpp"
 #include "settings.hpp"
 
 namespace helmsman::perception_service {
@@ -48,6 +49,7 @@ class PerceptionService final : public node::Service {
   camera::Frame frame_;                                       // worker thread only
   std::map<std::string, std::int64_t> last_stamp_ns_;         // per camera; worker only
   std::uint64_t seq_ = 0;                                     // worker thread only
+  std::optional<FrameStream> stream_;                         // worker thread only
 
   std::mutex state_mutex_;
   std::optional<TimedState> state_;
