@@ -135,7 +135,7 @@ pipeline:
     max_unseen_coast_s: 120.0   # a slow established track out of view is held this long [s]
     max_unseen_moving_coast_s: 20.0  # one under way out of view coasts on its velocity this long [s]
     established_hits: 20        # hits that establish a slow track (held out of view) [count]
-    fragment_pad_m: 0.3         # a detection within an established footprint + this is a fragment [m]
+    fragment_pad_m: 0.3         # a detection overlapping an established footprint + this is a fragment [m]
     heading_gain: 0.4           # weight of a new heading measurement [0..1]
     size_gain: 0.2              # weight of a new size measurement [0..1]
     min_speed_for_course_m_s: 0.08  # faster tracks take bow/stern from their course [m/s]
