@@ -32,7 +32,7 @@ pid:
   speed_preview_s: 2.0        # reference speed taken this far ahead [s]
   feedforward_preview_s: 3.0  # turn-rate feedforward taken this far ahead [s]
   corner_preview_m: 1.5       # path scanned ahead for turns; 0 = no corner speed cap [m]
-  corner_speed_mps: 0.05      # speed cap facing a turn of 90 degrees or more (0.1: the PID crept 1 m into the first box's margin while turning off the start heading) [m/s]
+  corner_speed_mps: 0.05      # speed cap facing a turn of 90 degrees or more [m/s]
   bow_assist: true            # yaw moment the azimuths cannot give (slow, saturated) from the bow thruster
 
 mpc:

@@ -59,7 +59,9 @@ struct PidTrackerParams {
   // corner_speed_mps at 90 degrees or more, linearly from the speed loop's maximum at 0.
   // An absolute cap, so a lagging vessel still catches up once aligned. 0 m: off.
   double corner_preview_m = 1.5;
-  double corner_speed_mps = 0.1;
+  // 0.05, not 0.1: turning off the start heading at 0.1 the PID crept 1 m into the paper's
+  // first margin (the receding planner replans from where the vessel went).
+  double corner_speed_mps = 0.05;
   // Bow assist: the autopilot's output delta is read as a yaw-moment demand, delta times
   // the moment per radian of the azimuths at design_propeller_rps (so the designed loop
   // gain holds); what the azimuths cannot give at their propeller speed and steering limit
