@@ -154,10 +154,15 @@ fault_abort() {  # name
 # succeeded; MISSION_KPIS as for run_mission.
 fault_finish() {
   wait_mission_end "$FAULT_DOMAIN" "$FAULT_TIMEOUT_S"
+  fault_down
+}
+
+# The stack down; MISSION_KPIS and FAULT_MISSION_OK as for fault_finish.
+fault_down() {
   cmd_down
   MISSION_RUN_DIR=$(readlink -f "$UP_RUN_DIR")
   FAULT_MISSION_OK=false
-  show_kpis "$MISSION_RUN_DIR" && FAULT_MISSION_OK=true
+  if show_kpis "$MISSION_RUN_DIR"; then FAULT_MISSION_OK=true; fi
 }
 
 # FAULT_JSON: one bench entry; details is a JSON object.
@@ -328,10 +333,11 @@ fault_clock_step() {
   wait_east_of 10.0 120 || true
   echo "+0" >"$offset_file"
   log "faults: wall clock back by 10 s"
-  fault_finish
-  rm -f "$offset_file"
+  wait_mission_end "$FAULT_DOMAIN" "$FAULT_TIMEOUT_S"
   local after ok=false others
-  after=$(grep -c "propellers stopped" "$MISSION_RUN_DIR/simulator.log" || true)
+  after=$(grep -c "propellers stopped" "$sim_log" || true)  # before down stops control
+  fault_down
+  rm -f "$offset_file"
   others=$(other_exits none)
   [ "$FAULT_MISSION_OK" = true ] && [ "$after" -eq "$timeouts" ] && [ "$others" -eq 0 ] && ok=true
   fault_entry clock_step "$ok" "{\"steps_s\": [10, -10], \"watchdog_timeouts_after_steps\": $((after - timeouts)),
