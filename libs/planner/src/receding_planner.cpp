@@ -170,7 +170,6 @@ Plan RecedingHorizonPlanner::colregs_plan(PlanningProblem& problem, double now_s
 
 std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, double now_s,
                                                        bool& any_relaxed) {
-  constexpr double kSameCourse = 0.8;  // [rad] a target turned more is a new encounter
   const ColregsParams& rules = receding_.colregs_rules;
   // The own ship's course is the reference's, not the measured velocity, which the
   // avoidance itself turns: the encounter is judged as if the vessel kept to its route.
@@ -184,31 +183,18 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, doubl
   altered_now_ = false;
   for (Obstacle& o : p.obstacles) {
     if (!o.is_moving()) continue;
-    const EncounterAssessment fresh =
-        classify_encounter(own, {centroid(o.shape), o.velocity_mps}, rules);
-    const double course = std::atan2(o.velocity_mps.y, o.velocity_mps.x);
-    Remembered now{fresh.encounter, course};
-    // Once classified, an encounter keeps its rule until the closest approach has passed
-    // (the manoeuvre itself opens the CPA and turns the bearings).
-    const auto it = encounters_.find(o.id);
-    const bool approaching = fresh.tcpa_s > 0.0 && fresh.tcpa_s <= rules.horizon_s;
-    if (it != encounters_.end() && approaching &&
-        std::abs(std::remainder(course - it->second.course_rad, 2.0 * std::numbers::pi)) <
-            kSameCourse) {
-      now = it->second;
-    }
+    const VesselMotion target{centroid(o.shape), o.velocity_mps};
+    const EncounterAssessment fresh = classify_encounter(own, target, rules);
+    Remembered now = settled_encounter(o.id, own, target, fresh);
     if (now.encounter == Encounter::kNone) continue;
-    kept[o.id] = now;
-    any_relaxed = any_relaxed || now.relaxed;
-    // A given-up encounter has the own ship on the other side already: a starboard turn
-    // would cut across its bow.
-    const double demanded = now.relaxed ? 0.0
-                                        : starboard_alteration_rad(now.encounter, fresh.tcpa_s,
-                                                                   course - route_course, rules);
+    const double course = std::atan2(o.velocity_mps.y, o.velocity_mps.x);
+    const double demanded = demanded_alteration(now, fresh, now_s, course - route_course);
     if (demanded > 0.0) {
       alteration = std::max(alteration, demanded);
-      passed_at_s = std::max(passed_at_s, now_s + fresh.tcpa_s);
+      passed_at_s = std::max(passed_at_s, *now.acted_until_s);
     }
+    kept[o.id] = now;
+    any_relaxed = any_relaxed || now.relaxed;
     const auto side = forbidden_direction(manoeuvre_for(now.encounter, rules), o.velocity_mps);
     if (!side || now.relaxed) continue;
     o.forbidden_direction = side;
@@ -218,6 +204,44 @@ std::vector<int> RecedingHorizonPlanner::apply_colregs(PlanningProblem& p, doubl
   encounters_ = std::move(kept);
   alter_course(p, now_s, route_course, alteration, passed_at_s);
   return restricted;
+}
+
+RecedingHorizonPlanner::Remembered RecedingHorizonPlanner::settled_encounter(
+    int id, const VesselMotion& own, const VesselMotion& target,
+    const EncounterAssessment& fresh) const {
+  constexpr double kSameCourse = 0.8;  // [rad] a target turned more is a new encounter
+  const ColregsParams& rules = receding_.colregs_rules;
+  const double course = std::atan2(target.velocity_mps.y, target.velocity_mps.x);
+  const auto it = encounters_.find(id);
+  if (it == encounters_.end() || std::abs(std::remainder(course - it->second.course_rad,
+                                                         2.0 * std::numbers::pi)) >= kSameCourse) {
+    return {fresh.encounter, course, false, std::nullopt};
+  }
+  // Once classified, an encounter keeps its role (Rules 16-17) until it is over: the closest
+  // approach passed and the target clear. The manoeuvre itself opens the CPA and turns the
+  // bearings, and the own ship's route course turns as it leaves the route; classified
+  // afresh, a target beside it would flip between stand-on and give-way.
+  const bool approaching = fresh.tcpa_s > 0.0 && fresh.tcpa_s <= rules.horizon_s;
+  const bool clear = norm(target.position_m - own.position_m) >= rules.cpa_distance_m;
+  if (approaching || !clear) return it->second;
+  return {fresh.encounter, course, false, std::nullopt};
+}
+
+double RecedingHorizonPlanner::demanded_alteration(Remembered& encounter,
+                                                   const EncounterAssessment& fresh, double now_s,
+                                                   double target_course_rad) const {
+  // A given-up encounter has the own ship on the other side already: a starboard turn
+  // would cut across its bow. A passed one needs none.
+  if (encounter.relaxed || !(fresh.tcpa_s > 0.0)) return 0.0;
+  // One alteration per encounter (Rule 16: one clear action; Rule 17: the stand-on vessel
+  // acts once), held until the closest approach foreseen when it began. After that the
+  // passing sides and the MILP's avoidance do the rest: starting it again from wherever the
+  // first one has taken the own ship turns it further away each time.
+  if (encounter.acted_until_s && now_s > *encounter.acted_until_s) return 0.0;
+  const double demanded = starboard_alteration_rad(encounter.encounter, fresh.tcpa_s,
+                                                   target_course_rad, receding_.colregs_rules);
+  if (demanded > 0.0 && !encounter.acted_until_s) encounter.acted_until_s = now_s + fresh.tcpa_s;
+  return demanded;
 }
 
 void RecedingHorizonPlanner::alter_course(PlanningProblem& p, double now_s, double route_course_rad,
@@ -233,8 +257,12 @@ void RecedingHorizonPlanner::alter_course(PlanningProblem& p, double now_s, doub
   // ship may run beside a target whose closest approach on the route course never comes; by
   // then the passing sides and the MILP's avoidance do the rest.
   if (!alteration_) alteration_ = Alteration{route_course_rad, 0.0, passed_at_s};
-  if (alteration_rad > alteration_->by_rad) {
-    alteration_->by_rad = alteration_rad;
+  // The demand is relative to the route's course now, which turns as the vessel leaves the
+  // route: compare it as a course, not as an angle added to the held alteration's start.
+  const double by_rad = std::remainder(
+      route_course_rad + alteration_rad - alteration_->route_course_rad, 2.0 * std::numbers::pi);
+  if (by_rad > alteration_->by_rad) {
+    alteration_->by_rad = by_rad;
     alteration_->until_s = std::max(alteration_->until_s, passed_at_s);
   }
   if (now_s > alteration_->until_s) return;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "formulation.hpp"
@@ -534,6 +535,80 @@ TEST(ColregsPlanning, Rule17StandOnKeepsCourseThenAltersToStarboard) {
       EXPECT_GT(on.course_deg[k], 115.0) << t;  // to starboard, not to port
     }
   }
+}
+
+// One replan of a COLREGs planner with the own ship at own heading east at 0.5 m/s, the
+// goal 40 m away on goal_course_deg, and one tug moving at velocity with its centre at at.
+Plan replan_against(RecedingHorizonPlanner& planner, double now_s, Vec2 own, double goal_course_deg,
+                    Vec2 at, Vec2 velocity) {
+  ReplanInput in;
+  in.now_s = now_s;
+  in.position_m = own;
+  in.velocity_mps = Vec2{0.0, 0.5};
+  in.goal_m = own + heading(goal_course_deg, 40.0);
+  in.obstacles = {
+      Obstacle::rectangle(9, at, std::atan2(velocity.y, velocity.x), 1.0, 0.4, velocity)};
+  return planner.replan(in);
+}
+
+double degrees(std::optional<double> rad) {
+  return rad ? std::remainder(*rad, 2.0 * kPi) * 180.0 / kPi : std::nan("");
+}
+
+TEST(ColregsPlanning, Rule17AlterationIsACourseNotAnAngleOnTheTurningRoute) {
+  // A tug on the own ship's port beam, 1.6 m off, on course 100 deg, converging slowly
+  // (Imazu 17's second target): stand on, and with the closest approach 18 s ahead act,
+  // to the tug's course plus 30 deg so as to pass ahead of it rather than run beside it.
+  RecedingHorizonPlanner planner(generous(), colregs_receding(true), test::one_metre_margin());
+  const Vec2 tug = heading(100.0, 0.5);
+  replan_against(planner, 0.0, {0.0, 0.0}, 90.0, {1.6, 0.0}, tug);
+  ASSERT_EQ(planner.encounters().at(9), Encounter::kCrossingStandOn);
+  EXPECT_NEAR(degrees(planner.altered_course_rad()), 130.0, 1e-6);
+  // Half a second on, the route to the goal has turned 20 deg to port (the vessel is off
+  // it to starboard). The demand, relative to that route, is now 60 deg: still the course
+  // 130 deg, not 60 deg on top of the route's course when the alteration began (150 deg:
+  // each replan off the route would turn the own ship further away).
+  replan_against(planner, 0.5, {0.0, 0.25}, 70.0, Vec2{1.6, 0.0} + 0.5 * tug, tug);
+  ASSERT_EQ(planner.encounters().at(9), Encounter::kCrossingStandOn);
+  EXPECT_NEAR(degrees(planner.altered_course_rad()), 130.0, 1e-6);
+}
+
+TEST(ColregsPlanning, AnEncounterKeepsItsRoleUntilPassedAndClear) {
+  RecedingHorizonPlanner planner(generous(), colregs_receding(true), test::one_metre_margin());
+  const Vec2 north{0.4, 0.0};
+  // From the south, meeting the own ship 5 m east after 10 s: give way.
+  replan_against(planner, 0.0, {0.0, 0.0}, 90.0, {-4.0, 5.0}, north);
+  ASSERT_EQ(planner.encounters().at(9), Encounter::kCrossingGiveWay);
+  // 12 s on, the tug has crossed ahead and the closest approach has passed, but it is
+  // 2.5 m away: the encounter is not over (classified afresh it would be none now, and
+  // something else at the next replan that finds a risk again).
+  replan_against(planner, 12.0, {-1.5, 4.0}, 88.0, {0.8, 5.0}, north);
+  ASSERT_EQ(planner.encounters().count(9), 1u);
+  EXPECT_EQ(planner.encounters().at(9), Encounter::kCrossingGiveWay);
+  EXPECT_FALSE(planner.altered_course_rad());  // a passed encounter demands no alteration
+  // Passed and 5.8 m away: over.
+  replan_against(planner, 20.0, {-1.0, 8.0}, 88.0, {4.0, 5.0}, north);
+  EXPECT_TRUE(planner.encounters().empty());
+}
+
+TEST(ColregsPlanning, AnEncounterAltersCourseOnce) {
+  RecedingHorizonPlanner planner(generous(), colregs_receding(true), test::one_metre_margin());
+  const Vec2 south{-0.4, 0.0};
+  const auto meeting_after = [&](Vec2 own, double t_s) {
+    return own + t_s * Vec2{0.0, 0.5} - t_s * south;
+  };
+  // From the north (own port side), the closest approach 15 s ahead: the stand-on vessel
+  // acts, 30 deg to starboard.
+  replan_against(planner, 0.0, {0.0, 0.0}, 90.0, meeting_after({0.0, 0.0}, 15.0), south);
+  EXPECT_NEAR(degrees(planner.altered_course_rad()), 120.0, 1e-6);
+  // Past the closest approach foreseen then, the same encounter (the tug reported further
+  // off: 25 s, then 15 s to go again, as when the own ship's alteration keeps opening it)
+  // gets no second alteration from wherever the first has taken the own ship.
+  const Vec2 own{-3.0, 9.0};
+  replan_against(planner, 16.0, own, 90.0, meeting_after(own, 25.0), south);
+  replan_against(planner, 16.5, own, 90.0, meeting_after(own, 15.0), south);
+  ASSERT_EQ(planner.encounters().at(9), Encounter::kCrossingStandOn);
+  EXPECT_FALSE(planner.altered_course_rad());
 }
 
 TEST(ColregsPlanning, ConfigReadsTheKeysAndRefusesBadValues) {

@@ -46,16 +46,18 @@ struct RecedingParams {
   bool evasive = true;
   EvasiveParams evasive_fan;
   // COLREGs mode (off: planning exactly as without it): each moving vessel's encounter is
-  // classified (Rules 13-15) against the own ship on its reference course, kept until the
-  // closest approach has passed, and the passing side it demands restricts the MILP's
-  // faces (a wide berth of colregs_rules.cpa_distance_m on the wrong side). No plan within
-  // the rules: the plan is made without them and says so (Plan::colregs_relaxed), and the
-  // encounters restricted then stay unrestricted until they are over (a later replan must
-  // not cut back across the target's bow to the side the rules wanted). Rules 16-17: while
-  // an encounter demands a course alteration (starboard_alteration_rad), the reference
-  // runs on the route's course at its start plus that alteration, held until no encounter
-  // demands one or its closest approach (foreseen when it began) has passed; the MILP still
-  // avoids everything and keeps the passing sides.
+  // classified (Rules 13-15) against the own ship on its reference course and keeps its
+  // role until it is over (the closest approach passed and the target at least
+  // colregs_rules.cpa_distance_m away), and the passing side it demands restricts the
+  // MILP's faces (a wide berth of colregs_rules.cpa_distance_m on the wrong side). No plan
+  // within the rules: the plan is made without them and says so (Plan::colregs_relaxed),
+  // and the encounters restricted then stay unrestricted until they are over (a later
+  // replan must not cut back across the target's bow to the side the rules wanted).
+  // Rules 16-17: an encounter demanding a course alteration (starboard_alteration_rad)
+  // gets one, once: the reference runs on the most starboard course demanded, held until
+  // no encounter demands one or the closest approach foreseen when it began has passed;
+  // the same encounter demands none after that. The MILP still avoids everything and keeps
+  // the passing sides.
   bool colregs = false;
   ColregsParams colregs_rules;
 };
@@ -109,11 +111,22 @@ class RecedingHorizonPlanner {
     Encounter encounter;
     double course_rad;     // the target's course when classified
     bool relaxed = false;  // no plan kept its rule: unrestricted until it is over
+    // Rules 16-17: the course alteration this encounter demanded has been taken; it is
+    // not demanded again after its closest approach foreseen then [s].
+    std::optional<double> acted_until_s;
   };
   // Sets the passing-side restrictions on p's obstacles; returns the ids restricted and
   // sets any_relaxed when an ongoing encounter was given up.
   // Also steers p's reference for Rules 16-17 (alter_course).
   std::vector<int> apply_colregs(PlanningProblem& p, double now_s, bool& any_relaxed);
+  // The encounter with target id: the remembered one until it is over, else fresh.
+  Remembered settled_encounter(int id, const VesselMotion& own, const VesselMotion& target,
+                               const EncounterAssessment& fresh) const;
+  // Rules 16-17: the alteration to starboard of the route's course now that encounter
+  // demands, the target on target_course_rad relative to that course (0: none); notes when
+  // it was first taken.
+  double demanded_alteration(Remembered& encounter, const EncounterAssessment& fresh, double now_s,
+                             double target_course_rad) const;
   void alter_course(PlanningProblem& p, double now_s, double route_course_rad,
                     double alteration_rad, double passed_at_s);
   // Plans within the rules; leaves problem steered as the rules demand (for the fallback).
