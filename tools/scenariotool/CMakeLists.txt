@@ -25,6 +25,20 @@ if(HELMSMAN_TESTS)
       --controller pid --planner global --fast --json
     CHECKS "success==true" "goal_reached==true" "collisions==0" "max_path_deviation_m<0.6"
     LABEL slow TIMEOUT 240)
+  # The suite's JSON carries the encounter KPIs per scenario (a one-scenario suite: Imazu 1,
+  # head-on, must be avoided by a course change). Receding plans run on the wall clock, so
+  # success may differ under load or a sanitizer: exit 0 or 1, the KPIs checked.
+  file(COPY ${PROJECT_SOURCE_DIR}/config/scenarios/imazu/imazu_01.yaml
+    DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/suite_imazu_01)
+  helmsman_json_test(scenario_tool.suite_encounter_kpis_json
+    COMMAND helmsman-scenario suite --scenarios ${CMAKE_CURRENT_BINARY_DIR}/suite_imazu_01
+      --controller mpc --fast --json
+    EXIT_CODE 0 1
+    CHECKS "succeeded<=1" "all_succeeded!=null" "scenarios.0.name==imazu_01"
+      "scenarios.0.success!=null" "scenarios.0.collisions==0" "scenarios.0.min_clearance_m>0"
+      "scenarios.0.colregs_violations>=0" "scenarios.0.first_action_s>=0"
+      "scenarios.0.first_action_s<40" "scenarios.0.max_course_change_deg>5"
+    LABEL slow TIMEOUT 600)
 endif()
 
 # End to end through both executables: the run folder and its report.
