@@ -136,3 +136,9 @@ service_test(security_integration_test SOURCE security_test.cpp TIMEOUT 120
   SERVICES simulator contract)
 target_compile_definitions(security_integration_test PRIVATE
   HELMSMAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# A recorded run replayed into a fresh perception and a fresh guidance: the recorded
+# obstacle lists and plans again (samples decoded from the recording).
+service_test(replay_integration_test SOURCE replay_test.cpp TIMEOUT 300
+  SERVICES simulator perception guidance recorder replay)
+target_link_libraries(replay_integration_test PRIVATE helmsman::recording)

@@ -162,13 +162,13 @@ int run_suite(const Args& a) {
   int passed = 0;
   std::string controller;
   scenariotool::print_suite_header();
-  for (const auto& f : files) {
-    const auto s = scenario::load(f.string());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto s = scenario::load(files[i].string());
     const auto rs = settings_for(s, a);
     controller = rs.control.controller;
     const std::string started = scenariotool::utc_now();
     const auto r = lockstep::run_scenario(s, rs, wall_s);
-    scenariotool::print_suite_line(r);
+    scenariotool::print_suite_line(i + 1, files.size(), r);
     nlohmann::json kpis = scoring::result_json(r, controller);
     if (!a.run_dir.empty()) {
       write_run_dir((fs::path(a.run_dir) / s.name).string(), r, kpis, s, rs, started);

@@ -33,14 +33,19 @@ void print_kpi_table(const lockstep::ScenarioResult& r, const std::string& contr
 }
 
 void print_suite_header() {
-  std::fprintf(stderr, "%-20s %-7s %9s %9s %9s %9s %6s  %s\n", "scenario", "success", "clear_m",
-               "dev_m", "arrive_s", "plan_p99", "holds", "why");
+  std::fprintf(stderr, "%-7s %-20s %-7s %7s %9s %9s %9s %9s %6s  %s\n", "run", "scenario",
+               "success", "wall_s", "clear_m", "dev_m", "arrive_s", "plan_p99", "holds", "why");
 }
 
-void print_suite_line(const lockstep::ScenarioResult& r) {
-  std::fprintf(stderr, "%-20s %-7s %9.3f %9.3f %9.1f %7.1fms %6d  %s\n", r.name.c_str(),
-               r.success ? "yes" : "NO", r.min_clearance_m, r.max_path_deviation_m,
-               r.arrival_time_s, r.planner.p99_ms, r.planner.holds, r.failure.c_str());
+// Written as each run ends (a suite takes minutes): i/N, the verdict and the run's wall time
+// lead, so a line read alone is progress.
+void print_suite_line(std::size_t index, std::size_t total, const lockstep::ScenarioResult& r) {
+  const std::string run = std::to_string(index) + "/" + std::to_string(total);
+  std::fprintf(stderr, "%-7s %-20s %-7s %7.1f %9.3f %9.3f %9.1f %7.1fms %6d  %s\n", run.c_str(),
+               r.name.c_str(), r.success ? "yes" : "NO", r.wall_s, r.min_clearance_m,
+               r.max_path_deviation_m, r.arrival_time_s, r.planner.p99_ms, r.planner.holds,
+               r.failure.c_str());
+  std::fflush(stderr);
 }
 
 void write_trace_csv(const std::string& path, const lockstep::ScenarioResult& r) {

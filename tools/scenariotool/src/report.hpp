@@ -8,7 +8,7 @@
 namespace helmsman::scenariotool {
 
 void print_kpi_table(const lockstep::ScenarioResult& r, const std::string& controller);
-void print_suite_line(const lockstep::ScenarioResult& r);
+void print_suite_line(std::size_t index, std::size_t total, const lockstep::ScenarioResult& r);
 void print_suite_header();
 void write_trace_csv(const std::string& path, const lockstep::ScenarioResult& r);
 
