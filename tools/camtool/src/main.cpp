@@ -1,4 +1,5 @@
-// helmsman-camtool: render one synthetic RGB-D frame to Netpbm files, or time the renderer.
+// helmsman-camtool: render one synthetic RGB-D frame to Netpbm files, a sequence to an RGB-D
+// frame folder (PNG + JSON sidecars), or time the renderer.
 // Human-readable text goes to stderr; --json prints exactly one JSON object on stdout.
 // Exit status: 0 ok, 1 failed, 2 bad usage.
 
@@ -20,6 +21,7 @@
 #include "helmsman/camera/demo_scenes.hpp"
 #include "helmsman/camera/rgbd_renderer.hpp"
 #include "helmsman/cli/cli.hpp"
+#include "helmsman/frame_folder/frame_folder.hpp"
 #include "helmsman/machine/machine.hpp"
 #include "helmsman/support/statistics.hpp"
 #include "netpbm.hpp"
@@ -40,7 +42,9 @@ struct Options {
   std::int64_t stamp_ns = 0;
   double pitch_rad = 0.0;
   double height_m = 0.2;
-  int frames = 600;
+  double rate_hz = 10.0;
+  double speed_mps = 0.2;
+  int frames = 0;  // 0: the command's default
   bool mask = false;
   bool json = false;
 };
@@ -56,6 +60,17 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       "PREFIX_depth_view.pgm (8-bit, near = bright) and PREFIX_mask.pgm (8-bit ground-truth "
       "body ids, 0 = none)");
   render->add_option("--out", o.out, "file name prefix")->type_name("PREFIX")->required();
+  auto* frames = app.add_subcommand(
+      "frames",
+      "write an RGB-D frame folder: per frame NNNNNN_colour.png (RGB8), NNNNNN_depth.png "
+      "(16-bit, mm, 0 = no depth), NNNNNN.json (intrinsics, stamp, camera pose, ground "
+      "truth) and NNNNNN_mask.png (16-bit body ids); the own ship runs ahead at --speed, "
+      "frames --rate apart from --stamp-ns");
+  frames->add_option("--out", o.out, "folder (created)")->type_name("DIR")->required();
+  frames->add_option("--rate", o.rate_hz, "frames per second of the stamps (default 10)")
+      ->check(cli::number(0.1, 1000.0));
+  frames->add_option("--speed", o.speed_mps, "own-ship speed ahead [m/s] (default 0.2)")
+      ->check(cli::number(-5.0, 5.0));
   app.add_subcommand("bench",
                      "render many frames on one thread and print frames per second: camera_fps "
                      "from the median wall-clock frame time, camera_fps_cpu_time from the "
@@ -70,19 +85,22 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
                  "reflections, exposure changes, depth to 16 m)")
       ->check(cli::one_of({"basin", "hard"}));
   app.add_option("--seed", o.seed, "noise seed (default 1)")->check(cli::integer(0));
-  app.add_option("--stamp-ns", o.stamp_ns, "frame time in ns (render; default 0)")
+  app.add_option("--stamp-ns", o.stamp_ns,
+                 "frame time in ns (render; frames: the first frame's; default 0)")
       ->check(cli::integer(0));
   app.add_option("--pitch", o.pitch_rad, "camera pitch [rad], positive looks up (default 0)")
       ->check(cli::number(std::nextafter(-1.5, 0.0), std::nextafter(1.5, 0.0)));
   app.add_option("--height", o.height_m, "camera height above the water [m] (default 0.2)")
       ->check(cli::number(std::nextafter(0.0, 1.0)));
-  app.add_option("--frames", o.frames, "frames to time (bench; default 600)")
+  app.add_option("--frames", o.frames,
+                 "frames to time (bench; default 600) or write (frames; default 30)")
       ->check(cli::integer(1, 1'000'000));
   app.add_flag("--mask", o.mask, "bench with the ground-truth mask filled (default off)");
   cli::add_json(app, o.json);
   if (auto code = app.parse_args(argc, argv)) return code;
   o.command = app.command();
-  if (o.scene.empty()) o.scene = o.command == "render" ? "harbour" : "five";
+  if (o.scene.empty()) o.scene = o.command == "bench" ? "five" : "harbour";
+  if (o.frames == 0) o.frames = o.command == "frames" ? 30 : 600;
   return std::nullopt;
 }
 
@@ -165,6 +183,40 @@ int run_render(const Options& o) {
   return 0;
 }
 
+// A sequence from the moving own ship, as a frame folder with the scene's ground truth
+// (every body marked scored: camtool does not judge occlusion, perctool eval does).
+int run_frames(const Options& o) {
+  cam::Scene scene = scene_named(o.scene);
+  cam::RgbdRenderer renderer(params_for(o, true), o.seed);
+  std::vector<helmsman::frame_folder::TruthBody> truth;
+  for (const cam::Body& b : scene.bodies) truth.push_back({b, true});
+  const cam::OwnShipPose start = scene.own_ship;
+  helmsman::frame_folder::FolderFrame f;
+  f.truth = truth;
+  for (int i = 0; i < o.frames; ++i) {
+    const double t_s = i / o.rate_hz;
+    scene.own_ship.x_m = start.x_m + o.speed_mps * t_s * std::cos(start.psi_rad);
+    scene.own_ship.y_m = start.y_m + o.speed_mps * t_s * std::sin(start.psi_rad);
+    renderer.render(scene, o.stamp_ns + std::llround(t_s * 1e9), f.frame);
+    helmsman::frame_folder::write_frame(o.out, i, f);
+    if ((i + 1) % 10 == 0 || i + 1 == o.frames) {
+      std::cerr << "frames: " << i + 1 << "/" << o.frames << " written\n";
+    }
+  }
+  if (o.json) {
+    std::cout << json{{"dir", o.out},
+                      {"frames", o.frames},
+                      {"scene", o.scene},
+                      {"world", o.world},
+                      {"seed", o.seed},
+                      {"rate_hz", o.rate_hz},
+                      {"speed_mps", o.speed_mps}}
+                     .dump()
+              << "\n";
+  }
+  return 0;
+}
+
 // CPU time of this thread, ms: unlike wall time it does not count the time other
 // processes on a shared machine take the core away.
 double thread_cpu_ms() {
@@ -226,6 +278,9 @@ int run_bench(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   if (const auto code = parse(argc, argv, o)) return *code;
-  return helmsman::cli::run("helmsman-camtool",
-                            [&] { return o.command == "render" ? run_render(o) : run_bench(o); });
+  return helmsman::cli::run("helmsman-camtool", [&] {
+    if (o.command == "render") return run_render(o);
+    if (o.command == "frames") return run_frames(o);
+    return run_bench(o);
+  });
 }

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "helmsman/perception/params_yaml.hpp"
-
 #include "helmsman/perception/pipeline.hpp"
 
 namespace helmsman::perctool {

@@ -6,10 +6,12 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "helmsman/camera/rgbd_renderer.hpp"
+#include "helmsman/frame_folder/frame_folder.hpp"
 #include "helmsman/perception/pipeline.hpp"
 
 namespace helmsman::perctool {
@@ -412,28 +414,104 @@ FrameCounts count_reports(const std::vector<GroundTruth>& gts,
 
 }  // namespace
 
+namespace {
+
+// Ground truth of a frame read from a folder: the same rule as for a rendered one (vessels
+// with enough mask pixels), the occlusion verdict as the writer recorded it.
+std::vector<GroundTruth> ground_truth(const frame_folder::FolderFrame& f) {
+  std::vector<GroundTruth> gts;
+  for (const frame_folder::TruthBody& t : *f.truth) {
+    const cam::Body& b = t.body;
+    if (b.id >= kFirstBaitId) continue;
+    GroundTruth g{b,
+                  std::hypot(b.x_m - f.frame.camera_pose.position_ned_m.x(),
+                             b.y_m - f.frame.camera_pose.position_ned_m.y()),
+                  {f.frame.width(), f.frame.height(), 0, 0},
+                  0,
+                  t.scored};
+    g.pixels = mask_pixels(f.frame, b.id, &g.box);
+    if (g.pixels >= kMinVisiblePixels) gts.push_back(g);
+  }
+  return gts;
+}
+
+// The bodies of a rendered scene as a folder's ground truth, with each vessel's occlusion
+// verdict (a vessel not among gts has too few pixels to count either way).
+std::vector<frame_folder::TruthBody> folder_truth(const cam::Scene& scene,
+                                                  const std::vector<GroundTruth>& gts) {
+  std::vector<frame_folder::TruthBody> out;
+  for (const cam::Body& b : scene.bodies) {
+    bool scored = true;
+    for (const GroundTruth& g : gts) {
+      if (g.body.id == b.id) scored = g.scored;
+    }
+    out.push_back({b, scored});
+  }
+  return out;
+}
+
+// The frames scored, one at a time: rendered from the seed, or read from a folder.
+class FrameSource {
+ public:
+  explicit FrameSource(const EvalOptions& o) : o_(o) {
+    if (!o.from_dir.empty()) {
+      sidecars_ = frame_folder::list_frames(o.from_dir);
+      return;
+    }
+    rp_ = o.world == World::kHard ? cam::hard_world_params() : cam::RgbdRendererParams{};
+    rp_.body_mask = true;
+    renderer_.emplace(rp_, o.seed);
+    rng_.seed(o.seed);
+  }
+  int frames() const {
+    return o_.from_dir.empty() ? o_.frames : static_cast<int>(sidecars_.size());
+  }
+  // Frame i and its scored ground truth.
+  std::vector<GroundTruth> next(int i, cam::Frame& frame) {
+    if (!o_.from_dir.empty()) {
+      frame_folder::FolderFrame f = frame_folder::read_frame(sidecars_[std::size_t(i)]);
+      if (!f.truth)
+        throw frame_folder::FolderError(sidecars_[std::size_t(i)] + ": no ground truth");
+      auto gts = ground_truth(f);
+      frame = std::move(f.frame);
+      return gts;
+    }
+    const cam::Scene scene = make_scene(rng_, i, class_counter_, rp_, o_.world);
+    renderer_->render(scene, std::int64_t(i) * 33'333'333, frame);
+    auto gts = ground_truth(scene, frame, *renderer_);
+    if (!o_.write_dir.empty()) {
+      frame_folder::write_frame(o_.write_dir, i, {frame, "d435i", folder_truth(scene, gts)});
+    }
+    return gts;
+  }
+
+ private:
+  const EvalOptions& o_;
+  std::vector<std::string> sidecars_;
+  cam::RgbdRendererParams rp_;
+  std::optional<cam::RgbdRenderer> renderer_;
+  std::mt19937_64 rng_;
+  std::size_t class_counter_ = 0;
+};
+
+}  // namespace
+
 json run_eval(const EvalOptions& o, const EvalTargets& targets) {
   const bool hard = o.world == World::kHard;
-  cam::RgbdRendererParams rp = hard ? cam::hard_world_params() : cam::RgbdRendererParams{};
-  rp.body_mask = true;
-  cam::RgbdRenderer renderer(rp, o.seed);
+  FrameSource source(o);
   const per::PerceptionParams params = per::load_perception_params(o.config_path);
   per::PerceptionPipeline pipeline(params,
                                    std::make_unique<per::AboveWaterDetector>(params.detector),
                                    make_bearing(o.bearing, params));
-  std::mt19937_64 rng(o.seed);
   const std::vector<double>& edges = band_edges(o.world);
   std::vector<Tally> bands(edges.size() - 1);
   Tally within_target;
   FrameCounts totals;
-  std::size_t class_counter = 0;
   cam::Frame frame;
-  for (int i = 0; i < o.frames; ++i) {
-    const cam::Scene scene = make_scene(rng, i, class_counter, rp, o.world);
-    renderer.render(scene, std::int64_t(i) * 33'333'333, frame);
+  for (int i = 0; i < source.frames(); ++i) {
+    const std::vector<GroundTruth> gts = source.next(i, frame);
     pipeline.reset();  // independent frames: no temporal history
     const auto& est = pipeline.observe(frame);
-    const std::vector<GroundTruth> gts = ground_truth(scene, frame, renderer);
     const std::vector<int> of_gt = match(gts, est);
     const FrameCounts c = count_reports(gts, est, of_gt);
     totals.vessel_reports += c.vessel_reports;
@@ -463,8 +541,9 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
   all.false_positives = totals.false_positives;
   json out = tally_json(all);
   out["world"] = hard ? "hard" : "basin";
-  out["frames"] = o.frames;
+  out["frames"] = source.frames();
   out["seed"] = o.seed;
+  if (!o.from_dir.empty()) out["from"] = o.from_dir;
   out["bearing_estimator"] = o.bearing;
   out["config"] = o.config_path;
   out["detections"] = totals.vessel_reports;

@@ -23,6 +23,11 @@ struct EvalOptions {
   // Perception service file whose pipeline and class table are scored (--config).
   std::string config_path = perception::shipped_perception_config();
   World world = World::kBasin;
+  // Frames from an RGB-D frame folder with ground truth (libs/frame_folder) instead of
+  // rendered ones; frames, seed and the world's renderer then unused (world: bands, targets).
+  std::string from_dir;
+  // Also write the rendered frames as a frame folder here.
+  std::string write_dir;
 };
 
 struct EvalTargets {

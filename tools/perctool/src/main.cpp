@@ -16,6 +16,7 @@
 #include "bench.hpp"
 #include "eval.hpp"
 #include "helmsman/cli/cli.hpp"
+#include "helmsman/frame_folder/frame_folder.hpp"
 #include "helmsman/perception/params_yaml.hpp"
 #include "helmsman/support/repo_file.hpp"
 
@@ -32,6 +33,8 @@ struct Options {
   std::string bearing = "profile";
   std::string world = "basin";
   std::string config;
+  std::string from_dir;
+  std::string write_dir;
   bool verbose = false;
   bool json = false;
 };
@@ -68,6 +71,14 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
       ->check(cli::one_of({"basin", "hard"}));
   app.add_option("--bearing", o.bearing, "profile (default) or pca (eval)")
       ->check(cli::one_of({"profile", "pca"}));
+  app.add_option("--from", o.from_dir,
+                 "eval: score the frames of an RGB-D frame folder with ground truth (camtool "
+                 "frames, --write-frames) instead of rendering; --world picks the range bands "
+                 "and targets")
+      ->type_name("DIR");
+  app.add_option("--write-frames", o.write_dir,
+                 "eval: also write the rendered validation set as an RGB-D frame folder")
+      ->type_name("DIR");
   app.add_flag("--verbose", o.verbose, "one line per ground-truth object on stderr (eval)");
   cli::add_json(app, o.json);
   if (auto code = app.parse_args(argc, argv)) return code;
@@ -92,7 +103,9 @@ std::string config_file(const std::string& given) {
 
 void print_eval(const json& r) {
   std::cerr << std::fixed << std::setprecision(3) << "perception eval: world "
-            << r["world"].get<std::string>() << ", " << r["frames"] << " frames, seed " << r["seed"]
+            << r["world"].get<std::string>() << ", " << r["frames"] << " frames"
+            << (r.contains("from") ? " from " + r["from"].get<std::string>()
+                                   : ", seed " + r["seed"].dump())
             << ", bearing " << r["bearing_estimator"].get<std::string>() << ", "
             << r["ground_truths"] << " ground truths, " << r["detections"] << " vessel reports ("
             << r["non_vessel_reports"] << " other obstacles)\n"
@@ -147,8 +160,17 @@ int main(int argc, char** argv) {
     const std::string config = config_file(o.config);
     if (o.command == "eval") {
       const tool::World world = o.world == "hard" ? tool::World::kHard : tool::World::kBasin;
-      const json r = tool::run_eval({o.frames, o.seed, o.bearing, o.verbose, config, world},
-                                    tool::default_targets(world));
+      if (!o.from_dir.empty() && !o.write_dir.empty()) {
+        throw cli::UsageError("--from and --write-frames exclude each other");
+      }
+      json r;
+      try {
+        r = tool::run_eval(
+            {o.frames, o.seed, o.bearing, o.verbose, config, world, o.from_dir, o.write_dir},
+            tool::default_targets(world));
+      } catch (const helmsman::frame_folder::FolderError& e) {
+        throw cli::UsageError(e.what());  // a bad folder is bad input: exit 2
+      }
       print_eval(r);
       if (o.json) std::cout << r.dump() << "\n";
       return r["targets_met"].get<bool>() ? 0 : 1;
