@@ -64,7 +64,7 @@ function(helmsman_selected name out)
 endfunction()
 
 set(_dds_libs bus node)
-set(_dds_tools ddscheck busbench status replay gwbench missiontool)
+set(_dds_tools ddscheck busbench status replay camera gwbench missiontool)
 # Every pure library under libs/ is picked up on its own; each keeps its tests beside it.
 file(GLOB _lib_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/libs/*)
 list(SORT _lib_dirs)

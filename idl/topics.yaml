@@ -10,7 +10,7 @@
 # weaker QoS than the topic's default (for example a monitor that accepts best effort).
 version: 1
 services: [simulator, vessel_gateway, perception, guidance, control, monitor, evaluation, recorder, bridge,
-           supervisor, operator, tito_neri, ros2_operator]
+           supervisor, operator, camera, tito_neri, ros2_operator]
 
 topics:
   - name: helmsman/vessel_state
@@ -76,9 +76,9 @@ topics:
 
   - name: helmsman/camera_frame
     type: helmsman::msg::CameraFrame
-    description: Aligned RGB-D frame (848x480, about 2 MB); same host only.
+    description: Aligned RGB-D frame (848x480, about 2 MB); same host only. camera = helmsman-camera --from DIR (a frame folder) in the simulator's place.
     qos: {reliability: best_effort, durability: volatile, history_depth: 1, deadline_s: 0.5}
-    publishers: [simulator]
+    publishers: [simulator, camera]
     subscribers: [perception, {service: recorder, qos: {deadline_s: 0}},
                   {service: bridge, qos: {deadline_s: 0}}]
 

@@ -20,8 +20,9 @@ service_test(guidance_integration_test SOURCE guidance_test.cpp TIMEOUT 150
   SERVICES simulator guidance missiontool)
 target_link_libraries(guidance_integration_test PRIVATE helmsman::planner helmsman::scenario
   helmsman::lockstep)
-service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 60
-  SERVICES simulator perception)
+service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 120
+  SERVICES simulator perception camera camtool)
+target_link_libraries(perception_integration_test PRIVATE helmsman::frame_folder)
 service_test(control_integration_test SOURCE control_test.cpp TIMEOUT 60
   SERVICES simulator guidance control)
 

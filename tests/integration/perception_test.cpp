@@ -2,11 +2,14 @@
 // own ship appears on helmsman/obstacles where the simulator's truth says it is, with its
 // class, at the camera rate, with the frame's pose and with the pose from vessel_state +
 // mount; garbage camera frames from another writer are dropped with a
-// diagnostic while the service keeps publishing; a bad config exits 2.
+// diagnostic while the service keeps publishing; a bad config exits 2; a frame folder
+// published by helmsman-camera in the simulator's place is seen too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -14,6 +17,7 @@
 
 #include "config_rejected.hpp"
 #include "helmsman/bus/participant.hpp"
+#include "helmsman/frame_folder/frame_folder.hpp"
 #include "process.hpp"
 #include "support.hpp"
 
@@ -336,6 +340,57 @@ TEST(Perception, GarbageFramesAreDroppedWithADiagnosticAndPublishingGoesOn) {
     EXPECT_EQ(diagnostic_count(*status, "pipeline_error"), 0u);
   }
   EXPECT_EQ(stack.perception.stop(), 0) << "the service did not survive bad frames";
+}
+
+// helmsman-camera --from DIR in the simulator's place: a frame folder written by camtool
+// (the harbour scene, own ship at rest) feeds perception over DDS, and perception reports
+// the folder's vessels where its ground truth puts them.
+TEST(Perception, FrameFolderThroughHelmsmanCameraIsSeen) {
+  const std::string dir = temp_path("harbour_frames");
+  std::filesystem::remove_all(dir);
+  ChildProcess camtool({HELMSMAN_CAMTOOL, "frames", "--out", dir, "--frames", "10", "--speed", "0"},
+                       temp_path("camtool.err"));
+  ASSERT_EQ(camtool.wait_for_exit(120s), 0) << read_file(temp_path("camtool.err"));
+  const auto truth = frame_folder::read_frame(dir + "/000000.json").truth.value();
+  const int domain = test_domain(0);
+  Watch watch(domain);
+  ChildProcess perception(perception_args(domain, ""), temp_path("folder_perception.err"));
+  // The folder over and over (1 s a pass) until perception has confirmed its tracks.
+  ChildProcess camera({HELMSMAN_CAMERA, "--from", dir, "--domain", std::to_string(domain),
+                       "--loops", "1000", "--wait", "30"},
+                      temp_path("camera.err"));
+  ASSERT_TRUE(eventually([&] { return watch.sees_an_obstacle(); }, 60s))
+      << "no obstacle from the frame folder: " << read_file(temp_path("camera.err"))
+      << read_file(temp_path("folder_perception.err"));
+  const auto seen = *watch.obstacles.last();
+  int vessels_found = 0;
+  for (const auto& o : seen.obstacles()) {
+    for (const auto& t : truth) {
+      const double d = std::hypot(o.pose().x() - t.body.x_m, o.pose().y() - t.body.y_m);
+      const bool vessel = t.body.body_class != camera::BodyClass::kStaticBox;
+      vessels_found += vessel && d < 0.3 ? 1 : 0;
+    }
+  }
+  EXPECT_GE(vessels_found, 1) << seen.obstacles().size() << " obstacles reported";
+  EXPECT_EQ(camera.stop(), 0) << read_file(temp_path("camera.err"));
+  EXPECT_EQ(perception.stop(), 0);
+}
+
+// A bad folder is bad input: exit 2 with the problem named, nothing published.
+TEST(Perception, HelmsmanCameraRefusesABadFolder) {
+  const std::string dir = temp_path("bad_frames");
+  std::filesystem::remove_all(dir);
+  ChildProcess camtool({HELMSMAN_CAMTOOL, "frames", "--out", dir, "--frames", "1"});
+  ASSERT_EQ(camtool.wait_for_exit(60s), 0);
+  std::ofstream(dir + "/000000_depth.png") << "not a png";
+  const std::string err = temp_path("bad_camera.err");
+  ChildProcess corrupt({HELMSMAN_CAMERA, "--from", dir, "--wait", "0"}, err);
+  EXPECT_EQ(corrupt.wait_for_exit(30s), 2);
+  EXPECT_NE(read_file(err).find("000000_depth.png"), std::string::npos) << read_file(err);
+  std::filesystem::remove(dir + "/000000.json");
+  ChildProcess empty({HELMSMAN_CAMERA, "--from", dir, "--wait", "0"}, err);
+  EXPECT_EQ(empty.wait_for_exit(30s), 2);
+  EXPECT_NE(read_file(err).find("no frame sidecar"), std::string::npos) << read_file(err);
 }
 
 TEST(Perception, BadConfigExitsTwoNamingTheKey) {
