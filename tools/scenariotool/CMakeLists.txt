@@ -25,6 +25,11 @@ if(HELMSMAN_TESTS)
       --controller pid --planner global --fast --json
     CHECKS "success==true" "goal_reached==true" "collisions==0" "max_path_deviation_m<0.6"
     LABEL slow TIMEOUT 240)
+  # Progress on stderr, stdout pure JSON with --json (two short open-water legs).
+  add_test(NAME scenario_tool.suite_progress COMMAND ${CMAKE_COMMAND}
+    -DSCENARIO=$<TARGET_FILE:helmsman-scenario> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/test/suite
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/test/suite_progress.cmake)
+  set_tests_properties(scenario_tool.suite_progress PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 
 # End to end through both executables: the run folder and its report.

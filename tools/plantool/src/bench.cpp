@@ -23,12 +23,18 @@ struct Series {
   Plan last;
 };
 
-Series run_global(const PlanningProblem& problem, PlannerParams params, int runs) {
+// `label`: a progress line per run on stderr (a global plan takes up to its limit, 60 s).
+Series run_global(const PlanningProblem& problem, PlannerParams params, int runs,
+                  const char* label = nullptr) {
   Series s;
   const MilpPlanner planner(params, now_s);
   for (int i = 0; i < runs; ++i) {
     s.last = planner.plan(problem);
     s.seconds.push_back(s.last.solve_time_s);
+    if (label != nullptr) {
+      std::fprintf(stderr, "  [%s] run %d/%d: %.3f s %s\n", label, i + 1, runs, s.last.solve_time_s,
+                   to_string(s.last.status));
+    }
   }
   return s;
 }
@@ -74,25 +80,26 @@ json bench_global(int runs, int threads) {
   std::fprintf(stderr, "global: paper scenario, N = %d, dt = %.2f s, %d runs ours, %d paper\n",
                problem.steps, problem.dt_s, runs, std::max(1, runs / 2));
   const Series ours =
-      run_global(problem, params_with(Formulation::kContinuous, threads, 60, false), runs);
-  const Series same =
-      run_global(problem, params_with(Formulation::kContinuous, threads, 60, true), runs);
+      run_global(problem, params_with(Formulation::kContinuous, threads, 60, false), runs, "ours");
+  const Series same = run_global(problem, params_with(Formulation::kContinuous, threads, 60, true),
+                                 runs, "ours, paper semantics");
   PlannerParams uncut = params_with(Formulation::kContinuous, threads, 60, false);
   uncut.step_bound_cuts = uncut.coupled_step_cut = false;
-  const Series plain = run_global(problem, uncut, runs);
+  const Series plain = run_global(problem, uncut, runs, "ours without step cuts");
   // The per-step rows (off by default) on top of the coupled row.
   PlannerParams all_cuts = params_with(Formulation::kContinuous, threads, 60, false);
   all_cuts.step_bound_cuts = true;
-  const Series with_all = run_global(problem, all_cuts, runs);
+  const Series with_all = run_global(problem, all_cuts, runs, "ours with per-step rows");
   const Series paper = run_global(problem, params_with(Formulation::kPaper, threads, 120, false),
-                                  std::max(1, runs / 2));
+                                  std::max(1, runs / 2), "paper");
   // What ours delivers inside the 0.25 s target: the best verified plan by then, unproven;
   // with and without the switch descent from the seed.
   const Series fast =
-      run_global(problem, params_with(Formulation::kContinuous, threads, 0.25, false), runs);
+      run_global(problem, params_with(Formulation::kContinuous, threads, 0.25, false), runs,
+                 "ours, 0.25 s limit");
   PlannerParams no_descent = params_with(Formulation::kContinuous, threads, 0.25, false);
   no_descent.switch_descent = false;
-  const Series fast_plain = run_global(problem, no_descent, runs);
+  const Series fast_plain = run_global(problem, no_descent, runs, "ours, 0.25 s, no descent");
   std::fprintf(stderr,
                "  ours, 0.25 s limit: %s obj %9.4f (bound %.4f) median %.3f s p99 %.3f s; "
                "without the switch descent obj %9.4f\n",

@@ -106,7 +106,7 @@ struct Tally {
   int episodes = 0, arrivals = 0, unsafe_steps = 0, collision_steps = 0;
   int relaxed = 0, restricted_replans = 0;
   std::size_t fewest_targets = 1000;  // targets of the episode with the fewest
-  double min_clearance_m = 1e300;  // own ship (point) to any target's footprint [m]
+  double min_clearance_m = 1e300;     // own ship (point) to any target's footprint [m]
   std::vector<std::string> situations;
 };
 
@@ -195,6 +195,8 @@ json bench_targets(int targets, const BenchArgs& args, const PlannerConfig& cfg,
   for (int episode = 0; static_cast<int>(t.ms.size()) < args.replans; ++episode) {
     const int budget = args.replans - static_cast<int>(t.ms.size());
     run_episode(encounter_for(episode, targets, args.seed), cfg, rp, classes, budget, t);
+    std::fprintf(stderr, "  %d targets: episode %d done, %zu/%d replans\n", targets, episode + 1,
+                 t.ms.size(), args.replans);
   }
   const json j = tally_json(t);
   std::fprintf(stderr,
