@@ -518,6 +518,9 @@ json run_eval(const EvalOptions& o, const EvalTargets& targets) {
     totals.false_positives += c.false_positives;
     totals.non_vessel_reports += c.non_vessel_reports;
     if (o.verbose) report_frame(i, frame, gts, est, of_gt);
+    const int step = std::max(1, source.frames() / 10);  // progress: every tenth
+    if ((i + 1) % step == 0)
+      std::cerr << "eval: " << i + 1 << "/" << source.frames() << " frames\n";
     for (std::size_t g = 0; g < gts.size(); ++g) {
       if (!gts[g].scored) continue;
       Tally t;
