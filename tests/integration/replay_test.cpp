@@ -106,22 +106,27 @@ class Collector {
   bus::Reader<T> reader_;
 };
 
-// The decoded samples of one topic in a recording, in file order, with their log times.
-template <class T>
-std::vector<std::pair<std::uint64_t, T>> recorded(const std::string& file,
-                                                  const std::string& topic) {
+// Calls fn(log time [ns], sample) for each decoded sample of one topic in a recording, in
+// file order.
+template <class T, class Fn>
+void for_each_recorded(const std::string& file, const std::string& topic, Fn fn) {
   std::map<std::uint16_t, std::string> topics;
-  std::vector<std::pair<std::uint64_t, T>> out;
   recording::ReadVisitor v;
   v.on_channel = [&](const recording::Channel& c) { topics[c.id] = c.topic; };
   v.on_message = [&](const recording::Message& m) {
     if (topics[m.channel_id] != topic) return;
     auto s = bus::decode<T>(std::span<const std::byte>(m.data));
     if (!s) ADD_FAILURE() << "undecodable " << topic << " sample in the recording";
-    if (s) out.emplace_back(m.log_time_ns, std::move(*s));
+    if (s) fn(m.log_time_ns, *s);
   };
   std::ifstream in(file, std::ios::binary);
   recording::read_mcap(in, v, {});
+}
+
+template <class T>
+std::vector<T> recorded(const std::string& file, const std::string& topic) {
+  std::vector<T> out;
+  for_each_recorded<T>(file, topic, [&](std::uint64_t, T& s) { out.push_back(std::move(s)); });
   return out;
 }
 
@@ -151,7 +156,7 @@ std::string record_run() {
   bus::Participant control(on_domain(domain), contract::embedded(), "control", nullptr);
   Collector<msg::ObstacleList> obstacles(monitor, "helmsman/obstacles");
   Collector<msg::Trajectory> plans(control, "helmsman/trajectory");
-  std::this_thread::sleep_for(2s);  // the recorder's readers exist before the first frame
+  // No wait for the recorder's discovery: what it missed is not replayed nor compared.
   ChildProcess sim(service(HELMSMAN_SIMULATOR, domain, {"--config", simulator_config()}));
   ChildProcess perception(service(HELMSMAN_PERCEPTION, domain, {}));
   ChildProcess guidance(service(HELMSMAN_GUIDANCE, domain, {}));
@@ -174,10 +179,11 @@ std::string record_run() {
 // Replays `topics` of the recording onto `domain` at `rate` (waiting up to 60 s for their
 // readers) and returns the exit code.
 int replay(const std::string& file, int domain, const std::string& topics, const char* rate,
-           const std::string& name) {
-  support::ChildProcess r({HELMSMAN_REPLAY, file, "--domain", std::to_string(domain), "--topics",
-                           topics, "--rate", rate, "--wait", "60"},
-                          support::SpawnOptions{"", "", temp_path(name + ".err")});
+           const std::string& name, double start_s = 0.0) {
+  support::ChildProcess r(
+      {HELMSMAN_REPLAY, file, "--domain", std::to_string(domain), "--topics", topics, "--rate",
+       rate, "--wait", "60", "--start", std::to_string(start_s)},
+      support::SpawnOptions{"", "", temp_path(name + ".err")});
   return r.wait_for_exit(kSanitized ? 900s : 300s);
 }
 
@@ -186,11 +192,19 @@ double distance(const msg::Obstacle& a, const msg::Obstacle& b) {
 }
 
 void expect_perception_replay(const std::string& file) {
-  const auto frames = recorded<msg::CameraFrame>(file, "helmsman/camera_frame");
+  std::vector<std::int64_t> frames;  // stamps only: a frame is about 2 MB
+  std::uint64_t first_frame_log_ns = 0, first_list_log_ns = 0;
+  for_each_recorded<msg::CameraFrame>(file, "helmsman/camera_frame",
+                                      [&](std::uint64_t at, const auto& f) {
+                                        if (frames.empty()) first_frame_log_ns = at;
+                                        frames.push_back(f.header().stamp_ns());
+                                      });
   std::map<std::int64_t, msg::ObstacleList> before;
-  for (auto& [t, l] : recorded<msg::ObstacleList>(file, "helmsman/obstacles")) {
-    before[l.header().stamp_ns()] = l;
-  }
+  for_each_recorded<msg::ObstacleList>(file, "helmsman/obstacles",
+                                       [&](std::uint64_t at, const auto& l) {
+                                         if (before.empty()) first_list_log_ns = at;
+                                         before[l.header().stamp_ns()] = l;
+                                       });
   ASSERT_GE(frames.size(), static_cast<std::size_t>(kObstacleLists));
   ASSERT_GE(before.size(), static_cast<std::size_t>(kObstacleLists));
 
@@ -201,12 +215,22 @@ void expect_perception_replay(const std::string& file) {
   ChildProcess perception(service(HELMSMAN_PERCEPTION, domain, {"--set", "max_frame_age_s=3600"}),
                           temp_path("replay_perception.err"));
   ASSERT_TRUE(eventually([&] { return after.matched() > 0; }, 60s)) << "perception discovered";
+  // From 2 s before the live perception's first list: the frames before it came up are not
+  // needed (vessel_state goes along; perception takes the pose from the frames).
+  const double start_s =
+      std::max(0.0, static_cast<double>(first_list_log_ns - first_frame_log_ns) * 1e-9 - 2.0);
   ASSERT_EQ(replay(file, domain, "helmsman/camera_frame,helmsman/vessel_state", kPerceptionRate,
-                   "perception_replay"),
+                   "perception_replay", start_s),
             0)
       << read_file(temp_path("perception_replay.err"));
-  // The last frames are still in the pipeline when replay ends.
-  eventually([&] { return after.all().size() >= before.size(); }, kSanitized ? 60s : 10s);
+  // The last frame may still be in the pipeline when replay ends; nothing replaces it there.
+  const std::int64_t last_frame_ns = frames.back();
+  eventually(
+      [&] {
+        const auto a = after.all();
+        return !a.empty() && a.back().sample.header().stamp_ns() == last_frame_ns;
+      },
+      kSanitized ? 60s : 10s);
 
   int paired = 0;
   double worst_m = 0.0;
@@ -274,7 +298,7 @@ void expect_guidance_replay(const std::string& file) {
       << read_file(temp_path("replay_guidance.err"));
 
   // The last recorded plans were made on the tug's settled track; so are the replay's.
-  const msg::Trajectory& reference = before.back().second;
+  const msg::Trajectory& reference = before.back();
   int compared = 0;
   double worst_m = 0.0;
   for (std::size_t i = plans.size() - std::min<std::size_t>(plans.size(), kPlans); i < plans.size();
@@ -286,8 +310,7 @@ void expect_guidance_replay(const std::string& file) {
     double best = INFINITY;
     for (std::size_t j = before.size() - std::min<std::size_t>(before.size(), kPlans);
          j < before.size(); ++j) {
-      best = std::min(best,
-                      std::max(path_gap_m(p, before[j].second), path_gap_m(before[j].second, p)));
+      best = std::min(best, std::max(path_gap_m(p, before[j]), path_gap_m(before[j], p)));
     }
     std::cout << "  replayed plan " << i << ": path gap " << best << " m\n";
     worst_m = std::max(worst_m, best);
