@@ -13,7 +13,8 @@
 // a wall-clock CBC limit (planner.yaml: 0.07 s; a time-limited plan is the best found so
 // far): a replayed plan is not paired with one recorded plan; each of the replay's last
 // plans (made on the tug's settled track) must have the same mode and lie within a path
-// tolerance of one of the recording's last plans.
+// tolerance of one of the recording's last plans (0.5 m each, median 0.2 m), and keep clear
+// of the tug, which the straight line to the goal runs through.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -51,8 +52,11 @@ constexpr int kPlans = kSanitized ? 3 : 6;
 constexpr const char* kPerceptionRate = kSanitized ? "0.3" : "0.5";
 
 // Own ship at rest at the origin heading north, a tug moored broadside 4 m ahead, the goal
-// behind it and to starboard: guidance has to plan around what perception reports, the
-// starboard way clearly the shorter (no near tie for a time-limited solver to break).
+// behind it and a little to starboard: the straight line to the goal runs through the tug,
+// so guidance has to plan round what perception reports, the starboard way the shorter (no
+// near tie for a time-limited solver to break).
+constexpr double kTugX = 4.3, kTugHalfWidth = 0.15, kTugHalfLength = 0.485;
+
 std::string simulator_config() {
   const std::string scenario =
       write_file("replay_scenario.yaml",
@@ -62,7 +66,7 @@ std::string simulator_config() {
                  "classes: " HELMSMAN_SOURCE_DIR
                  "/config/vessels/classes.yaml\n"
                  "start: {x_m: 0.0, y_m: 0.0, psi_rad: 0.0}\n"
-                 "goal: {x_m: 9.0, y_m: 2.0}\n"
+                 "goal: {x_m: 9.0, y_m: 1.0}\n"
                  "nominal_speed_mps: 0.3\n"
                  "duration_s: 600\n"
                  "obstacles:\n"
@@ -142,9 +146,8 @@ std::vector<T> samples(const std::vector<typename Collector<T>::Arrival>& a) {
   return out;
 }
 
-// Records the run once for both replays; the recording's path.
-std::string record_run() {
-  const std::string file = temp_path("run.mcap");
+// Records the run once, into `file`, for both replays.
+void record_run(const std::string& file) {
   std::filesystem::remove(file);
   const int domain = test_domain(0);
   const std::string err = temp_path("run_recorder.err");
@@ -156,7 +159,20 @@ std::string record_run() {
   bus::Participant control(on_domain(domain), contract::embedded(), "control", nullptr);
   Collector<msg::ObstacleList> obstacles(monitor, "helmsman/obstacles");
   Collector<msg::Trajectory> plans(control, "helmsman/trajectory");
-  // No wait for the recorder's discovery: what it missed is not replayed nor compared.
+  Collector<msg::ServiceStatus> heartbeats(monitor, "helmsman/service_status");
+  // The recorder's readers exist (it reports active) before the services start: they then
+  // discover each other as they come up, and the run's lists are in the file from the first.
+  ASSERT_TRUE(eventually(
+      [&] {
+        for (const auto& h : heartbeats.all()) {
+          if (h.sample.pid() == recorder.pid() && h.sample.state() == msg::LIFECYCLE_ACTIVE) {
+            return true;
+          }
+        }
+        return false;
+      },
+      60s))
+      << read_file(err);
   ChildProcess sim(service(HELMSMAN_SIMULATOR, domain, {"--config", simulator_config()}));
   ChildProcess perception(service(HELMSMAN_PERCEPTION, domain, {}));
   ChildProcess guidance(service(HELMSMAN_GUIDANCE, domain, {}));
@@ -173,7 +189,6 @@ std::string record_run() {
   EXPECT_EQ(guidance.stop(), 0);
   recorder.signal(SIGTERM);
   EXPECT_EQ(recorder.wait_for_exit(30s), 0) << read_file(err);
-  return file;
 }
 
 // Replays `topics` of the recording onto `domain` at `rate` (waiting up to 60 s for their
@@ -258,6 +273,18 @@ void expect_perception_replay(const std::string& file) {
   EXPECT_GE(with_obstacles(samples<msg::ObstacleList>(after.all())), kObstacleLists - 2);
 }
 
+// The least distance of a plan's points from the moored tug's box (broadside: its length
+// across the north axis).
+double tug_clearance_m(const msg::Trajectory& t) {
+  double least = INFINITY;
+  for (const auto& p : t.points()) {
+    const double dx = std::max(0.0, std::abs(p.position().x() - kTugX) - kTugHalfWidth);
+    const double dy = std::max(0.0, std::abs(p.position().y()) - kTugHalfLength);
+    least = std::min(least, std::hypot(dx, dy));
+  }
+  return least;
+}
+
 // The largest distance from a point of `a` to the polyline of `b`.
 double path_gap_m(const msg::Trajectory& a, const msg::Trajectory& b) {
   double worst = 0.0;
@@ -299,7 +326,9 @@ void expect_guidance_replay(const std::string& file) {
 
   // The last recorded plans were made on the tug's settled track; so are the replay's.
   const msg::Trajectory& reference = before.back();
-  int compared = 0;
+  // The planner keeps about 0.3 m from the reported box; the straight line runs through it.
+  EXPECT_GT(tug_clearance_m(reference), 0.2) << "the recorded plan goes round the tug";
+  std::vector<double> gaps;
   double worst_m = 0.0;
   for (std::size_t i = plans.size() - std::min<std::size_t>(plans.size(), kPlans); i < plans.size();
        ++i) {
@@ -312,16 +341,25 @@ void expect_guidance_replay(const std::string& file) {
          j < before.size(); ++j) {
       best = std::min(best, std::max(path_gap_m(p, before[j]), path_gap_m(before[j], p)));
     }
-    std::cout << "  replayed plan " << i << ": path gap " << best << " m\n";
+    std::cout << "  replayed plan " << i << ": path gap " << best << " m, tug clearance "
+              << tug_clearance_m(p) << " m\n";
+    EXPECT_GT(tug_clearance_m(p), 0.2) << "round the tug perception reported";
     worst_m = std::max(worst_m, best);
-    ++compared;
+    gaps.push_back(best);
   }
-  std::cout << "compared " << compared << " replayed plans, worst path gap " << worst_m << " m\n";
-  EXPECT_LT(worst_m, 0.3) << "the same way round the tug";
+  std::sort(gaps.begin(), gaps.end());
+  const double median_m = gaps[gaps.size() / 2];
+  std::cout << "compared " << gaps.size() << " replayed plans, path gap median " << median_m
+            << " m, worst " << worst_m << " m\n";
+  // A 0.07 s incumbent round the tug may differ from another by some decimetres (measured
+  // up to 0.37 m); most are the same plan within centimetres (medians 0.07-0.13 m).
+  EXPECT_LT(worst_m, 0.5) << "the same way round the tug";
+  EXPECT_LT(median_m, 0.2) << "mostly the same plan";
 }
 
 TEST(Replay, IntoPerceptionAndGuidanceGivesTheRecordedOutputsAgain) {
-  const std::string file = record_run();
+  const std::string file = temp_path("run.mcap");
+  record_run(file);
   ASSERT_FALSE(HasFailure()) << "no run to replay";
   {
     SCOPED_TRACE("perception");
