@@ -140,6 +140,11 @@ target_compile_definitions(security_integration_test PRIVATE
 
 # A recorded run replayed into a fresh perception and a fresh guidance: the recorded
 # obstacle lists and plans again (samples decoded from the recording).
-service_test(replay_integration_test SOURCE replay_test.cpp TIMEOUT 300
+# About 40 s in release; the sanitizer build records longer and replays perception slower.
+set(_replay_timeout 300)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(_replay_timeout 1200)
+endif()
+service_test(replay_integration_test SOURCE replay_test.cpp TIMEOUT ${_replay_timeout}
   SERVICES simulator perception guidance recorder replay)
 target_link_libraries(replay_integration_test PRIVATE helmsman::recording)
