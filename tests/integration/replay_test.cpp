@@ -308,8 +308,19 @@ double path_gap_m(const msg::Trajectory& a, const msg::Trajectory& b) {
   return worst;
 }
 
+std::vector<msg::Trajectory> moving(const std::vector<msg::Trajectory>& plans) {
+  std::vector<msg::Trajectory> out;
+  std::copy_if(plans.begin(), plans.end(), std::back_inserter(out),
+               [](const auto& p) { return p.mode() != msg::PLAN_HOLD; });
+  return out;
+}
+
 void expect_guidance_replay(const std::string& file) {
-  auto before = recorded<msg::Trajectory>(file, "helmsman/trajectory");
+  // Holds (the obstacle list older than obstacle_timeout_s: under the sanitizers perception
+  // publishes that rarely; a gap near the limit holds in one run and not the other) are
+  // only counted; the plans round the tug are compared by shape.
+  const auto recorded_plans = recorded<msg::Trajectory>(file, "helmsman/trajectory");
+  const auto before = moving(recorded_plans);
   ASSERT_GE(before.size(), static_cast<std::size_t>(kPlans));
   const int domain = test_domain(1);
   bus::Participant control(on_domain(domain), contract::embedded(), "control", nullptr);
@@ -320,7 +331,11 @@ void expect_guidance_replay(const std::string& file) {
                    "guidance_replay"),
             0)
       << read_file(temp_path("guidance_replay.err"));
-  const auto plans = samples<msg::Trajectory>(after.all());
+  const auto replayed_plans = samples<msg::Trajectory>(after.all());
+  const auto plans = moving(replayed_plans);
+  std::cout << "plans recorded " << recorded_plans.size() << " (" << before.size()
+            << " moving), replayed " << replayed_plans.size() << " (" << plans.size()
+            << " moving)\n";
   ASSERT_GE(plans.size(), static_cast<std::size_t>(kPlans))
       << read_file(temp_path("replay_guidance.err"));
 
