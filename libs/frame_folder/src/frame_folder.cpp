@@ -267,7 +267,7 @@ json parse_sidecar(const fs::path& path) {
 
 }  // namespace
 
-FolderFrame read_frame(const std::string& sidecar_path) {
+FolderFrame read_frame(const std::string& sidecar_path, bool with_truth) {
   const fs::path path(sidecar_path);
   const std::string where = path.string();
   const json side = parse_sidecar(path);
@@ -289,7 +289,7 @@ FolderFrame read_frame(const std::string& sidecar_path) {
   const cv::Mat depth = read_png(dir / text(side, "depth", where), CV_16UC1, f.intrinsics, where);
   f.depth_mm.assign(depth.ptr<std::uint16_t>(), depth.ptr<std::uint16_t>() + depth.total());
   f.depth_scale_m = 0.001;
-  if (side.contains("ground_truth")) {
+  if (with_truth && side.contains("ground_truth")) {
     const json& gt = side.at("ground_truth");
     const cv::Mat mask = read_png(dir / text(gt, "mask", where), CV_16UC1, f.intrinsics, where);
     f.body_mask.assign(mask.ptr<std::uint16_t>(), mask.ptr<std::uint16_t>() + mask.total());

@@ -54,7 +54,7 @@ std::int64_t system_now_ns() {
 // A bad folder is bad input (exit 2), found before anything is published where possible.
 frame_folder::FolderFrame read(const std::string& sidecar) {
   try {
-    return frame_folder::read_frame(sidecar);
+    return frame_folder::read_frame(sidecar, false);
   } catch (const frame_folder::FolderError& e) {
     throw cli::UsageError(e.what());
   }
@@ -85,7 +85,8 @@ int publish_folder(const Args& a) {
   spdlog::info("publishing {} frames of {} at rate {}", sidecars.size(), a.dir, a.rate);
 
   msg::CameraFrame message;
-  std::uint64_t seq = 0, sent = 0;
+  std::uint64_t seq = 0, sent = 0, late_frames = 0;
+  std::chrono::nanoseconds lag{0};
   std::int64_t loop_offset_ns = 0, last_ns = 0;
   const auto start = Clock::now();
   const std::int64_t start_system_ns = system_now_ns();
@@ -96,8 +97,17 @@ int publish_folder(const Args& a) {
       const std::int64_t since_first_ns = frame.frame.stamp_ns - first_stamp_ns + loop_offset_ns;
       if (since_first_ns < last_ns) throw cli::UsageError(sidecars[i] + ": stamp goes backwards");
       last_ns = since_first_ns;
-      const auto due = std::chrono::nanoseconds(
-          static_cast<std::int64_t>(static_cast<double>(since_first_ns) / a.rate));
+      // Behind schedule (reading the PNGs took longer than the spacing): the rest of the
+      // stream shifts by the lag, so no frame is stamped in the past (perception drops
+      // frames older than max_frame_age_s).
+      auto due = std::chrono::nanoseconds(
+                     static_cast<std::int64_t>(static_cast<double>(since_first_ns) / a.rate)) +
+                 lag;
+      if (const auto late = Clock::now() - (start + due); late > Clock::duration::zero()) {
+        lag += std::chrono::duration_cast<std::chrono::nanoseconds>(late);
+        due += std::chrono::duration_cast<std::chrono::nanoseconds>(late);
+        ++late_frames;
+      }
       if (!sleep_until(start + due)) break;
       simulator_service::camera_frame(frame.frame, frame.camera_id, start_system_ns + due.count(),
                                       seq++, message);
@@ -108,9 +118,14 @@ int publish_folder(const Args& a) {
   }
   writer.flush(2.0);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  spdlog::info("published {} frames in {:.1f} s", sent, seconds);
+  spdlog::info("published {} frames in {:.1f} s ({} late: the stream shifted by {:.2f} s)", sent,
+               seconds, late_frames, static_cast<double>(lag.count()) * 1e-9);
   if (a.json) {
-    std::cout << nlohmann::json{{"dir", a.dir}, {"frames", sent}, {"seconds", seconds}}.dump()
+    std::cout << nlohmann::json{{"dir", a.dir},
+                                {"frames", sent},
+                                {"late_frames", late_frames},
+                                {"seconds", seconds}}
+                     .dump()
               << "\n";
   }
   return sent > 0 || g_stop ? cli::kExitOk : cli::kExitFailed;

@@ -43,8 +43,9 @@ std::string write_frame(const std::string& dir, int index, const FolderFrame& f)
 // holds none.
 std::vector<std::string> list_frames(const std::string& dir);
 
-// One frame from its sidecar and the images it names.
-FolderFrame read_frame(const std::string& sidecar_path);
+// One frame from its sidecar and the images it names; with_truth false: the ground truth
+// (mask, bodies) is not read nor checked (a publisher needs only the frame).
+FolderFrame read_frame(const std::string& sidecar_path, bool with_truth = true);
 
 // Every frame of dir, in order.
 std::vector<FolderFrame> read_folder(const std::string& dir);
