@@ -20,8 +20,9 @@ service_test(guidance_integration_test SOURCE guidance_test.cpp TIMEOUT 150
   SERVICES simulator guidance missiontool)
 target_link_libraries(guidance_integration_test PRIVATE helmsman::planner helmsman::scenario
   helmsman::lockstep)
-service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 60
-  SERVICES simulator perception)
+service_test(perception_integration_test SOURCE perception_test.cpp TIMEOUT 120
+  SERVICES simulator perception camera camtool)
+target_link_libraries(perception_integration_test PRIVATE helmsman::frame_folder)
 service_test(control_integration_test SOURCE control_test.cpp TIMEOUT 60
   SERVICES simulator guidance control)
 
@@ -149,3 +150,14 @@ service_test(dashboard_integration_test SOURCE dashboard_test.cpp TIMEOUT 600
 add_test(NAME foxglove_idl_vendored COMMAND ${HELMSMAN_NODE_PROGRAM}
   ${PROJECT_SOURCE_DIR}/tests/foxglove/check_idl.js ${PROJECT_SOURCE_DIR}/idl/foxglove)
 set_tests_properties(foxglove_idl_vendored PROPERTIES LABELS unit TIMEOUT 60)
+
+# A recorded run replayed into a fresh perception and a fresh guidance: the recorded
+# obstacle lists and plans again (samples decoded from the recording).
+# About 40 s in release; the sanitizer build records longer and replays perception slower.
+set(_replay_timeout 300)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(_replay_timeout 1200)
+endif()
+service_test(replay_integration_test SOURCE replay_test.cpp TIMEOUT ${_replay_timeout}
+  SERVICES simulator perception guidance recorder replay)
+target_link_libraries(replay_integration_test PRIVATE helmsman::recording)

@@ -39,6 +39,12 @@ if(HELMSMAN_TESTS)
       "scenarios.0.colregs_violations>=0" "scenarios.0.first_action_s>=0"
       "scenarios.0.first_action_s<40" "scenarios.0.max_course_change_deg>5"
     LABEL slow TIMEOUT 600)
+
+  # Progress on stderr, stdout pure JSON with --json (two short open-water legs).
+  add_test(NAME scenario_tool.suite_progress COMMAND ${CMAKE_COMMAND}
+    -DSCENARIO=$<TARGET_FILE:helmsman-scenario> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/test/suite
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/test/suite_progress.cmake)
+  set_tests_properties(scenario_tool.suite_progress PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 
 # End to end through both executables: the run folder and its report.
