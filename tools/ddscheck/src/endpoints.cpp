@@ -1,7 +1,9 @@
 // endpoints: discover the endpoints of a running service through the DDS built-in topics
 // (DCPSPublication / DCPSSubscription) and check topic name, type name and QoS against the
 // contract entry of that service.
+#include <algorithm>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -60,12 +62,8 @@ void check_against_contract(const contract::Contract& c, const std::string& serv
   }
 }
 
-// Records remote endpoints only: our own built-in readers show up in the same topics.
-void collect(dds_entity_t reader, bool writer, const std::string& self,
-             std::map<std::string, Found>& found) {
-  void* samples[16] = {};
-  dds_sample_info_t infos[16];
-  int n = dds_read(reader, samples, infos, 16, 16);
+void take_batch(void* const* samples, const dds_sample_info_t* infos, int n, bool writer,
+                const std::string& self, std::map<std::string, Found>& found) {
   for (int i = 0; i < n; ++i) {
     if (!infos[i].valid_data) continue;
     const auto* e = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
@@ -78,7 +76,22 @@ void collect(dds_entity_t reader, bool writer, const std::string& self,
     f.qos = cyclone::from_cyclone(e->qos);
     found[f.guid] = std::move(f);
   }
-  if (n > 0) dds_return_loan(reader, samples, n);
+}
+
+// Records remote endpoints only: our own built-in readers show up in the same topics.
+// Takes in batches until none is left (one read of 16 saw at most 16 endpoints: the bridge
+// and the recorder have more).
+void collect(dds_entity_t reader, bool writer, const std::string& self,
+             std::map<std::string, Found>& found) {
+  constexpr int kBatch = 16;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  int n = 0;
+  while ((n = dds_take(reader, samples, infos, kBatch, kBatch)) > 0) {
+    take_batch(samples, infos, n, writer, self, found);
+    dds_return_loan(reader, samples, n);
+    std::fill(std::begin(samples), std::end(samples), nullptr);
+  }
 }
 
 // The endpoints the contract lists for `service` that were not discovered: "writer TOPIC"
