@@ -354,7 +354,13 @@ TEST(Perception, FrameFolderThroughHelmsmanCameraIsSeen) {
   const auto truth = frame_folder::read_frame(dir + "/000000.json").truth.value();
   const int domain = test_domain(0);
   Watch watch(domain);
-  ChildProcess perception(perception_args(domain, ""), temp_path("folder_perception.err"));
+  std::vector<std::string> perception_argv = perception_args(domain, "");
+#ifdef __SANITIZE_ADDRESS__
+  // The Debug sanitizer build processes a frame in more than the tracker's max_coast_s, so
+  // the stream counts as starved (no lists) unless the tracker may coast that long.
+  perception_argv.insert(perception_argv.end(), {"--set", "pipeline.tracker.max_coast_s=10"});
+#endif
+  ChildProcess perception(perception_argv, temp_path("folder_perception.err"));
   // The folder over and over (1 s a pass) until perception has confirmed its tracks.
   ChildProcess camera({HELMSMAN_CAMERA, "--from", dir, "--domain", std::to_string(domain),
                        "--loops", "1000", "--wait", "30"},
