@@ -10,6 +10,12 @@ helmsman_library(vessel_io
     src/nav_estimator.cpp src/gateway_loop.cpp src/ros2_interface.cpp src/bridge_emulator.cpp
   PUBLIC helmsman::support PRIVATE PkgConfig::GEOGRAPHICLIB)
 
+# The datum as the config files spell it, apart so that the wire protocols need no YAML.
+add_library(helmsman_vessel_io_config src/datum_config.cpp)
+add_library(helmsman::vessel_io_config ALIAS helmsman_vessel_io_config)
+target_link_libraries(helmsman_vessel_io_config PUBLIC helmsman::vessel_io helmsman::config)
+helmsman_warnings(helmsman_vessel_io_config)
+
 if(HELMSMAN_TESTS)
   helmsman_test(vessel_io_test
     SOURCES test/firmware_protocol_test.cpp test/nmea_test.cpp test/local_frame_test.cpp

@@ -25,7 +25,7 @@ helmsman_service(bridge
     src/scene.cpp src/foxglove_cdr.cpp src/dashboard.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/foxglove_idl.cpp
   CORE_LIBS helmsman::config helmsman::contract helmsman::bus helmsman::geometry
-    helmsman::vessel_io nlohmann_json::nlohmann_json
+    helmsman::vessel_io_config nlohmann_json::nlohmann_json
   SOURCES src/main.cpp src/bridge_service.cpp src/live_server.cpp)
 # websocketpp 0.8 uses template-ids as constructor names, which C++20 rejects.
 set_source_files_properties(src/live_server.cpp PROPERTIES COMPILE_OPTIONS -std=gnu++17)

@@ -12,7 +12,7 @@ helmsman_service(simulator CORE_SOURCES
     src/ros2_own_ship.cpp
   CORE_LIBS
     helmsman::bus helmsman::node helmsman::scenario helmsman::vessel helmsman::camera
-    helmsman::vessel_io spdlog::spdlog
+    helmsman::vessel_io_config spdlog::spdlog
   SOURCES src/main.cpp src/simulator_service.cpp src/camera_worker.cpp)
 
 if(HELMSMAN_TESTS)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "foxglove_cdr.hpp"
+#include "helmsman/vessel_io/datum_config.hpp"
 
 namespace helmsman::bridge_service {
 namespace {
@@ -12,14 +13,6 @@ void read_hull(std::optional<config::Reader> r, HullSize& h) {
   if (!r) return;
   h.length_m = r->number_or("length_m", h.length_m, {0.1, 400.0});
   h.beam_m = r->number_or("beam_m", h.beam_m, {0.05, 100.0});
-  r->finish();
-}
-
-void read_datum(std::optional<config::Reader> r, vessel_io::Datum& d) {
-  if (!r) return;
-  d.latitude_deg = r->number_or("latitude_deg", d.latitude_deg, {-90.0, 90.0});
-  d.longitude_deg = r->number_or("longitude_deg", d.longitude_deg, {-180.0, 180.0});
-  d.height_m = r->number_or("height_m", d.height_m, {-10000.0, 10000.0});
   r->finish();
 }
 
@@ -39,7 +32,7 @@ BridgeSettings read_settings(config::Reader& c, const std::string& source_root) 
   s.track_points = static_cast<std::size_t>(
       c.integer_or("track_points", static_cast<std::int64_t>(s.track_points), 2, 100000));
   read_hull(c.child_if("own_ship"), s.hull);
-  read_datum(c.child_if("datum"), s.datum);
+  s.datum = vessel_io::read_datum(c.child_if("datum"), s.datum);
   const std::string index = c.existing_file("web_index", "web/index.html", source_root);
   s.web_dir = std::filesystem::path(index).parent_path().string();
   return s;

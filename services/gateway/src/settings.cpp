@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "helmsman/contract/contract.hpp"
+#include "helmsman/vessel_io/datum_config.hpp"
 
 namespace helmsman::gateway_service {
 namespace {
@@ -53,14 +54,6 @@ void read_reference(std::optional<config::Reader> r, vessel_io::GatewayParams& p
   p.dead_bands.propeller_rpm =
       r->number_or("dead_band_rpm", p.dead_bands.propeller_rpm, {0.0, 10000.0});
   p.dead_bands.bow = r->number_or("dead_band_bow", p.dead_bands.bow, {0.0, 1.0});
-  r->finish();
-}
-
-void read_datum(std::optional<config::Reader> r, vessel_io::Datum& d) {
-  if (!r) return;
-  d.latitude_deg = r->number_or("latitude_deg", d.latitude_deg, {-90.0, 90.0});
-  d.longitude_deg = r->number_or("longitude_deg", d.longitude_deg, {-180.0, 180.0});
-  d.height_m = r->number_or("height_m", d.height_m, {-10000.0, 10000.0});
   r->finish();
 }
 
@@ -124,7 +117,7 @@ GatewaySettings read_settings(config::Reader& c, double contract_command_deadlin
   read_serial(c.child_if("serial"), s.serial, s.loop);
   read_nmea(c.child_if("nmea"), s.nmea);
   read_reference(c.child_if("reference"), s.loop);
-  read_datum(c.child_if("datum"), s.loop.datum);
+  s.loop.datum = vessel_io::read_datum(c.child_if("datum"), s.loop.datum);
   read_gnss(c.child_if("gnss"), s.loop);
   read_ros2(c.child_if("ros2"), s.ros2);
   read_heading(c.child_if("heading"), s.loop, s.backend == "ros2");

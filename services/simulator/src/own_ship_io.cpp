@@ -1,6 +1,7 @@
 #include "own_ship_io.hpp"
 
 #include "helmsman/contract/contract.hpp"
+#include "helmsman/vessel_io/datum_config.hpp"
 
 namespace helmsman::simulator_service {
 namespace {
@@ -13,12 +14,7 @@ void read_boat(config::Reader& r, BoatSettings& b) {
   const auto order = r.choice_or("field_order", "port_first", {"port_first", "starboard_first"});
   b.firmware.field_order = *vessel_io::parse_field_order(order);
   b.firmware.watchdog_s = r.number_or("watchdog_s", b.firmware.watchdog_s, {0.1, 60.0});
-  if (auto d = r.child_if("datum")) {
-    b.datum.latitude_deg = d->number_or("latitude_deg", b.datum.latitude_deg, {-90.0, 90.0});
-    b.datum.longitude_deg = d->number_or("longitude_deg", b.datum.longitude_deg, {-180.0, 180.0});
-    b.datum.height_m = d->number_or("height_m", b.datum.height_m, {-10000.0, 10000.0});
-    d->finish();
-  }
+  b.datum = vessel_io::read_datum(r.child_if("datum"), b.datum);
 }
 
 void read_serial(std::optional<config::Reader> r, SerialOwnShipSettings& s) {
