@@ -331,7 +331,11 @@ std::vector<std::variant<std::string, Reader>> Reader::mixed(std::string_view ke
 
 std::vector<std::string> Reader::keys() const {
   std::vector<std::string> out;
-  for (const auto& kv : *node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : *node_) {
+    // A map or list as a key (YAML allows `{a: 1}: x`) names no setting.
+    if (!kv.first.IsScalar()) fail("", "a key must be a plain word, not a map or a list");
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 

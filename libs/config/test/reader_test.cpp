@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 using helmsman::config::ConfigError;
 using helmsman::config::Range;
@@ -41,6 +42,22 @@ TEST(ConfigReader, UnknownKeyNamesFileAndKey) {
   EXPECT_EQ(e.file(), "ctl.yaml");
   EXPECT_EQ(e.key(), "rat_hz");
   EXPECT_EQ(e.reason(), "unknown key");
+}
+
+// YAML lets a map or a list be a key; no setting is named so, and reading one as text
+// threw yaml-cpp's own exception past every ConfigError handler (found by fuzz.config).
+TEST(ConfigReader, AMapAsAKeyIsAConfigError) {
+  auto r = Reader::from_string("rate_hz: 20\n{a: 1}: 3\n", "ctl.yaml");
+  r.number("rate_hz");
+  EXPECT_THROW(r.finish(), ConfigError);
+  auto list = Reader::from_string("list: [{service: a} : , b]\n", "ctl.yaml");
+  EXPECT_THROW(
+      {
+        for (auto& c : list.mixed("list")) {
+          if (auto* m = std::get_if<Reader>(&c)) m->finish();
+        }
+      },
+      ConfigError);
 }
 
 TEST(ConfigReader, OutOfRangeWrongTypeMissingAndNonFinite) {
