@@ -1,7 +1,11 @@
 #include "convert.hpp"
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
+
+#include "helmsman/bus/types.hpp"
+#include "helmsman/support/enum_table.hpp"
 
 namespace helmsman::bridge_service {
 namespace {
@@ -13,17 +17,11 @@ bool finite(std::initializer_list<double> values) {
   return true;
 }
 
+// Indexed by msg::ObstacleClass.
 std::string obstacle_kind(msg::ObstacleClass c) {
-  switch (c) {
-    case msg::ObstacleClass::OBSTACLE_TUGBOAT:
-      return "tugboat";
-    case msg::ObstacleClass::OBSTACLE_OFFSHORE_VESSEL:
-      return "offshore_vessel";
-    case msg::ObstacleClass::OBSTACLE_STATIC:
-      return "static";
-    default:
-      return "unknown";
-  }
+  constexpr std::array kKinds{"unknown", "tugboat", "offshore_vessel", "static"};
+  static_assert(support::covers<msg::OBSTACLE_STATIC>(kKinds));
+  return support::lookup(kKinds, c, "unknown");
 }
 
 std::optional<ObstacleShape> to_shape(const msg::Obstacle& o) {
@@ -41,32 +39,17 @@ std::optional<ObstacleShape> to_shape(const msg::Obstacle& o) {
   return shape;
 }
 
+// Indexed by msg::ControlMode.
 std::string control_mode(msg::ControlMode m) {
-  switch (m) {
-    case msg::ControlMode::CONTROL_TRACKING:
-      return "tracking";
-    case msg::ControlMode::CONTROL_HOLD_ZERO_THRUST:
-      return "hold_zero_thrust";
-    case msg::ControlMode::CONTROL_HOLD_STATION:
-      return "hold_station";
-    default:
-      return "idle";
-  }
+  constexpr std::array kModes{"idle", "tracking", "hold_zero_thrust", "hold_station"};
+  static_assert(support::covers<msg::CONTROL_HOLD_STATION>(kModes));
+  return support::lookup(kModes, m, "idle");
 }
 
+// bus::lifecycle_name's, with a corrupted value shown as an error state.
 std::string lifecycle(msg::LifecycleState s) {
-  switch (s) {
-    case msg::LifecycleState::LIFECYCLE_UNCONFIGURED:
-      return "unconfigured";
-    case msg::LifecycleState::LIFECYCLE_INACTIVE:
-      return "inactive";
-    case msg::LifecycleState::LIFECYCLE_ACTIVE:
-      return "active";
-    case msg::LifecycleState::LIFECYCLE_FINALIZED:
-      return "finalized";
-    default:
-      return "error";
-  }
+  const std::string name = bus::lifecycle_name(s);
+  return name == "?" ? "error" : name;
 }
 
 }  // namespace
