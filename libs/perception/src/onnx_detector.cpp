@@ -6,6 +6,7 @@
 #include <opencv2/dnn.hpp>
 #include <stdexcept>
 
+#include "helmsman/perception/point_cloud.hpp"
 #include "helmsman/support/enum_table.hpp"
 
 namespace helmsman::perception {
@@ -65,12 +66,10 @@ void decode_ssd_row(const float* row, const OnnxDetectorParams& p, int w, int h,
 
 // Valid processed-depth pixels inside a full-resolution box.
 int depth_pixels_in(const DepthImage& depth, const ImageBox& box) {
-  const int s = depth.scale;
-  if (s < 1 || depth.depth_m.size() != std::size_t(depth.width()) * std::size_t(depth.height()))
+  if (depth.scale < 1 ||
+      depth.depth_m.size() != std::size_t(depth.width()) * std::size_t(depth.height()))
     return 0;
-  const int u0 = std::max(0, box.u_min / s), v0 = std::max(0, box.v_min / s);
-  const int u1 = std::min(depth.width(), (box.u_max + s - 1) / s);
-  const int v1 = std::min(depth.height(), (box.v_max + s - 1) / s);
+  const auto [u0, v0, u1, v1] = processed_pixels_of(depth, box);
   int n = 0;
   for (int v = v0; v < v1; ++v)
     for (int u = u0; u < u1; ++u) n += depth.depth_m[depth.index(u, v)] > 0.0f ? 1 : 0;

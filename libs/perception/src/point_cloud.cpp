@@ -15,14 +15,18 @@ double median_in_place(std::vector<double>& v) {
 
 }  // namespace
 
+ImageBox processed_pixels_of(const DepthImage& depth, const ImageBox& box) {
+  const int s = depth.scale;
+  return {std::max(0, box.u_min / s), std::max(0, box.v_min / s),
+          std::min(depth.width(), (box.u_max + s - 1) / s),
+          std::min(depth.height(), (box.v_max + s - 1) / s)};
+}
+
 void extract_roi_cloud(const DepthImage& depth, const ImageBox& box, const std::vector<int>& labels,
                        int label, const WaterPlane& water, const camera::CameraPose& pose,
                        const RoiCloudParams& params, std::vector<CloudPoint>& out) {
   out.clear();
-  const int s = depth.scale;
-  const int u0 = std::max(0, box.u_min / s), v0 = std::max(0, box.v_min / s);
-  const int u1 = std::min(depth.width(), (box.u_max + s - 1) / s);
-  const int v1 = std::min(depth.height(), (box.v_max + s - 1) / s);
+  const auto [u0, v0, u1, v1] = processed_pixels_of(depth, box);
   const bool use_labels = label >= 0 && labels.size() == depth.depth_m.size();
   for (int v = v0; v < v1; ++v) {
     for (int u = u0; u < u1; ++u) {

@@ -22,6 +22,10 @@ struct RoiCloudParams {
   double max_height_m = 5.0;   // higher points are not part of a vessel, m
 };
 
+// The processed-depth pixels covering a full-resolution box (rounded outward, clipped to
+// the image).
+ImageBox processed_pixels_of(const DepthImage& depth, const ImageBox& full_resolution);
+
 // Points of the pixels inside box (full-resolution pixels) that stand above the water.
 // With a label image (the detector's), only pixels carrying label are used; an empty
 // label image or label < 0 takes every pixel in the box. Replaces out's contents.
